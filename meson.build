@@ -23,6 +23,9 @@ foreach w : [
   '-Wvla',                  # no variable-length arrays: sizes come from untrusted input
   '-Wdouble-promotion',     # float to double by accident in numeric code
   '-Wno-unused-parameter',  # callbacks have fixed signatures
+  # A call to an undeclared function links against a symbol that does not exist (clang
+  # has no glibc CMPLX: the library built but would not load), so it is always an error.
+  '-Werror=implicit-function-declaration',
 ]
   if cc.has_argument(w)
     add_project_arguments(w, language: 'c')

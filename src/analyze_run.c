@@ -20,6 +20,7 @@
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
+#include "cmplx.h"
 #include "mem.h"
 #include "prepare_internal.h"
 
