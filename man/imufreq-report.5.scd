@@ -33,8 +33,8 @@ number, added keys do not. Top-level keys, in order:
 
 *settings*
 	Every option the run used, by its option name with the unit in the key
-	(*window_s* (the window used), *window_auto* (the default window may be lengthened,
-	see *imufreq*(1) *--window*), *hop_s*, *window_fn*, *zero_pad*, *band_lo_hz*, *band_hi_hz*,
+	(*window_s* (the window used), *window_auto* (true: no *--window*, the window was
+	sized from the signal, see *stft.window_choice* and *imufreq*(1) *--window*), *hop_s*, *window_fn*, *zero_pad*, *band_lo_hz*, *band_hi_hz*,
 	*min_pfr_db*, *min_cycles*, *detrend* (null with the reason when auto), *jump_cost_db_per_hz*, *roll_threshold_rad_s*, *resonance_tolerance*, *rail_length_m*,
 	*impulse_sigma*, *fit_window_s*, *end_s*, *rate_hz*, *gap_factor*,
 	*liftoff_s*, *burnout_s*, *apogee_s*,
@@ -101,7 +101,16 @@ number, added keys do not. Top-level keys, in order:
 *stft*
 	*window_s*, *window_len*, *hop* (samples), *nfft*, *detrend* (used: "mean", "linear", "none"),
 	*band_lo_hz*, *band_hi_hz* (the band searched: for a real signal the low edge is
-	raised to *min_cycles* / *window_s*), *tracker*, *frames*.
+	raised to *min_cycles* / *window_s*), *tracker*, *frames*, and *window_choice*:
+	how the window was chosen (*imufreq*(1) *--window*): *binding* ("given",
+	"default", or the bound that decided: "resolution", "crlb", "chirp", "span",
+	"coarse"), *reason* (one sentence with the numbers), *coarse_window_s*,
+	*coarse_frames*, *line_frames* (coarse frames holding a free line), *f_line_hz*
+	(their median |f|), *snr_db* (their median per-sample SNR), *chirp_hz_per_s*
+	(75th percentile of |df/dt|), and the bounds *t_resolve_s*, *t_crlb_s* (lower),
+	*t_chirp_s*, *t_span_s* (upper), in seconds; null with a reason where the pass
+	did not run (*--window* given, a span shorter than the coarse window) or found
+	no line.
 
 *track*
 	An array with one object per mode: *mode* ("single" for a real signal; "positive"

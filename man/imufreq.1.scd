@@ -708,17 +708,35 @@ integrator failure, 2 for a bad option.
 		labelled *roll_line*. Default: automatic (see above).
 
 	*--window* _S_, *--hop* _S_
-		STFT window length and frame step in seconds (defaults 1 and 0.1). Without
-		*--window*, a slow mode is analysed again with the window doubled, up to 4 s
-		(PSAS Launch 12's 0.6 to 1.7 Hz); a warning says so and the report's
-		*settings.window_s* is the window used. A real signal is slow when its strongest
-		line lies below the resolution floor (*--min-cycles*) in more than half of the
-		frames, and in more frames than are tracked. The complex signal is, because
-		between impulses most frames hold only the drift's unresolved line anyway, when
-		the frames lost to the floor (strongest line below it, neither mode tracked)
-		are over three quarters of all and five times the tracked ones; once the
-		window is lengthened, it is doubled again while the tracked modes' median |f|
-		is below 1.5 times the floor.
+		STFT window length and frame step in seconds (hop default 0.1). *--window* is
+		used as given, never changed. Without it the window is sized from the analysed
+		signal (the report's *stft.window_choice* gives the numbers and the bound that
+		decided; *settings.window_s* is the window used). A coarse STFT of the signal
+		with a Hann window of *--min-cycles* periods of the band's low edge (2/0.5 Hz =
+		4 s by default, at most the span; hop a quarter of it) gives, per frame, the
+		strongest line at least *--min-pfr* dB above the frame's floor, above the coarse
+		resolution floor and not at the roll rate (a body-fixed trim is not the mode).
+		Over those frames, with f the median |f|:
+
+		- resolution: window >= (*--min-cycles* + 1) / f, the median line one bin
+		  (1/window) above the resolution floor, so the three bins its interpolation
+		  reads are resolved (a Hann main lobe is 2 bins each side);
+		- Cramer-Rao: window >= the length at which twice the CRLB standard deviation
+		  (the Hann estimator's cost, imufreq(3) peak.h) at the median per-sample SNR
+		  is 3 % of f;
+		- chirp: window <= 1/sqrt(|df/dt|), |df/dt| the 75th percentile over
+		  consecutive coarse frames on the same line: the line moves by at most one
+		  bin within the window in three frames of four;
+		- span: window <= a quarter of the analysed span (frame centres cover
+		  1 - window/span of it), and <= the coarse window.
+
+		When a lower bound exceeds an upper one the lower wins (an unresolved line is
+		lost, a chirping one only smeared), within the span and coarse bounds. Fewer
+		than 3 coarse frames with a line: 1 s. The choice is continuous: a median line
+		10 % lower gives a window 10 % longer. On the samples and flights of
+		*../shared* it gives 1.28 s (paper flight), 1.34 s (spinning sample, CRLB
+		bound: its lines are weak), 2.8 s (Hedy), 1.03 s (Intrepid III), 2.12 s (NCSU
+		Jackpot), 2.33 s (PSAS Launch 12).
 
 	*--window-fn* _NAME_
 		Window: *hann* (default), *hamming*, *blackman*, *blackman-harris*, *rect*,

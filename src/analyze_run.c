@@ -20,6 +20,7 @@
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
+#include "analyze_internal.h"
 #include "mem.h"
 #include "prepare_internal.h"
 
@@ -378,69 +379,6 @@ static void mark_disturbed(struct imufreq_analysis *a, const double *t, size_t i
 		if (a->omega_n)
 			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = MISSING;
 	}
-}
-
-/* Frames on the track (either mode). */
-static size_t n_valid(const struct imufreq_analysis *a)
-{
-	size_t n = 0;
-	for (size_t f = 0; f < a->n_frames; f++) {
-		int v = 0;
-		for (size_t m = 0; m < a->n_modes; m++)
-			v |= a->track[m][f].valid;
-		n += (size_t)v;
-	}
-	return n;
-}
-
-/* Median of the tracked |f| (Hz) over both modes' valid frames, lines at the roll rate
- * left out; NaN when none. */
-static double median_abs_freq(const struct imufreq_analysis *a)
-{
-	size_t n = 0;
-	double *v = malloc((a->n_frames ? a->n_frames : 1) * 2 * sizeof *v);
-	if (!v)
-		return NAN;
-	for (size_t m = 0; m < a->n_modes; m++)
-		for (size_t f = 0; f < a->n_frames; f++) {
-			const struct imufreq_analysis_point *q = &a->track[m][f];
-			if (q->valid && q->label != IMUFREQ_MODE_ROLL_LINE)
-				v[n++] = fabs(q->freq_hz);
-		}
-	double med = NAN;
-	if (n) {
-		gsl_sort(v, 1, n);
-		med = gsl_stats_median_from_sorted_data(v, 1, n);
-	}
-	free(v);
-	return med;
-}
-
-/*
- * Whether the window left to its default is too short for the mode (analyze() doubles
- * it; lengthened: it has been already). Real signal: most frames' strongest line lies
- * below the resolution floor and those outnumber the tracked frames. Complex signal:
- * between impulses many frames of a well-resolved flight hold only the drift's
- * unresolved line (lost/tracked frames: benchmark up to 361/131 of 387; the spinning
- * test of tests/cli_compare.sh 240/21 of 387; the spin sample 303/66 of 387), and a
- * longer window smears p across a resonance crossing (the spin sample's dwell: 4.28 s
- * instead of 4.76), so it is doubled only when the frames lost to the floor (strongest
- * line below it, neither mode tracked) are over three quarters of all and five times the
- * tracked ones (PSAS Launch 12 265/3 of 330, Hedy 256/9 of 311, NCSU Jackpot 4 139/22 of
- * 170: a slow mode; the margins are not wide); once lengthened, again while at least 10
- * tracked frames have their median |f| below 1.5 times the floor (under three periods
- * per window: the slow mode goes on below it; PSAS at 2 s: 1.3 Hz on a 1 Hz floor).
- */
-static int slow_mode(const struct imufreq_analysis *a, int lengthened)
-{
-	size_t nv = n_valid(a), nu = a->n_unresolved;
-	if (!a->complex_signal)
-		return nu > a->n_frames / 2 && nu > nv;
-	if (nu == 0)
-		return 0;
-	if (nu > 3 * (a->n_frames / 4) && nu > 5 * nv)
-		return 1;
-	return lengthened && nv >= 10 && median_abs_freq(a) < 1.5 * a->band_lo_hz;
 }
 
 /* Everything spectral() allocates (before it runs again, or for a discarded pass). */
@@ -1121,30 +1059,30 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	if (rc)
 		goto fail;
 	double t_dist = now_s() - t0;
-	rc = spectral_trim(out, o, err);
+	/* The window (imufreq/analyze.h struct imufreq_analyze_window): given, or sized
+	 * from the signal; everything after runs with it. */
+	struct imufreq_analyze_options ow = *o;
+	if (o->window_auto) {
+		rc = imufreq_analyze_window_choose(out, o, &out->window_choice, &ow.window_s, err);
+		if (rc)
+			goto fail;
+	} else {
+		out->window_choice.binding = "given";
+		snprintf(out->window_choice.reason, sizeof out->window_choice.reason,
+		         "given (--window %g s)", o->window_s);
+	}
+	if (!(fmax(ow.band_lo_hz, ow.min_cycles / ow.window_s) < ow.band_hi_hz)) {
+		/* A short window's floor above the band: the window that reaches the band. */
+		ow.window_s = o->window_s;
+		snprintf(out->window_choice.reason, sizeof out->window_choice.reason,
+		         "default %g s: the rule's window puts the resolution floor above the band",
+		         o->window_s);
+		out->window_choice.automatic = 0;
+		out->window_choice.binding = "default";
+	}
+	rc = spectral_trim(out, &ow, err);
 	if (rc)
 		goto fail;
-	/*
-	 * The window left to its default: when most frames' strongest line lies below the
-	 * resolution floor (a slow mode: two periods do not fit the window) and outnumber
-	 * the tracked frames, the spectral stage runs again with the window doubled, up to
-	 * 4 s, and says so.
-	 */
-	for (int k = 0; k < 2 && o->window_auto && slow_mode(out, k > 0); k++) {
-		struct imufreq_analyze_options o2 = *o;
-		o2.window_s = 2 * out->window_s;
-		size_t nu = out->n_unresolved;
-		double w_old = out->window_s;
-		release_spectral(out);
-		rc = spectral(out, &o2, err);
-		if (rc)
-			goto fail;
-		rc = warn(out, err, "the strongest line lay below %g periods per %g s window in %zu "
-		          "frames: window lengthened to %g s (--window to choose)", o->min_cycles,
-		          w_old, nu, o2.window_s);
-		if (rc)
-			goto fail;
-	}
 	t0 = now_s() - t_dist;
 	rc = fits(out, o, err);
 	if (rc)

@@ -45,6 +45,7 @@ lib_sources += files('stft.c', 'peak.c', 'track.c', 'dampfit.c')
 
 # -- analyze: prepare, estimate, report
 lib_sources += files('prepare.c', 'estimate.c', 'report.c', 'analyze.c', 'analyze_run.c',
+                     'analyze_window.c',
                      'report_analyze.c', 'mem.c', 'median.c')
 
 # -- plot, compare

@@ -149,6 +149,25 @@ static int track_block(cJSON *root, const struct imufreq_analysis *a)
 	TRY(imufreq_report_add_number(st, "band_hi_hz", a->band_hi_hz, NULL));
 	TRY(imufreq_report_add_string(st, "tracker", a->tracker, "no frames"));
 	TRY(imufreq_report_add_count(st, "frames", a->n_frames));
+	/* How the window was chosen (imufreq/analyze.h struct imufreq_analyze_window). */
+	const struct imufreq_analyze_window *wc = &a->window_choice;
+	cJSON *wj = imufreq_report_add_object(st, "window_choice");
+	TRYP(wj);
+	TRY(imufreq_report_add_string(wj, "binding", wc->binding, "not chosen"));
+	TRY(imufreq_report_add_string(wj, "reason", wc->reason[0] ? wc->reason : NULL,
+	                              "not chosen"));
+	const char *nc = "no coarse pass or no line in it";
+	TRY(imufreq_report_add_number(wj, "coarse_window_s", wc->coarse_window_s, nc));
+	TRY(imufreq_report_add_count(wj, "coarse_frames", wc->coarse_frames));
+	TRY(imufreq_report_add_count(wj, "line_frames", wc->line_frames));
+	TRY(imufreq_report_add_number(wj, "f_line_hz", wc->f_line_hz, nc));
+	TRY(imufreq_report_add_number(wj, "snr_db", wc->snr_db, nc));
+	TRY(imufreq_report_add_number(wj, "chirp_hz_per_s", wc->chirp_hz_per_s,
+	                              "fewer than 4 consecutive frames on one line"));
+	TRY(imufreq_report_add_number(wj, "t_resolve_s", wc->t_resolve_s, nc));
+	TRY(imufreq_report_add_number(wj, "t_crlb_s", wc->t_crlb_s, nc));
+	TRY(imufreq_report_add_number(wj, "t_chirp_s", wc->t_chirp_s, "no chirp measured"));
+	TRY(imufreq_report_add_number(wj, "t_span_s", wc->t_span_s, nc));
 	cJSON *tr = imufreq_report_add_array(root, "track");
 	TRYP(tr);
 	for (size_t m = 0; m < a->n_modes; m++) {

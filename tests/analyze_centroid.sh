@@ -18,7 +18,9 @@ for i in range(0, 16 * 400):
         gy = 0.05 * math.exp(-2.5 * u) * math.sin(2 * math.pi * 8 * u) * 180 / math.pi
     f.write("%.4f,%.9g,0,0,0,%.9g,0\n" % (t, ax, gy))
 PY
-"$IMUFREQ" analyze "$T/log.csv" --signal gy --end 15.5 -q -o "$T/r.json"
+# --window 1: the test is about the centroid inside a window that spans much of one
+# decay (the automatic window would hold three periods of 8 Hz, 0.375 s).
+"$IMUFREQ" analyze "$T/log.csv" --signal gy --window 1 --end 15.5 -q -o "$T/r.json"
 ok $? "analyze the decaying bursts"
 python3 - "$T/r.json" >"$T/why" 2>&1 <<'PY'
 import json, math, sys

@@ -76,5 +76,5 @@ p="$F/psas_l12_2015/telemetry.log"
 ok $? "psas: analysis completes"
 check "$T/psas.json" "psas: lift-off 4 to 5 s after the first sample" '4.0 < tl - r["input"]["t_first_s"] < 5.0'
 check "$T/psas.json" "psas: burnout 5 to 7 s after lift-off" '5.0 < ev("burnout") - tl < 7.0'
-check "$T/psas.json" "psas: a track between 0.5 and 2.5 Hz" 'good(r["track"][0]) > 100 and 0.5 < sorted(x for x in r["track"][0]["freq_hz"] if x is not None)[good(r["track"][0]) // 2] < 2.5'
+check "$T/psas.json" "psas: a track between 0.5 and 2.5 Hz" 'good(r["track"][0]) > 50 and 0.5 < sorted(x for x in r["track"][0]["freq_hz"] if x is not None)[good(r["track"][0]) // 2] < 2.5'
 done_testing

@@ -178,10 +178,10 @@ struct imufreq_analyze_options {
 	struct imufreq_estimate_options est; /* keep_navigation defaults to 0 here */
 	enum imufreq_signal signal;     /* default AUTO */
 	double window_s;                /* STFT window (default 1 s) */
-	int window_auto;                /* 1 (default): window_s may be doubled (to 4 s at
-	                                   most) for a slow mode (the line below the
-	                                   resolution floor in most frames; imufreq(1)
-	                                   --window says when, per signal); 0: as given */
+	int window_auto;                /* 1 (default): window_s is not used; the window
+	                                   is sized from the signal (struct
+	                                   imufreq_analyze_window, imufreq(1) --window);
+	                                   0: window_s as given, never changed */
 	double hop_s;                   /* frame step (default 0.1 s) */
 	int window;                     /* enum imufreq_window (default Hann) */
 	unsigned zero_pad;              /* nfft = window x zero_pad (default 4) */
@@ -246,6 +246,39 @@ struct imufreq_fit {
 	                        validity tests) */
 };
 
+/*
+ * The automatic window (window_auto; src/analyze_window.c). A coarse STFT of the analysed
+ * signal with a window of min_cycles periods of the band's low edge (2 / 0.5 Hz = 4 s by
+ * default, at most the span), Hann, hop a quarter of it, gives per frame the strongest
+ * line at least min_pfr_db above the frame's floor, above the coarse resolution floor and
+ * not at the roll rate (a body-fixed trim is not the mode). From those frames:
+ *   resolution: T >= (min_cycles + 1) / f_line, f_line the median |f|: the median line's
+ *               peak one bin (1/T) above the floor, so the three bins its interpolation
+ *               reads are resolved;
+ *   CRLB:       T >= the length at which 2 x the Cramer-Rao sigma (Hann's cost, peak.h)
+ *               at the median per-sample SNR is 1 % of f_line (3 sigma within the 3 %
+ *               the track is held to);
+ *   chirp:      T <= 1 / sqrt(|df/dt|), |df/dt| the 75th percentile over consecutive
+ *               frames on the same line: the line moves by at most one bin (1/T) within
+ *               the window in three frames of four;
+ *   span:       T <= a quarter of the span (frame centres cover 1 - T/span of it) and
+ *               T <= the coarse window (what the lines were measured with).
+ * The lower bound wins over the upper ones when they conflict (an unresolved line is lost,
+ * a chirping one only smeared). Fewer than 3 line frames: window_s as given.
+ */
+struct imufreq_analyze_window {
+	int automatic;             /* 1: chosen by the rule; 0: given (--window) or default */
+	double coarse_window_s;    /* NaN: no coarse pass */
+	size_t coarse_frames, line_frames;
+	double f_line_hz;          /* median |f| of the line frames (NaN: none) */
+	double snr_db;             /* their median per-sample SNR (dB) */
+	double chirp_hz_per_s;     /* 75th percentile of |df/dt| (NaN: under 4 pairs) */
+	double t_resolve_s, t_crlb_s, t_chirp_s, t_span_s;  /* the bounds (NaN: none) */
+	const char *binding;       /* static: "resolution", "crlb", "chirp", "span",
+	                              "coarse", "given", "default" */
+	char reason[400];
+};
+
 struct imufreq_analysis {
 	struct imufreq_prepared prep;
 	struct imufreq_estimate est;
@@ -259,6 +292,7 @@ struct imufreq_analysis {
 	size_t window_len, hop, nfft;
 	double band_lo_hz, band_hi_hz;  /* band used (the low edge raised to min_cycles) */
 	double window_s;                 /* window used (s) */
+	struct imufreq_analyze_window window_choice; /* how it was chosen */
 	size_t n_unresolved;             /* frames whose strongest line lay below the floor
 	                                    (complex signal: and neither mode was tracked) */
 	double search_lo_hz;             /* low edge of the peak search (the band as given) */

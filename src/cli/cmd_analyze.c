@@ -41,7 +41,7 @@ const char cmd_analyze_usage[] =
 	"                          auto: rates, q + i r in the non-rolling frame)\n"
 	"  --trim-window S         complex signals: take a body-frame moving average over S\n"
 	"                          out (trim, forced at the roll rate; 0 never; default auto)\n"
-	"  --window S              STFT window length in seconds (default 1)\n"
+	"  --window S              STFT window in seconds, as given (default: auto)\n"
 	"  --hop S                 frame step in seconds (default 0.1)\n"
 	"  --window-fn NAME        hann|hamming|blackman|blackman-harris|rect|flattop|kaiser\n"
 	"  --zero-pad N            FFT length = window x N (default 4)\n"

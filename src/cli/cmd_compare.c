@@ -64,7 +64,8 @@ const char cmd_compare_usage[] =
 	"analysis (as imufreq analyze):\n"
 	"  --signal S              beta|alpha|gx|gy|gz|ay|az|complex|rates|auto (default\n"
 	"                          auto: rates)\n"
-	"  --window S              STFT window length in seconds (default 1)\n"
+	"  --window S              STFT window length in seconds, used as given (default:\n"
+	"                          sized from the signal, as for analyze)\n"
 	"  --trim-window S         as for analyze (default auto; 0 keeps the trim)\n"
 	"  --hop S                 frame step in seconds (default 0.1)\n"
 	"  --band LO:HI            frequency band searched, Hz (default 0.5:30)\n"
@@ -233,6 +234,7 @@ static int parse(int argc, char **argv, struct opts *o)
 		}
 		case OPT_WINDOW:
 			if (num("--window", optarg, 1e-6, &o->ao.window_s)) return CLI_EXIT_USAGE;
+			o->ao.window_auto = 0; /* as given, never changed */
 			break;
 		case OPT_TRIM_WINDOW:
 			if (num("--trim-window", optarg, 0, &o->ao.trim_window_s)) return CLI_EXIT_USAGE;

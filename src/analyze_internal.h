@@ -1,0 +1,21 @@
+/*
+ * analyze_internal.h: parts of the analyze pipeline shared between its files (not
+ * installed).
+ */
+#ifndef IMUFREQ_ANALYZE_INTERNAL_H
+#define IMUFREQ_ANALYZE_INTERNAL_H
+
+#include "imufreq/analyze.h"
+
+/*
+ * The automatic window (struct imufreq_analyze_window in imufreq/analyze.h) for a, whose
+ * preparation, estimate, span and signal are done, under options o. Fills *wc; *window_s
+ * receives the window to use (o->window_s when the data give no line). Never fails on
+ * the data; ENOMEM.
+ */
+int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
+                                  const struct imufreq_analyze_options *o,
+                                  struct imufreq_analyze_window *wc, double *window_s,
+                                  struct imufreq_error *err);
+
+#endif
