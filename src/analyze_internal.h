@@ -7,6 +7,9 @@
 
 #include "imufreq/analyze.h"
 
+/* An empty choice: binding "default", numbers NaN, no reason. */
+void imufreq_analyze_window_init(struct imufreq_analyze_window *wc);
+
 /*
  * The automatic window (struct imufreq_analyze_window in imufreq/analyze.h) for a, whose
  * preparation, estimate, span and signal are done, under options o. Fills *wc; *window_s

@@ -1067,6 +1067,7 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 		if (rc)
 			goto fail;
 	} else {
+		imufreq_analyze_window_init(&out->window_choice);
 		out->window_choice.binding = "given";
 		snprintf(out->window_choice.reason, sizeof out->window_choice.reason,
 		         "given (--window %g s)", o->window_s);

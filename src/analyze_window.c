@@ -54,16 +54,21 @@ static double quantile(double *v, size_t n, double q)
 	return gsl_stats_quantile_from_sorted_data(v, 1, n, q);
 }
 
+void imufreq_analyze_window_init(struct imufreq_analyze_window *wc)
+{
+	memset(wc, 0, sizeof *wc);
+	wc->binding = "default";
+	wc->f_line_hz = wc->snr_db = wc->chirp_hz_per_s = wc->coarse_window_s = (double)NAN;
+	wc->t_resolve_s = wc->t_crlb_s = wc->t_chirp_s = wc->t_span_s = (double)NAN;
+}
+
 int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
                                   const struct imufreq_analyze_options *o,
                                   struct imufreq_analyze_window *wc, double *window_s,
                                   struct imufreq_error *err)
 {
-	memset(wc, 0, sizeof *wc);
+	imufreq_analyze_window_init(wc);
 	*window_s = o->window_s;
-	wc->binding = "default";
-	wc->f_line_hz = wc->snr_db = wc->chirp_hz_per_s = wc->coarse_window_s = (double)NAN;
-	wc->t_resolve_s = wc->t_crlb_s = wc->t_chirp_s = wc->t_span_s = (double)NAN;
 	const struct imufreq_prepared *p = &a->prep;
 	double fs = p->rate_hz;
 	size_t i0 = imufreq_prepare_row_at(p, a->t_from_s);
@@ -183,14 +188,14 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 	wc->f_line_hz = quantile(tv, nl, 0.5);
 	double snr = quantile(dv, nl, 0.5);
 	wc->snr_db = 10 * log10(snr);
-	/* Chirp: |d|f|/dt| between consecutive frames on the same line (same sign, within
-	 * 25 %: not a jump to the other mode or to another line). */
+	/* Chirp: |d|f|/dt| between consecutive frames on the same line (same sign, within a
+	 * factor 1.5 of each other: not a jump to the other mode or to another line). */
 	const double *ft = imufreq_spectrogram_times(sg);
 	size_t nd = 0;
 	for (size_t f = 0; f + 1 < nf; f++) {
 		double f0 = fv[f], f1 = fv[f + 1];
-		if (isfinite(f0) && isfinite(f1) && f0 * f1 > 0 && fabs(f1 / f0) > 0.8 &&
-		    fabs(f1 / f0) < 1.25 && ft[f + 1] > ft[f])
+		if (isfinite(f0) && isfinite(f1) && f0 * f1 > 0 && fabs(f1 / f0) > 2.0 / 3.0 &&
+		    fabs(f1 / f0) < 1.5 && ft[f + 1] > ft[f])
 			dv[nd++] = fabs(fabs(f1) - fabs(f0)) / (ft[f + 1] - ft[f]);
 	}
 	if (nd >= 4)
@@ -204,31 +209,33 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 	wc->t_crlb_s = nsamp / fs;
 	wc->t_chirp_s = wc->chirp_hz_per_s > 0 ? 1 / sqrt(wc->chirp_hz_per_s) : (double)NAN;
 	wc->t_span_s = 0.25 * span_s;
-	double lo = wc->t_resolve_s;
+	/* Target: the larger lower bound. Capped by the chirp bound, but never below the
+	 * window that resolves the median line at all (min_cycles / f_line); then within
+	 * the span and the coarse window whatever the rest says. */
+	double w = wc->t_resolve_s;
 	wc->binding = "resolution";
-	if (isfinite(wc->t_crlb_s) && wc->t_crlb_s > lo) {
-		lo = wc->t_crlb_s;
+	if (isfinite(wc->t_crlb_s) && wc->t_crlb_s > w) {
+		w = wc->t_crlb_s;
 		wc->binding = "crlb";
 	}
-	double hi = wc->coarse_window_s;
-	const char *hi_name = "coarse";
-	if (wc->t_span_s < hi) {
-		hi = wc->t_span_s;
-		hi_name = "span";
+	if (isfinite(wc->t_chirp_s) && wc->t_chirp_s < w) {
+		double floor_w = o->min_cycles / wc->f_line_hz;
+		w = fmax(wc->t_chirp_s, floor_w);
+		wc->binding = wc->t_chirp_s >= floor_w ? "chirp" : "resolution";
 	}
+	if (wc->t_span_s < w) {
+		w = wc->t_span_s;
+		wc->binding = "span";
+	}
+	if (wc->coarse_window_s < w) {
+		w = wc->coarse_window_s;
+		wc->binding = "coarse";
+	}
+	double hi = fmin(wc->coarse_window_s, wc->t_span_s);
+	const char *hi_name = wc->t_span_s < wc->coarse_window_s ? "span" : "coarse";
 	if (isfinite(wc->t_chirp_s) && wc->t_chirp_s < hi) {
 		hi = wc->t_chirp_s;
 		hi_name = "chirp";
-	}
-	double w = lo;
-	if (lo > hi) {
-		/* A line the window cannot resolve is lost; one that chirps is only smeared:
-		 * the resolution wins, within the span and the coarse window. */
-		double cap = fmin(wc->t_span_s, wc->coarse_window_s);
-		if (w > cap) {
-			w = cap;
-			wc->binding = wc->t_span_s < wc->coarse_window_s ? "span" : "coarse";
-		}
 	}
 	/* At least 16 samples (the peak search needs a few tens of columns). */
 	w = fmax(w, 16 / fs);

@@ -96,7 +96,7 @@ cli_tests += ['cli_simulate.sh']
 
 # -- analyze
 cli_tests += ['analyze_cli.sh', 'analyze_flights.sh', 'analyze_aero_zero.sh',
-  'analyze_centroid.sh']
+  'analyze_centroid.sh', 'analyze_window.sh']
 
 # -- compare
 cli_tests += [

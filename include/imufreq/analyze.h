@@ -263,8 +263,9 @@ struct imufreq_fit {
  *               the window in three frames of four;
  *   span:       T <= a quarter of the span (frame centres cover 1 - T/span of it) and
  *               T <= the coarse window (what the lines were measured with).
- * The lower bound wins over the upper ones when they conflict (an unresolved line is lost,
- * a chirping one only smeared). Fewer than 3 line frames: window_s as given.
+ * The window is the larger lower bound, capped by the chirp bound but never below
+ * min_cycles / f_line (the median line resolved at all), then by the span bounds. Fewer
+ * than 3 line frames: window_s as given.
  */
 struct imufreq_analyze_window {
 	int automatic;             /* 1: chosen by the rule; 0: given (--window) or default */
