@@ -733,11 +733,13 @@ integrator failure, 2 for a bad option.
 		The window is the larger lower bound, capped by the chirp bound but never
 		below *--min-cycles* / f (the median line resolved at all: a line the window
 		cannot resolve is lost, one that chirps only smeared), then by the span
-		bounds. Fewer than 3 coarse frames with a line: 1 s. The choice is continuous: a median line
-		10 % lower gives a window 10 % longer. On the samples and flights of
-		*../shared* it gives 1.28 s (paper flight), 1.34 s (spinning sample, CRLB
-		bound: its lines are weak), 2.32 s (Hedy, chirp bound; 3 periods would be 2.8 s), 1.03 s (Intrepid III), 2.12 s (NCSU
-		Jackpot), 2.33 s (PSAS Launch 12).
+		bounds. Fewer than 3 coarse frames with a line: 1 s. The window is a
+		continuous function of f, the SNR and df/dt (a median line 10 % lower gives a
+		window 10 % longer where the resolution bound decides): there is no count to
+		cross. On the samples and on the flights of *../shared* it gives 1.28 s (paper
+		flight), 1.34 s (spinning sample, Cramer-Rao bound: its lines are weak), 2.32 s
+		(Hedy, chirp bound; three periods would be 2.8 s), 1.03 s (Intrepid III),
+		2.12 s (NCSU Jackpot), 2.33 s (PSAS Launch 12).
 
 	*--window-fn* _NAME_
 		Window: *hann* (default), *hamming*, *blackman*, *blackman-harris*, *rect*,
