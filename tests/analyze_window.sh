@@ -6,7 +6,7 @@
 # that 1 / sqrt(df/dt) lies below 3 / f the chirp bound; --window as given, never
 # changed. TAP.
 . "$IMUFREQ_SRC/tests/tap.sh"
-# mklog FILE F0 FDOT: 400 Hz, pad 3 s, a 60 m/s^2 boost of 3 s, then coast; from lift-off
+# mklog FILE F0 FDOT: 200 Hz, pad 3 s, a 60 m/s^2 boost of 3 s, then coast; from lift-off
 # + 1 s the pitch gyro holds 0.05 rad/s at f(t) = F0 + FDOT (t - 4) Hz and a little noise.
 mklog() {
 	python3 - "$1" "$2" "$3" <<'PY'
@@ -16,8 +16,8 @@ f0, fd = float(sys.argv[2]), float(sys.argv[3])
 with open(sys.argv[1], "w") as f:
     f.write("time_s,ax_mps2,ay_mps2,az_mps2,gx_dps,gy_dps,gz_dps\n")
     g = 9.80665
-    for i in range(0, 30 * 400):
-        t = i / 400.0
+    for i in range(0, 30 * 200):
+        t = i / 200.0
         tau = t - 3.0
         ax = g if tau < 0 else (60.0 if tau < 3 else -3.0)
         gy = 0.0
