@@ -20,9 +20,9 @@
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
-#include "cmplx.h"
 
 #include "analyze_internal.h"
+#include "cmplx.h"
 #include "mem.h"
 #include "prepare_internal.h"
 
