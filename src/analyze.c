@@ -301,7 +301,7 @@ static int push_dist(struct imufreq_disturbance **d, size_t *n, size_t *cap,
 		*cap = nc;
 	}
 	(*d)[*n].kind = kind;
-	(*d)[*n].t_s = t;
+	(*d)[*n].t_s = (*d)[*n].t0_s = (*d)[*n].t1_s = t;
 	snprintf((*d)[*n].method, sizeof (*d)[*n].method, "%s", method);
 	(*n)++;
 	return IMUFREQ_OK;
@@ -427,8 +427,12 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 				near = fabs(d[k].t_s - tj) < rail_burnout_sep_s;
 			if (near)
 				continue;
-			/* The largest peak within the separation window wins. */
-			size_t wend = j;
+			/* The largest peak within the separation window wins. Its extent: a
+			 * rectangular pulse peaks at its onset and its end (the moment steps on
+			 * and off), the strongest of the two is either, so the frames a pulse
+			 * forces reach from the first peak of the cluster to the last one within
+			 * rail_burnout_sep_s (a forcing's few tenths of a second). */
+			size_t wend = j, jl = j;
 			double best = acc[j];
 			size_t jb = j;
 			while (wend + 1 < m && t[a + wend + 1] - tj < min_separation_s) {
@@ -437,10 +441,18 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 					best = acc[wend];
 					jb = wend;
 				}
+				if (t[a + wend] - tj <= rail_burnout_sep_s && wend + 1 < m &&
+				    acc[wend] > thr && acc[wend] >= acc[wend - 1] &&
+				    acc[wend] > acc[wend + 1])
+					jl = wend;
 			}
 			if (n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
 				break; /* the report says the list is capped */
 			rc = push_dist(&d, &n, &cap, IMUFREQ_DIST_IMPULSE, t[a + jb], how);
+			if (!rc) {
+				d[n - 1].t0_s = tj;
+				d[n - 1].t1_s = fmax(t[a + jl], t[a + jb]);
+			}
 			last = t[a + jb];
 			j = wend;
 		}

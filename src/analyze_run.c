@@ -353,9 +353,9 @@ static void from_track(const struct imufreq_track_point *t, struct imufreq_analy
 }
 
 /*
- * Frames whose window holds a disturbance (a forcing: the pulse of an impulse, the thrust
- * transient at burnout, the tip-off at rail exit, and whatever the rates show as rail exit
- * without a rail length) are flagged DISTURBED and leave the track: the window's spectrum
+ * Frames whose window overlaps a disturbance's extent (a forcing: the pulse of an impulse,
+ * from its onset to its end, the thrust transient at burnout, the tip-off at rail exit,
+ * and whatever the rates show as rail exit without a rail length) are flagged DISTURBED and leave the track: the window's spectrum
  * is then that of the forcing (low-frequency, broadband) plus the response, and its peak
  * is not the free mode's frequency.
  */
@@ -366,7 +366,7 @@ static void mark_disturbed(struct imufreq_analysis *a, const double *t, size_t i
 		double w0 = t[i0 + starts[f]], w1 = t[i0 + starts[f] + a->window_len - 1];
 		int hit = 0;
 		for (size_t k = 0; k < a->n_dist && !hit; k++)
-			hit = a->dist[k].t_s >= w0 && a->dist[k].t_s <= w1;
+			hit = a->dist[k].t1_s >= w0 && a->dist[k].t0_s <= w1;
 		if (!hit)
 			continue;
 		for (size_t m = 0; m < a->n_modes; m++) {

@@ -152,6 +152,10 @@ const char *imufreq_disturbance_name(enum imufreq_disturbance_kind k);
 struct imufreq_disturbance {
 	enum imufreq_disturbance_kind kind;
 	double t_s;
+	double t0_s, t1_s;   /* the forcing's extent (t0 <= t_s <= t1): for an impulse the
+	                        first to the last peak of its cluster (a pulse's onset and
+	                        end are both peaks, and either can be the strongest, t_s);
+	                        t_s for rail exit and burnout */
 	char method[128];
 };
 
@@ -162,7 +166,9 @@ struct imufreq_disturbance {
  * of the transverse angular acceleration |d(q + i r)/dt| (0.02 s smoothing) above
  * impulse_sigma robust standard deviations (1.4826 x median absolute deviation) of
  * itself, at least min_separation_s apart and at least min(min_separation_s, 0.5 s) from
- * rail exit and burnout.
+ * rail exit and burnout. An impulse's extent [t0_s, t1_s] runs from the first peak above
+ * the threshold that opened it to the last one within min(min_separation_s, 0.5 s) of
+ * that first one (the edges of one pulse).
  * Sorted by time; *out malloc'd.
  */
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
