@@ -115,8 +115,8 @@ number, added keys do not. Top-level keys, in order:
 	decays or grows within the window; for the complex signal the frame centre; null off
 	the ridge), *low_snr* (true: no candidate above
 	*min_pfr_db*), *flag* (the tracker's "ok", "no_data", "low_snr" or "off_ridge", or
-	"disturbed": the frame's window holds a rail exit, burnout or impulse, so the
-	frame reports no frequency), *label* (what the line is, from its sign and the
+	"disturbed": the frame's window holds a rail exit, burnout or any part of an
+	impulse (its *t0_s* to *t1_s* in *disturbances*), so the frame reports no frequency), *label* (what the line is, from its sign and the
 	measured roll rate alone: "short_period" (|p| at most the roll threshold),
 	"nutation" (non-rolling frame, turning with the spin: the fast mode), "precession"
 	(turning against it: the slow mode), "roll_line" (within 0.5/window Hz of p: a
@@ -136,7 +136,13 @@ number, added keys do not. Top-level keys, in order:
 	theory), null where a frame lacks one of the modes.
 
 *disturbances*
-	*kind* ("rail_exit", "burnout", "impulse"), *t_s*, *method*.
+	*kind* ("rail_exit", "burnout", "impulse"), *t_s*, *t0_s*, *t1_s* (the forcing's
+	extent: for an impulse from the first peak of the transverse angular acceleration
+	above the threshold to the last one that rises 10 % over the peak before it, both within
+	0.5 s of the strongest,
+	since a rectangular pulse peaks at its onset and again at its end, the response's
+	peaks decay, and *t_s*, the strongest peak, may be either; *t_s* for rail exit and
+	burnout), *method*.
 
 *damped_fits*
 	After each disturbance: *after*, *disturbance_t_s*, *t0_s*, *t1_s* (fitted span),

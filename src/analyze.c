@@ -428,12 +428,15 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 			if (near)
 				continue;
 			/* The largest peak within the separation window wins. Its extent: a
-			 * rectangular pulse peaks at its onset and its end (the moment steps on
-			 * and off), the strongest of the two is either, so the frames a pulse
-			 * forces reach from the first peak of the cluster to the last one within
-			 * rail_burnout_sep_s (a forcing's few tenths of a second). */
+			 * rectangular pulse peaks at its onset and again at its end (the moment
+			 * steps on and off; in between and after it, the response's peaks
+			 * decay), and the strongest of the two is either, so the frames a pulse
+			 * forces reach from the first peak above the threshold to the last one
+			 * that rises by more than 10 % over the one before it (a step, not the
+			 * ripple of noise on a decaying response), each within rail_burnout_sep_s
+			 * (a forcing's few tenths of a second) of the strongest. */
 			size_t wend = j, jl = j;
-			double best = acc[j];
+			double best = acc[j], prev = acc[j];
 			size_t jb = j;
 			while (wend + 1 < m && t[a + wend + 1] - tj < min_separation_s) {
 				wend++;
@@ -441,16 +444,29 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 					best = acc[wend];
 					jb = wend;
 				}
-				if (t[a + wend] - tj <= rail_burnout_sep_s && wend + 1 < m &&
+				if (t[a + wend] - t[a + jb] <= rail_burnout_sep_s && wend + 1 < m &&
 				    acc[wend] > thr && acc[wend] >= acc[wend - 1] &&
-				    acc[wend] > acc[wend + 1])
-					jl = wend;
+				    acc[wend] > acc[wend + 1]) {
+					if (acc[wend] > 1.1 * prev)
+						jl = wend;
+					prev = acc[wend];
+				}
 			}
 			if (n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
 				break; /* the report says the list is capped */
+			/* The onset: the first peak above the threshold at most
+			 * rail_burnout_sep_s before the strongest (a cluster opened by the decay
+			 * of an earlier response can start long before). */
+			size_t j0 = j;
+			while (j0 < jb && (t[a + jb] - t[a + j0] > rail_burnout_sep_s ||
+			                   !(acc[j0] > thr && acc[j0] >= acc[j0 - 1] &&
+			                     acc[j0] > acc[j0 + 1])))
+				j0++;
+			if (jl < j0)
+				jl = j0;
 			rc = push_dist(&d, &n, &cap, IMUFREQ_DIST_IMPULSE, t[a + jb], how);
 			if (!rc) {
-				d[n - 1].t0_s = tj;
+				d[n - 1].t0_s = t[a + j0];
 				d[n - 1].t1_s = fmax(t[a + jl], t[a + jb]);
 			}
 			last = t[a + jb];

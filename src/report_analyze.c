@@ -253,6 +253,8 @@ static int fits_block(cJSON *root, const struct imufreq_analysis *a)
 		TRYP(o);
 		TRY(imufreq_report_add_string(o, "kind", imufreq_disturbance_name(a->dist[i].kind), NULL));
 		TRY(imufreq_report_add_number(o, "t_s", a->dist[i].t_s, NULL));
+		TRY(imufreq_report_add_number(o, "t0_s", a->dist[i].t0_s, NULL));
+		TRY(imufreq_report_add_number(o, "t1_s", a->dist[i].t1_s, NULL));
 		TRY(imufreq_report_add_string(o, "method", a->dist[i].method, NULL));
 	}
 	cJSON *f = imufreq_report_add_array(root, "damped_fits");

@@ -152,10 +152,11 @@ const char *imufreq_disturbance_name(enum imufreq_disturbance_kind k);
 struct imufreq_disturbance {
 	enum imufreq_disturbance_kind kind;
 	double t_s;
-	double t0_s, t1_s;   /* the forcing's extent (t0 <= t_s <= t1): for an impulse the
-	                        first to the last peak of its cluster (a pulse's onset and
-	                        end are both peaks, and either can be the strongest, t_s);
-	                        t_s for rail exit and burnout */
+	double t0_s, t1_s;   /* the forcing's extent (t0 <= t_s <= t1): for an impulse from
+	                        the first peak above the threshold to the last one that
+	                        rises 10 % over the peak before it (a pulse's onset and end
+	                        are both peaks, either can be the strongest, t_s); t_s for
+	                        rail exit and burnout */
 	char method[128];
 };
 
@@ -167,8 +168,9 @@ struct imufreq_disturbance {
  * impulse_sigma robust standard deviations (1.4826 x median absolute deviation) of
  * itself, at least min_separation_s apart and at least min(min_separation_s, 0.5 s) from
  * rail exit and burnout. An impulse's extent [t0_s, t1_s] runs from the first peak above
- * the threshold that opened it to the last one within min(min_separation_s, 0.5 s) of
- * that first one (the edges of one pulse).
+ * the threshold to the last one that is more than 10 % higher than the peak above the
+ * threshold before it (the step at a pulse's end; the response's own peaks decay), both
+ * within min(min_separation_s, 0.5 s) of the strongest peak t_s.
  * Sorted by time; *out malloc'd.
  */
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
