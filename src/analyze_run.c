@@ -355,9 +355,9 @@ static void from_track(const struct imufreq_track_point *t, struct imufreq_analy
 /*
  * Frames whose window overlaps a disturbance's extent (a forcing: the pulse of an impulse,
  * from its onset to its end, the thrust transient at burnout, the tip-off at rail exit,
- * and whatever the rates show as rail exit without a rail length) are flagged DISTURBED and leave the track: the window's spectrum
- * is then that of the forcing (low-frequency, broadband) plus the response, and its peak
- * is not the free mode's frequency.
+ * and whatever the rates show as rail exit without a rail length) are flagged DISTURBED
+ * and leave the track: the window's spectrum is then that of the forcing (low-frequency,
+ * broadband) plus the response, and its peak is not the free mode's frequency.
  */
 static void mark_disturbed(struct imufreq_analysis *a, const double *t, size_t i0,
                            const size_t *starts)
