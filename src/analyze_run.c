@@ -874,10 +874,17 @@ int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
 
 /*
  * A damped-oscillation fit (imufreq/dampfit.h, matrix pencil + NLS) of the analysed signal
- * after each disturbance: from 0.05 s after it (past the impulse itself) to fit_window_s,
- * or to the next disturbance or the end of the span, over the first stretch of defined
- * samples; at most fit_max_cycles cycles of the tracked frequency (more adds cost, and
- * frequency drift, not information about one decay). Each fit judges its own validity
+ * after each disturbance: from 0.05 s after it to fit_window_s, or to the next disturbance
+ * or the end of the span, over the first stretch of defined samples; at most
+ * fit_max_cycles cycles of the tracked frequency (more adds cost, and frequency drift,
+ * not information about one decay). The detected time of an impulse is the strongest
+ * edge of its pulse, often the onset: the fit starts where the free response does
+ * (imufreq_dampfit_free_start; a pulse still acting shifts the oscillation's centre and
+ * its end starts a new response, which biased zeta by 40 to 140 % in bench/accuracy.py).
+ * The model has a linearly drifting natural frequency at constant zeta (omega_n follows
+ * the dynamic pressure: 30 % over 2 s through transonic deceleration) and a linear
+ * trend (the estimator's angles drift with the gyro bias), so the frequency and damping
+ * describe the span's centre. Each fit judges its own validity
  * (imufreq_analyze_fit_valid); a rejected fit keeps its reason and no numbers.
  */
 static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
@@ -891,6 +898,10 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	const struct imufreq_prepared *p = &a->prep;
 	const double *t = imufreq_series_time(p->uniform);
 	const double fit_max_cycles = 12;
+	/* The free start is searched over the window's first 30 % (an impulse's pulse or a
+	 * thrust tail lasts tenths of a second); samples are taken back while they raise the
+	 * common tail's residual by at most 1 % of its energy (dampfit.h). */
+	const double free_start_max = 0.3, free_start_tol = 0.01;
 	size_t cap = (size_t)ceil(o->fit_window_s * p->rate_hz) + 2;
 	double *re = malloc(cap * sizeof *re), *im = malloc(cap * sizeof *im);
 	if (!re || !im) {
@@ -900,6 +911,8 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	}
 	struct imufreq_dampfit_options dopt;
 	imufreq_dampfit_options_init(&dopt);
+	dopt.drift = 1;
+	dopt.trend = 1;
 	int rc = IMUFREQ_OK;
 	for (size_t k = 0; k < a->n_dist && !rc; k++) {
 		struct imufreq_fit *f = &a->fits[a->n_fits++];
@@ -944,9 +957,10 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 			continue;
 		}
 		/*
-		 * Decimate to about 10 samples per cycle of the band's top (block means: a
-		 * boxcar anti-alias filter whose gain at band_hi is above 0.95), so that the
-		 * pencil and the least squares see a few hundred samples, not thousands.
+		 * Decimate to at least 6 samples per cycle of the band's top (block means: a
+		 * boxcar anti-alias filter whose gain at band_hi is above sinc(pi/6) = 0.955),
+		 * so that the pencil and the least squares see a few hundred samples, not
+		 * thousands (a 200 Hz log is fitted at that rate undecimated).
 		 */
 		size_t dec = (size_t)floor(p->rate_hz / (10 * a->band_hi_hz));
 		if (dec < 1)
@@ -986,12 +1000,18 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		double data_rms = sqrt(ss / (double)(a->complex_signal ? 2 * nd : nd));
 		struct imufreq_dampfit_result r;
 		struct imufreq_error e2 = {0};
-		int frc = imufreq_dampfit(re + j0, a->complex_signal ? im + j0 : NULL, nd,
-		                          p->rate_hz / (double)dec, &dopt, &r, &e2);
+		size_t skip = 0;
+		int frc = imufreq_dampfit_free_start(re + j0, a->complex_signal ? im + j0 : NULL, nd,
+		                                     p->rate_hz / (double)dec,
+		                                     (size_t)(free_start_max * (double)nd),
+		                                     free_start_tol, &dopt, &skip, &r, &e2);
 		if (frc == IMUFREQ_ENOMEM) {
 			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 			break;
 		}
+		/* The fitted span starts at the free start the fit found. */
+		if (frc == IMUFREQ_OK)
+			f->t0_s = t[i0 + j0 + skip * dec];
 		if (frc || r.n_modes == 0) {
 			snprintf(f->reason, sizeof f->reason, "no damped oscillation found: %.120s",
 			         e2.msg[0] ? e2.msg : "no oscillatory mode");
@@ -1057,7 +1077,11 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 				                  isfinite(m2->sd_omega_n) ? m2->sd_omega_n : 0);
 				double sz = hypot(isfinite(dm->sd_zeta) ? dm->sd_zeta : 0,
 				                  isfinite(m2->sd_zeta) ? m2->sd_zeta : 0);
-				if (fabs(m2->omega_n - dm->omega_n) > 0.1 * dm->omega_n + 3 * sw ||
+				/* omega_n where the second half's parameters refer to (the
+				 * fitted drift carries it there; zeta stays constant) */
+				double dt = (double)h / (p->rate_hz / (double)dec) + r2.t_ref_s - r.t_ref_s;
+				double wn_exp = dm->omega_n * (1 + dm->drift * dt);
+				if (fabs(m2->omega_n - wn_exp) > 0.1 * wn_exp + 3 * sw ||
 				    fabs(m2->zeta - dm->zeta) > 0.3 * dm->zeta + 3 * sz) {
 					snprintf(f->reason, sizeof f->reason,
 					         "rejected: not constant over the window (omega_n %.3g, "

@@ -42,28 +42,59 @@ void imufreq_dampfit_options_init(struct imufreq_dampfit_options *o)
 	o->max_zeta = 0.8;
 	o->refine = 1;
 	o->max_iter = 200;
+	o->drift = 0;
+	o->trend = 0;
 }
 
 struct fitdata {
 	const double *re, *im;   /* mean-removed data */
 	size_t n;
 	double fs;
+	double t_ref;            /* time (s from the first sample) the parameters refer to */
 	size_t nm;               /* modes */
+	size_t npm;              /* parameters per mode (4) */
 	int cplx;
+	int trend;               /* the offset has a slope (per second about t_ref) */
+	int drift;               /* the modes share the drift rho, parameter ri */
+	size_t ri;
 };
 
-/* Residuals model - data; parameters per mode (p0, p1, sigma, omega), then offset. */
+/*
+ * The model's time base. With the drift rho (relative rate of change of the pole), the
+ * pole s(t) = s_c (1 + rho tau), tau = t - t_ref, so the phase and the log-envelope are
+ * s_c u with the warped time u = tau + rho tau^2 / 2: a natural frequency changing
+ * linearly at constant damping ratio (a coasting rocket's omega_n follows the dynamic
+ * pressure, zeta hardly changes).
+ */
+static double warped(const struct fitdata *d, const gsl_vector *x, double tau)
+{
+	double rho = d->drift ? gsl_vector_get(x, d->ri) : 0.0;
+	return tau + 0.5 * rho * tau * tau;
+}
+
+/*
+ * Residuals model - data; parameters per mode (p0, p1, sigma, omega[, rho]), then the
+ * offset. Real: e^{-sigma u} (p0 cos omega u + p1 sin omega u); complex:
+ * (p0 + i p1) e^{(-sigma + i omega) u}.
+ */
 static int fit_f(const gsl_vector *x, void *vp, gsl_vector *f)
 {
 	const struct fitdata *d = vp;
 	for (size_t j = 0; j < d->n; j++) {
-		double t = (double)j / d->fs;
-		double mr = gsl_vector_get(x, 4 * d->nm),
-		       mi = d->cplx ? gsl_vector_get(x, 4 * d->nm + 1) : 0;
+		double tau = (double)j / d->fs - d->t_ref;
+		const size_t ob = d->npm * d->nm, sb = ob + (d->cplx ? 2 : 1);
+		double mr = gsl_vector_get(x, ob), mi = d->cplx ? gsl_vector_get(x, ob + 1) : 0;
+		if (d->trend) {
+			mr += tau * gsl_vector_get(x, sb);
+			if (d->cplx)
+				mi += tau * gsl_vector_get(x, sb + 1);
+		}
 		for (size_t k = 0; k < d->nm; k++) {
-			double p0 = gsl_vector_get(x, 4 * k), p1 = gsl_vector_get(x, 4 * k + 1);
-			double s = gsl_vector_get(x, 4 * k + 2), w = gsl_vector_get(x, 4 * k + 3);
-			double e = exp(-s * t), C = cos(w * t), S = sin(w * t);
+			const size_t b = d->npm * k;
+			double p0 = gsl_vector_get(x, b), p1 = gsl_vector_get(x, b + 1);
+			double s = gsl_vector_get(x, b + 2), w = gsl_vector_get(x, b + 3);
+			double u = warped(d, x, tau);
+			double e = exp(-s * u), C = cos(w * u), S = sin(w * u);
 			if (d->cplx) {
 				mr += e * (p0 * C - p1 * S);
 				mi += e * (p0 * S + p1 * C);
@@ -83,31 +114,46 @@ static int fit_df(const gsl_vector *x, void *vp, gsl_matrix *J)
 	const struct fitdata *d = vp;
 	gsl_matrix_set_zero(J);
 	for (size_t j = 0; j < d->n; j++) {
-		double t = (double)j / d->fs;
+		double tau = (double)j / d->fs - d->t_ref, du = 0.5 * tau * tau;
 		for (size_t k = 0; k < d->nm; k++) {
-			double p0 = gsl_vector_get(x, 4 * k), p1 = gsl_vector_get(x, 4 * k + 1);
-			double s = gsl_vector_get(x, 4 * k + 2), w = gsl_vector_get(x, 4 * k + 3);
-			double e = exp(-s * t), C = cos(w * t), S = sin(w * t);
+			const size_t b = d->npm * k;
+			double p0 = gsl_vector_get(x, b), p1 = gsl_vector_get(x, b + 1);
+			double s = gsl_vector_get(x, b + 2), w = gsl_vector_get(x, b + 3);
+			double u = warped(d, x, tau);
+			double e = exp(-s * u), C = cos(w * u), S = sin(w * u);
 			if (d->cplx) {
 				double re = e * (p0 * C - p1 * S), im = e * (p0 * S + p1 * C);
-				gsl_matrix_set(J, j, 4 * k, e * C);
-				gsl_matrix_set(J, j, 4 * k + 1, -e * S);
-				gsl_matrix_set(J, j, 4 * k + 2, -t * re);
-				gsl_matrix_set(J, j, 4 * k + 3, -t * im);
-				gsl_matrix_set(J, d->n + j, 4 * k, e * S);
-				gsl_matrix_set(J, d->n + j, 4 * k + 1, e * C);
-				gsl_matrix_set(J, d->n + j, 4 * k + 2, -t * im);
-				gsl_matrix_set(J, d->n + j, 4 * k + 3, t * re);
+				gsl_matrix_set(J, j, b, e * C);
+				gsl_matrix_set(J, j, b + 1, -e * S);
+				gsl_matrix_set(J, j, b + 2, -u * re);
+				gsl_matrix_set(J, j, b + 3, -u * im);
+				gsl_matrix_set(J, d->n + j, b, e * S);
+				gsl_matrix_set(J, d->n + j, b + 1, e * C);
+				gsl_matrix_set(J, d->n + j, b + 2, -u * im);
+				gsl_matrix_set(J, d->n + j, b + 3, u * re);
+				if (d->drift) { /* dm/du = (-s + i w) m, summed over the modes */
+					*gsl_matrix_ptr(J, j, d->ri) += du * (-s * re - w * im);
+					*gsl_matrix_ptr(J, d->n + j, d->ri) += du * (-s * im + w * re);
+				}
 			} else {
-				gsl_matrix_set(J, j, 4 * k, e * C);
-				gsl_matrix_set(J, j, 4 * k + 1, e * S);
-				gsl_matrix_set(J, j, 4 * k + 2, -t * e * (p0 * C + p1 * S));
-				gsl_matrix_set(J, j, 4 * k + 3, t * e * (-p0 * S + p1 * C));
+				double m = e * (p0 * C + p1 * S), mw = e * (-p0 * S + p1 * C);
+				gsl_matrix_set(J, j, b, e * C);
+				gsl_matrix_set(J, j, b + 1, e * S);
+				gsl_matrix_set(J, j, b + 2, -u * m);
+				gsl_matrix_set(J, j, b + 3, u * mw);
+				if (d->drift)
+					*gsl_matrix_ptr(J, j, d->ri) += du * (-s * m + w * mw);
 			}
 		}
-		gsl_matrix_set(J, j, 4 * d->nm, 1.0);
+		const size_t ob = d->npm * d->nm, sb = ob + (d->cplx ? 2 : 1);
+		gsl_matrix_set(J, j, ob, 1.0);
 		if (d->cplx)
-			gsl_matrix_set(J, d->n + j, 4 * d->nm + 1, 1.0);
+			gsl_matrix_set(J, d->n + j, ob + 1, 1.0);
+		if (d->trend) {
+			gsl_matrix_set(J, j, sb, tau);
+			if (d->cplx)
+				gsl_matrix_set(J, d->n + j, sb + 1, tau);
+		}
 	}
 	return GSL_SUCCESS;
 }
@@ -124,6 +170,8 @@ static void fill_mode(struct imufreq_damped_mode *m, double amp, double phase, d
 	m->amplitude = amp;
 	m->phase = phase;
 	m->sd_freq_hz = m->sd_sigma = m->sd_omega_n = m->sd_zeta = NAN;
+	m->drift = 0.0;
+	m->sd_drift = NAN;
 }
 
 /* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
@@ -313,15 +361,26 @@ static double window_rms(double sigma, double fs, size_t n)
 	return sqrt(sum / (double)n);
 }
 
-/* NLS refinement of r->mode[0..n_modes-1] and the offset; sets r->refined. */
-static int refine(const double *re, const double *im, size_t n, double fs,
-                  const struct imufreq_dampfit_options *o, struct imufreq_dampfit_result *r)
+/*
+ * One NLS stage over r->mode[0..n_modes-1] and the offset, the parameters referred to the
+ * window's centre t_ref (the modes in r, as everywhere in the result, are referred to the
+ * first sample for amplitude and phase): with drift, each mode's relative drift rho
+ * too, started at r's drift. Returns IMUFREQ_ENOMEM, else OK with *ok = 1 when the
+ * stage converged to finite values and r was replaced.
+ */
+static int nls_stage(const double *re, const double *im, size_t n, double fs,
+                     const struct imufreq_dampfit_options *o, int drift,
+                     struct imufreq_dampfit_result *r, int *ok)
 {
 	const int cplx = im != NULL;
-	const size_t nm = r->n_modes, np = 4 * nm + (cplx ? 2 : 1), nr = cplx ? 2 * n : n;
+	const size_t nm = r->n_modes, npm = 4, noff = cplx ? 2 : 1,
+	             np = npm * nm + (o->trend ? 2 : 1) * noff + (drift ? 1 : 0),
+	             nr = cplx ? 2 * n : n, ri = np - 1;
+	*ok = 0;
 	if (nr <= np + 2)
 		return IMUFREQ_OK;
-	struct fitdata d = {re, im, n, fs, nm, cplx};
+	const double t_ref = 0.5 * (double)(n - 1) / fs;
+	struct fitdata d = {re, im, n, fs, t_ref, nm, npm, cplx, o->trend, drift, ri};
 	gsl_vector *x = gsl_vector_alloc(np);
 	gsl_matrix *cov = gsl_matrix_alloc(np, np);
 	gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
@@ -334,21 +393,26 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 	}
 	for (size_t k = 0; k < nm; k++) {
 		const struct imufreq_damped_mode *m = &r->mode[k];
-		if (cplx) {
-			gsl_vector_set(x, 4 * k, m->amplitude * cos(m->phase));
-			gsl_vector_set(x, 4 * k + 1, m->amplitude * sin(m->phase));
-		} else {
-			/* A cos(w t + phi) = a cos w t + b sin w t, a = A cos phi, b = -A sin phi.
-			 */
-			gsl_vector_set(x, 4 * k, m->amplitude * cos(m->phase));
-			gsl_vector_set(x, 4 * k + 1, -m->amplitude * sin(m->phase));
-		}
-		gsl_vector_set(x, 4 * k + 2, m->sigma);
-		gsl_vector_set(x, 4 * k + 3, m->omega);
+		/* From the first sample (u = u0) to the centre (u = 0). */
+		double rho = drift ? m->drift : 0.0, u0 = -t_ref + 0.5 * rho * t_ref * t_ref;
+		double ac = m->amplitude * exp(m->sigma * u0), phc = m->phase - m->omega * u0;
+		const size_t b = npm * k;
+		/* Real: A cos(w u + phi) = a cos w u + b sin w u, a = A cos phi, b = -A sin phi. */
+		gsl_vector_set(x, b, ac * cos(phc));
+		gsl_vector_set(x, b + 1, (cplx ? 1 : -1) * ac * sin(phc));
+		gsl_vector_set(x, b + 2, m->sigma);
+		gsl_vector_set(x, b + 3, m->omega);
 	}
-	gsl_vector_set(x, 4 * nm, r->offset_re);
+	if (drift)
+		gsl_vector_set(x, ri, r->mode[0].drift);
+	gsl_vector_set(x, npm * nm, r->offset_re);
 	if (cplx)
-		gsl_vector_set(x, 4 * nm + 1, r->offset_im);
+		gsl_vector_set(x, npm * nm + 1, r->offset_im);
+	if (o->trend) {
+		gsl_vector_set(x, npm * nm + noff, r->slope_re);
+		if (cplx)
+			gsl_vector_set(x, npm * nm + noff + 1, r->slope_im);
+	}
 	gsl_multifit_nlinear_fdf fdf;
 	fdf.f = fit_f;
 	fdf.df = fit_df;
@@ -360,7 +424,7 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 		goto done;
 	int info;
 	int st = gsl_multifit_nlinear_driver(o->max_iter, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
-	r->iterations = gsl_multifit_nlinear_niter(w);
+	r->iterations += gsl_multifit_nlinear_niter(w);
 	if (st != GSL_SUCCESS)
 		goto done;
 	const gsl_vector *xs = gsl_multifit_nlinear_position(w);
@@ -374,8 +438,10 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 		if (!isfinite(gsl_vector_get(xs, i)))
 			goto done;
 	for (size_t k = 0; k < nm; k++) {
-		double p0 = gsl_vector_get(xs, 4 * k), p1 = gsl_vector_get(xs, 4 * k + 1);
-		double s = gsl_vector_get(xs, 4 * k + 2), om = gsl_vector_get(xs, 4 * k + 3);
+		const size_t b = npm * k;
+		double p0 = gsl_vector_get(xs, b), p1 = gsl_vector_get(xs, b + 1);
+		double s = gsl_vector_get(xs, b + 2), om = gsl_vector_get(xs, b + 3);
+		double rho = drift ? gsl_vector_get(xs, ri) : 0.0;
 		double amp, ph;
 		if (cplx) {
 			amp = hypot(p0, p1);
@@ -388,12 +454,14 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 			amp = hypot(p0, p1);
 			ph = atan2(-p1, p0);
 		}
+		/* Back to the first sample for amplitude and phase. */
+		double u0 = -t_ref + 0.5 * rho * t_ref * t_ref;
 		struct imufreq_damped_mode *m = &r->mode[k];
-		fill_mode(m, amp, ph, s, om);
-		m->rms = amp * window_rms(s, fs, n);
-		double vs = s2 * gsl_matrix_get(cov, 4 * k + 2, 4 * k + 2);
-		double vw = s2 * gsl_matrix_get(cov, 4 * k + 3, 4 * k + 3);
-		double cs = s2 * gsl_matrix_get(cov, 4 * k + 2, 4 * k + 3);
+		fill_mode(m, amp * exp(-s * u0), ph + om * u0, s, om);
+		m->rms = m->amplitude * window_rms(s, fs, n);
+		double vs = s2 * gsl_matrix_get(cov, b + 2, b + 2);
+		double vw = s2 * gsl_matrix_get(cov, b + 3, b + 3);
+		double cs = s2 * gsl_matrix_get(cov, b + 2, b + 3);
 		double wn = m->omega_n, wn3 = wn * wn * wn;
 		/* Gradients: d wn = (s ds + w dw)/wn; d zeta = (w^2 ds - s w dw)/wn^3. */
 		double gs = s / wn, gw = om / wn, zs = om * om / wn3, zw = -s * om / wn3;
@@ -401,17 +469,84 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 		m->sd_freq_hz = sqrt(vw) / (2.0 * M_PI);
 		m->sd_omega_n = sqrt(fmax(0.0, gs * gs * vs + gw * gw * vw + 2 * gs * gw * cs));
 		m->sd_zeta = sqrt(fmax(0.0, zs * zs * vs + zw * zw * vw + 2 * zs * zw * cs));
+		m->drift = rho;
+		m->sd_drift = drift ? sqrt(s2 * gsl_matrix_get(cov, ri, ri)) : (double)NAN;
 	}
-	r->offset_re = gsl_vector_get(xs, 4 * nm);
-	r->offset_im = cplx ? gsl_vector_get(xs, 4 * nm + 1) : 0.0;
+	r->offset_re = gsl_vector_get(xs, npm * nm);
+	r->offset_im = cplx ? gsl_vector_get(xs, npm * nm + 1) : 0.0;
+	if (o->trend) {
+		r->slope_re = gsl_vector_get(xs, npm * nm + noff);
+		r->slope_im = cplx ? gsl_vector_get(xs, npm * nm + noff + 1) : 0.0;
+	}
 	r->rms_residual = sqrt(chisq / (double)nr);
-	r->refined = 1;
+	r->t_ref_s = t_ref;
+	*ok = 1;
 done:
 	gsl_vector_free(x);
 	gsl_matrix_free(cov);
 	if (w)
 		gsl_multifit_nlinear_free(w);
 	return rc;
+}
+
+/*
+ * NLS refinement; sets r->refined (and r->drift_fitted). With o->drift, a second stage
+ * adds the modes' common drift, started from the constant-parameter fit (or from the
+ * pencil when that did not converge); a chirp started from a constant-frequency estimate
+ * converges that way. When the drift stage fails or is no better, the constant fit
+ * stands.
+ */
+static int refine(const double *re, const double *im, size_t n, double fs,
+                  const struct imufreq_dampfit_options *o, struct imufreq_dampfit_result *r)
+{
+	int ok;
+	int rc = nls_stage(re, im, n, fs, o, 0, r, &ok);
+	if (rc)
+		return rc;
+	r->refined = ok;
+	/* Without convergence of the constant fit, the drift stage starts from the pencil. */
+	if (!o->drift)
+		return IMUFREQ_OK;
+	/*
+	 * A constant-parameter fit represents a chirp by neighbouring modes (4.8 and 4.2 Hz
+	 * for a line drifting from 5.1 to 3.6 Hz); with the drift they are one mode and
+	 * would make the problem degenerate. Modes of the same sign within 25 % of a
+	 * stronger one are left out of the drift stage.
+	 */
+	struct imufreq_dampfit_result r2 = *r;
+	r2.n_modes = 0;
+	for (size_t k = 0; k < r->n_modes; k++) {
+		const struct imufreq_damped_mode *m = &r->mode[k];
+		int near = 0;
+		for (size_t i = 0; i < r2.n_modes && !near; i++)
+			near = m->omega * r2.mode[i].omega > 0 &&
+			       fabs(m->omega / r2.mode[i].omega - 1) < 0.25;
+		if (!near)
+			r2.mode[r2.n_modes++] = *m;
+	}
+	rc = nls_stage(re, im, n, fs, o, 1, &r2, &ok);
+	if (rc)
+		return rc;
+	/*
+	 * Kept only when it is a better description of the same kind: each pole keeps its
+	 * sign over the window (|rho| T / 2 < 0.5), stays oscillatory (as the pencil's
+	 * selection), and the residual is no larger than the constant fit's.
+	 */
+	const double T = (double)n / fs;
+	if (ok && fabs(r2.mode[0].drift) * T < 1.0 &&
+	    (!r->refined || r2.rms_residual <= r->rms_residual)) {
+		for (size_t k = 0; k < r2.n_modes && ok; k++) {
+			const struct imufreq_damped_mode *m = &r2.mode[k];
+			ok = fabs(m->omega) * T >= M_PI && fabs(m->omega) <= 0.8 * M_PI * fs &&
+			     fabs(m->zeta) < o->max_zeta;
+		}
+		if (ok) {
+			r2.drift_fitted = 1;
+			r2.refined = 1;
+			*r = r2;
+		}
+	}
+	return IMUFREQ_OK;
 }
 
 int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
@@ -440,14 +575,30 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	}
 	mr /= (double)n;
 	mi /= (double)n;
+	/* With the trend, the least-squares line about the centre (the mean and the slope
+	 * sum tau x / sum tau^2, tau = t - t_c) comes out before the pencil. */
+	const double tc = 0.5 * (double)(n - 1) / fs_hz;
+	double br = 0, bi = 0;
+	if (o->trend) {
+		double stt = 0;
+		for (size_t j = 0; j < n; j++) {
+			double tau = (double)j / fs_hz - tc;
+			stt += tau * tau;
+			br += tau * re[j];
+			bi += im ? tau * im[j] : 0.0;
+		}
+		br /= stt;
+		bi /= stt;
+	}
 	double *y = malloc(2 * n * sizeof *y);
 	if (!y)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
 	double *yr = y, *yi = im ? y + n : NULL;
 	for (size_t j = 0; j < n; j++) {
-		yr[j] = re[j] - mr;
+		double tau = (double)j / fs_hz - tc;
+		yr[j] = re[j] - mr - br * tau;
 		if (yi)
-			yi[j] = im[j] - mi;
+			yi[j] = im[j] - mi - bi * tau;
 	}
 	double complex z[MAX_POLES], keep[MAX_POLES + 1];
 	int rc = IMUFREQ_OK;
@@ -534,7 +685,145 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	}
 	r->offset_re += mr;
 	r->offset_im += mi;
+	r->slope_re += br;
+	r->slope_im += bi;
+	if (!r->drift_fitted)
+		r->t_ref_s = 0.5 * (double)(n - 1) / fs_hz;
 done:
 	free(y);
 	return rc;
+}
+
+/*
+ * Residual sum of squares, over samples [c, n), of the least-squares fit of the modes of
+ * r (poles, drifts and their reference time fixed; amplitudes and offset free) to the
+ * samples [j, n) of y (mean-removed, y[0] is r's first sample; j <= c). A linear
+ * problem: the design matrix is the NLS Jacobian's amplitude and offset columns.
+ */
+static int fixed_pole_rss(const double *re, const double *im, size_t n, double fs,
+                          const struct imufreq_dampfit_result *r, int trend, size_t j,
+                          size_t c, double *rss)
+{
+	const int cplx = im != NULL;
+	const size_t m = n - j, noff = cplx ? 2 : 1, ob = 2 * r->n_modes,
+	             nu = ob + (trend ? 2 : 1) * noff, ne = cplx ? 2 * m : m;
+	*rss = HUGE_VAL;
+	if (ne <= nu + 2)
+		return IMUFREQ_OK;
+	gsl_matrix *A = gsl_matrix_alloc(ne, nu), *cov = gsl_matrix_alloc(nu, nu);
+	gsl_vector *y = gsl_vector_alloc(ne), *x = gsl_vector_alloc(nu);
+	gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(ne, nu);
+	int rc = IMUFREQ_OK;
+	if (!A || !cov || !y || !x || !w) {
+		rc = IMUFREQ_ENOMEM;
+		goto done;
+	}
+	gsl_matrix_set_zero(A);
+	for (size_t i = 0; i < m; i++) {
+		double tau = (double)(i + j) / fs - r->t_ref_s;
+		for (size_t k = 0; k < r->n_modes; k++) {
+			const struct imufreq_damped_mode *md = &r->mode[k];
+			double u = tau + 0.5 * md->drift * tau * tau;
+			double e = exp(-md->sigma * u), C = cos(md->omega * u), S = sin(md->omega * u);
+			gsl_matrix_set(A, i, 2 * k, e * C);
+			gsl_matrix_set(A, i, 2 * k + 1, cplx ? -e * S : e * S);
+			if (cplx) {
+				gsl_matrix_set(A, m + i, 2 * k, e * S);
+				gsl_matrix_set(A, m + i, 2 * k + 1, e * C);
+			}
+		}
+		gsl_matrix_set(A, i, ob, 1.0);
+		if (trend)
+			gsl_matrix_set(A, i, ob + noff, tau);
+		gsl_vector_set(y, i, re[i + j]);
+		if (cplx) {
+			gsl_matrix_set(A, m + i, ob + 1, 1.0);
+			if (trend)
+				gsl_matrix_set(A, m + i, ob + noff + 1, tau);
+			gsl_vector_set(y, m + i, im[i + j]);
+		}
+	}
+	double chisq;
+	if (gsl_multifit_linear(A, y, x, cov, &chisq, w))
+		goto done;
+	double ss = 0;
+	for (size_t i = c - j; i < m; i++) {
+		gsl_vector_const_view row = gsl_matrix_const_row(A, i);
+		double f;
+		gsl_blas_ddot(&row.vector, x, &f);
+		ss += gsl_pow_2(f - gsl_vector_get(y, i));
+		if (cplx) {
+			gsl_vector_const_view ri = gsl_matrix_const_row(A, m + i);
+			gsl_blas_ddot(&ri.vector, x, &f);
+			ss += gsl_pow_2(f - gsl_vector_get(y, m + i));
+		}
+	}
+	*rss = ss;
+done:
+	gsl_matrix_free(A);
+	gsl_matrix_free(cov);
+	gsl_vector_free(y);
+	gsl_vector_free(x);
+	if (w)
+		gsl_multifit_linear_free(w);
+	return rc;
+}
+
+int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, double fs_hz,
+                               size_t max_skip, double tol,
+                               const struct imufreq_dampfit_options *o, size_t *skip,
+                               struct imufreq_dampfit_result *r, struct imufreq_error *err)
+{
+	if (!re || !o || !r || !skip)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "dampfit: NULL argument");
+	*skip = 0;
+	if (!(tol > 0) || max_skip >= n)
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "dampfit: bad free-start search (skip %zu of %zu, tol %g)",
+		                         max_skip, n, tol);
+	/* The latest start: its fit describes the free response if any part does. */
+	struct imufreq_dampfit_result late;
+	int rc = max_skip ? imufreq_dampfit(re + max_skip, im ? im + max_skip : NULL,
+	                                    n - max_skip, fs_hz, o, &late, NULL) : IMUFREQ_ENODATA;
+	if (rc == IMUFREQ_ENOMEM)
+		return imufreq_error_set(err, rc, "dampfit: out of memory");
+	size_t best = 0;
+	if (rc == IMUFREQ_OK && late.n_modes > 0) {
+		/* Its modes referred to the whole record's first sample. */
+		late.t_ref_s += (double)max_skip / fs_hz;
+		double ref;
+		rc = fixed_pole_rss(re, im, n, fs_hz, &late, o->trend, max_skip, max_skip, &ref);
+		double en = 0, mr = 0, mi = 0;
+		for (size_t i = max_skip; i < n; i++) {
+			mr += re[i];
+			mi += im ? im[i] : 0.0;
+		}
+		mr /= (double)(n - max_skip);
+		mi /= (double)(n - max_skip);
+		for (size_t i = max_skip; i < n; i++)
+			en += gsl_pow_2(re[i] - mr) + (im ? gsl_pow_2(im[i] - mi) : 0.0);
+		best = max_skip;
+		/* The earliest start that keeps the common tail's residual within tol of its
+		 * energy: a coarse pass (at most 16 starts), then one step back sample by
+		 * sample (the excess grows with the forced stretch taken in). */
+		size_t step = max_skip / 16 > 1 ? max_skip / 16 : 1, lo = 0;
+		for (int pass = 0; pass < 2 && !rc && isfinite(ref); pass++) {
+			const size_t by = pass ? 1 : step, hi = best;
+			for (size_t j = lo; !rc && j < hi; j += by) {
+				double ss;
+				rc = fixed_pole_rss(re, im, n, fs_hz, &late, o->trend, j, max_skip, &ss);
+				if (!rc && ss - ref <= tol * en) {
+					best = j;
+					break;
+				}
+				lo = j + 1; /* after the last start refused */
+			}
+			if (step == 1)
+				break;
+		}
+		if (rc)
+			return imufreq_error_set(err, rc, "dampfit: out of memory");
+	}
+	*skip = best;
+	return imufreq_dampfit(re + best, im ? im + best : NULL, n - best, fs_hz, o, r, err);
 }

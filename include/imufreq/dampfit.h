@@ -14,7 +14,14 @@
  *   real input:    x(t) = d + sum_k A_k e^{-sigma_k t} cos(omega_k t + phi_k),  omega_k > 0
  *   complex input: x(t) = d + sum_k c_k e^{(-sigma_k + i omega_k) t},  omega_k signed, so a
  *                  two-mode complex signal (xi = beta + i alpha) gives both modes with signs
- * with a constant offset d (real or complex). Damping ratio zeta = sigma / omega_n,
+ * with a constant offset d (real or complex). With the drift option, each mode's pole
+ * s = -sigma + i omega changes linearly, s(t) = s (1 + rho (t - t_ref)) about the window's
+ * centre t_ref: e^{-sigma t} cos(omega t) becomes e^{-sigma u} cos(omega u), warped time
+ * u = tau + rho tau^2 / 2, tau = t - t_ref: a natural frequency drifting at a relative
+ * rate rho at constant damping ratio (a rocket's omega_n follows the dynamic pressure
+ * while zeta hardly changes; a constant-frequency fit to such a chirp puts omega_n near
+ * the window's start, where the amplitude is, and its envelope misfit into sigma).
+ * sigma and omega are then the values at t_ref. Damping ratio zeta = sigma / omega_n,
  * omega_n = sqrt(sigma^2 + omega^2): a second-order system with poles
  * -zeta omega_n +- i omega_n sqrt(1 - zeta^2). freq_hz is the damped frequency.
  *
@@ -31,7 +38,8 @@
  * set, all parameters are refined by nonlinear least squares (gsl_multifit_nlinear, trust
  * region Levenberg-Marquardt, analytic Jacobian) and the standard deviations come from the
  * covariance (J^T J)^-1 scaled by the residual variance (white-noise assumption; they are
- * optimistic for coloured noise). Without refine, or if refinement fails to converge
+ * optimistic for coloured noise); with drift, a second NLS stage adds rho, started from
+ * the converged constant fit (its failure keeps that fit, drift_fitted = 0). Without refine, or if refinement fails to converge
  * (r.refined = 0, a normal outcome), the pencil estimates are returned with NaN sd_*.
  *
  * Cost: a QR of the 2(N-L) x (L+1) Hankel matrix and an SVD of its (L+1)^2 R factor,
@@ -59,6 +67,10 @@ struct imufreq_dampfit_options {
 	double max_zeta;           /* drop poles with |zeta| >= this (not oscillations); 0.8 */
 	int refine;                /* NLS refinement, default 1 */
 	size_t max_iter;           /* NLS iterations, default 200 */
+	int drift;                 /* 1: the refinement adds each mode's drift rho (the
+	                              model below); default 0 (constant parameters) */
+	int trend;                 /* 1: the offset is a line d + d' (t - t_ref) (the drift
+	                              of an integrated attitude from a gyro bias); default 0 */
 };
 
 void imufreq_dampfit_options_init(struct imufreq_dampfit_options *o);
@@ -74,6 +86,9 @@ struct imufreq_damped_mode {
 	                              strength used to order and select modes */
 	double phase;              /* phi_k or arg c_k, rad */
 	double sd_freq_hz, sd_sigma, sd_omega_n, sd_zeta;   /* 1-sigma; NaN unless refined */
+	double drift;              /* rho, 1/s: relative rate of change of the pole (of
+	                              omega_n at constant zeta); 0 unless drift_fitted */
+	double sd_drift;           /* its 1-sigma; NaN unless drift_fitted */
 };
 
 struct imufreq_dampfit_result {
@@ -83,7 +98,13 @@ struct imufreq_dampfit_result {
 	int refined;               /* 1 when the NLS refinement converged */
 	size_t iterations;
 	double rms_residual;       /* RMS of data - model (per real component) */
-	double offset_re, offset_im;   /* d (after the mean removal, plus the mean) */
+	double offset_re, offset_im;   /* d (after the mean removal, plus the mean); with
+	                                  the trend, its value at t_ref_s */
+	double slope_re, slope_im;     /* d', per second (0 without the trend) */
+	double t_ref_s;            /* time from the first sample (the window's centre) that
+	                              omega, sigma, omega_n and zeta describe when
+	                              drift_fitted (constant otherwise) */
+	int drift_fitted;          /* 1 when the drift stage converged (o->drift) */
 };
 
 /*
@@ -95,5 +116,23 @@ struct imufreq_dampfit_result {
 int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
                     const struct imufreq_dampfit_options *o,
                     struct imufreq_dampfit_result *r, struct imufreq_error *err);
+
+/*
+ * The same fit from the start of the free response: the record re/im[0..n) begins at a
+ * disturbance whose forcing (an impulse's pulse, a thrust tail) may still act over its
+ * first samples, and a forced stretch in the window corrupts every parameter (a pulse
+ * shifts the oscillation's centre, and its end starts a new response). The modes are
+ * fitted from sample max_skip on (assumed free); then, for each start j = 0, 1, ... below
+ * max_skip, the amplitudes and offset of those modes (poles fixed) are fitted by linear
+ * least squares to samples [j, n), and the first j whose fit leaves a residual sum of
+ * squares over [max_skip, n) within (1 + tol) of the fit to [max_skip, n) alone is the
+ * free start: earlier samples are then the same free response. The final fit is
+ * imufreq_dampfit over [*skip, n). When the late fit finds no mode, *skip = 0.
+ * EINVAL for max_skip >= n or tol <= 0; otherwise as imufreq_dampfit.
+ */
+int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, double fs_hz,
+                               size_t max_skip, double tol,
+                               const struct imufreq_dampfit_options *o, size_t *skip,
+                               struct imufreq_dampfit_result *r, struct imufreq_error *err);
 
 #endif
