@@ -139,11 +139,15 @@ number, added keys do not. Top-level keys, in order:
 	*kind* ("rail_exit", "burnout", "impulse"), *t_s*, *method*.
 
 *damped_fits*
-	After each disturbance: *after*, *disturbance_t_s*, *t0_s*, *t1_s* (fitted span),
+	After each disturbance: *after*, *disturbance_t_s*, *t0_s*, *t1_s* (fitted span:
+	*t0_s* is where the free response was found to start, after an impulse's pulse),
 	*freq_hz* (damped frequency, signed for the complex signal), *freq_sigma_hz*,
-	*omega_rad_s*, *omega_n_rad_s*, *omega_n_sigma_rad_s*, *zeta*, *zeta_sigma*,
-	*second_mode_freq_hz*, *second_mode_zeta* (null with a reason when the fit failed,
-	the sigmas also when the nonlinear refinement did not converge). A fit that fails
+	*omega_rad_s*, *omega_n_rad_s*, *omega_n_sigma_rad_s*, *zeta*, *zeta_sigma* (all at
+	the span's centre, (t0_s + t1_s) / 2: the model lets omega_n drift linearly at
+	constant zeta), *omega_n_drift_per_s* and *omega_n_drift_sigma_per_s* (the relative
+	rate of change of omega_n there, 1/s; null when only the constant-parameter fit
+	converged), *second_mode_freq_hz*, *second_mode_zeta* (null with a reason when the
+	fit failed, the sigmas also when the nonlinear refinement did not converge). A fit that fails
 	its validity tests has null values whose reason starts with "rejected:"
 	(non-positive damping, too few cycles, the model explains less than half the
 	variance, zeta or the frequency undetermined, disagreement with the track, or

@@ -660,7 +660,12 @@ integrator failure, 2 for a bad option.
 	their durations. Disturbances (rail exit, burnout, impulses in the transverse angular
 	acceleration) are each followed by a damped-oscillation fit (matrix pencil refined
 	by nonlinear least squares) giving frequency, damping ratio and their standard
-	deviations.
+	deviations. The fit starts where the free response does (an impulse is detected at
+	the strongest edge of its pulse, often the onset; samples before the pulse ends are
+	left out when the modes fitted to the window's later part do not describe them), and
+	its model has a natural frequency drifting linearly at constant damping ratio and a
+	linear trend (the angles' drift from a gyro bias), so the values describe the
+	span's centre even while the dynamic pressure changes fast.
 
 	*-o*, *--output* _FILE_
 		Write the JSON report to _FILE_ (*-* for standard output). Written whole or not

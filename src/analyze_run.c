@@ -920,6 +920,7 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = MISSING;
 		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = MISSING;
 		f->freq2_hz = f->zeta2 = MISSING;
+		f->drift_per_s = f->drift_sigma_per_s = MISSING;
 		double t0 = a->dist[k].t_s + 0.05;
 		double t1 = fmin(a->dist[k].t_s + o->fit_window_s, a->t_to_s);
 		if (k + 1 < a->n_dist)
@@ -1100,6 +1101,10 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		f->zeta = dm->zeta;
 		f->zeta_sigma = dm->sd_zeta;
 		f->amplitude = dm->amplitude;
+		if (r.drift_fitted) {
+			f->drift_per_s = dm->drift;
+			f->drift_sigma_per_s = dm->sd_drift;
+		}
 		for (size_t m = 0; m < r.n_modes; m++)
 			if (m != best) {
 				f->freq2_hz = r.mode[m].freq_hz;

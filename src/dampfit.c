@@ -530,11 +530,12 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 	/*
 	 * Kept only when it is a better description of the same kind: each pole keeps its
 	 * sign over the window (|rho| T / 2 < 0.5), stays oscillatory (as the pencil's
-	 * selection), and the residual is no larger than the constant fit's.
+	 * selection), and the residual is at most half again the constant fit's (which may
+	 * have more modes: the neighbours that stood in for the chirp).
 	 */
 	const double T = (double)n / fs;
 	if (ok && fabs(r2.mode[0].drift) * T < 1.0 &&
-	    (!r->refined || r2.rms_residual <= r->rms_residual)) {
+	    (!r->refined || r2.rms_residual <= 1.5 * r->rms_residual)) {
 		for (size_t k = 0; k < r2.n_modes && ok; k++) {
 			const struct imufreq_damped_mode *m = &r2.mode[k];
 			ok = fabs(m->omega) * T >= M_PI && fabs(m->omega) <= 0.8 * M_PI * fs &&

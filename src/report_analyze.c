@@ -276,6 +276,11 @@ static int fits_block(cJSON *root, const struct imufreq_analysis *a)
 		TRY(imufreq_report_add_number(o, "zeta", x->ok ? x->zeta : (double)NAN, why));
 		TRY(imufreq_report_add_number(o, "zeta_sigma", x->ok ? x->zeta_sigma : (double)NAN,
 		                              why ? why : "the nonlinear refinement did not converge"));
+		TRY(imufreq_report_add_number(o, "omega_n_drift_per_s", x->ok ? x->drift_per_s : (double)NAN,
+		                              why ? why : "constant-parameter fit (the drift did not converge)"));
+		TRY(imufreq_report_add_number(o, "omega_n_drift_sigma_per_s",
+		                              x->ok ? x->drift_sigma_per_s : (double)NAN,
+		                              why ? why : "constant-parameter fit (the drift did not converge)"));
 		TRY(imufreq_report_add_number(o, "second_mode_freq_hz", x->ok ? x->freq2_hz : (double)NAN,
 		                              why ? why : "one mode only"));
 		TRY(imufreq_report_add_number(o, "second_mode_zeta", x->ok ? x->zeta2 : (double)NAN,

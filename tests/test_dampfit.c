@@ -150,6 +150,77 @@ static void test_complex_two_mode(void)
 	free(im);
 }
 
+/*
+ * The time-varying oscillator x'' + 2 zeta w(t) x' + w(t)^2 x = f(t) (RK4, independent of
+ * the fit's model), w(t) = w0 (1 + rho t) falling 30 % over the record like a coasting
+ * rocket's omega_n through transonic deceleration, zeta constant, a constant forcing
+ * (a pulse) over the first 0.15 s, a linear trend and white noise. The truth is w and
+ * zeta at the fitted span's centre. The constant-parameter fit of the whole record
+ * (the old behaviour of analyze) misses zeta by far more than 20 %; the free-start fit
+ * with drift and trend finds where the pulse ends and gets omega_n within 2 % and zeta
+ * within 15 % (the envelope of x also carries the adiabatic w^-1/2 factor, a few %).
+ */
+static void test_drift_free_start(void)
+{
+	const double fs = 200, w0 = 2 * M_PI * 5.0, rho = -0.16, zeta = 0.072, tp = 0.15;
+	const size_t n = 360;
+	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+	gsl_rng_set(rng, 77);
+	double *x = malloc(n * sizeof *x);
+	double y = 0, v = 0;
+	const int sub = 20; /* RK4 steps per sample */
+	const double h = 1.0 / (fs * sub);
+	for (size_t j = 0; j < n; j++) {
+		double t = (double)j / fs;
+		x[j] = y + 0.002 + 0.004 * t + gsl_ran_gaussian(rng, 0.0005);
+		for (int k = 0; k < sub; k++) {
+			double tt = t + k * h;
+#define ACC(T, Y, V) (((T) < tp ? 0.05 * w0 * w0 : 0.0) - \
+		      2 * zeta * w0 * (1 + rho * (T)) * (V) - gsl_pow_2(w0 * (1 + rho * (T))) * (Y))
+			double k1y = v, k1v = ACC(tt, y, v);
+			double k2y = v + 0.5 * h * k1v, k2v = ACC(tt + 0.5 * h, y + 0.5 * h * k1y, k2y);
+			double k3y = v + 0.5 * h * k2v, k3v = ACC(tt + 0.5 * h, y + 0.5 * h * k2y, k3y);
+			double k4y = v + h * k3v, k4v = ACC(tt + h, y + h * k3y, k4y);
+#undef ACC
+			y += h / 6 * (k1y + 2 * k2y + 2 * k3y + k4y);
+			v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+		}
+	}
+	struct imufreq_dampfit_options o;
+	imufreq_dampfit_options_init(&o);
+	struct imufreq_dampfit_result r;
+	struct imufreq_error err = {0};
+	/* The old behaviour: constant parameters over the whole record. */
+	int rc = imufreq_dampfit(x, NULL, n, fs, &o, &r, &err);
+	double tc = 0.5 * (double)(n - 1) / fs;
+	tap_ok(rc == 0 && r.n_modes >= 1 &&
+	       fabs(r.mode[0].zeta / zeta - 1) > 0.2, "constant fit over the pulse: zeta %.4g "
+	       "off the truth %.4g by more than 20 %% (the case discriminates)",
+	       r.n_modes ? r.mode[0].zeta : (double)NAN, zeta);
+	o.drift = 1;
+	o.trend = 1;
+	size_t skip = 0;
+	rc = imufreq_dampfit_free_start(x, NULL, n, fs, (size_t)(0.3 * (double)n), 0.01, &o, &skip,
+	                                &r, &err);
+	tap_ok(rc == 0 && r.n_modes >= 1 && r.drift_fitted, "free-start drift fit (rc %d, %zu "
+	       "modes, drift %d) %s", rc, r.n_modes, r.drift_fitted, err.msg);
+	double t0 = (double)skip / fs;
+	tap_ok(t0 >= tp - 0.05 && t0 <= tp + 0.1, "free start %.3f s, the pulse ends at %.3f s "
+	       "(within 0.05 s before to 0.1 s after)",
+	       t0, tp);
+	tc = t0 + r.t_ref_s;
+	double wt = w0 * (1 + rho * tc);
+	tap_diag("span centre %.3f s", tc);
+	tap_close(r.mode[0].omega_n, wt, 0.02, 0, "omega_n at the span centre");
+	tap_close(r.mode[0].zeta, zeta, 0.15, 0, "zeta of the drifting oscillator");
+	tap_close(r.mode[0].drift, rho / (1 + rho * tc), 0.3, 0, "relative drift at the centre");
+	tap_ok(isfinite(r.mode[0].sd_zeta) && isfinite(r.mode[0].sd_drift), "sigmas reported");
+	tap_ok(imufreq_dampfit_free_start(x, NULL, n, fs, n, 0.01, &o, &skip, &r, &err) ==
+	       IMUFREQ_EINVAL, "free start: max_skip >= n refused");
+	free(x);
+	gsl_rng_free(rng);
+}
+
 static void test_errors(void)
 {
 	double x[200];
@@ -176,6 +247,7 @@ int main(void)
 	test_noiseless();
 	test_real_noise();
 	test_complex_two_mode();
+	test_drift_free_start();
 	test_errors();
 	return tap_done();
 }

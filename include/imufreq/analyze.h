@@ -241,6 +241,10 @@ struct imufreq_fit {
 	double amplitude;
 	size_t n_modes;                  /* oscillatory modes found in the window */
 	double freq2_hz, zeta2;          /* the second mode (complex signal), NaN when none */
+	double drift_per_s, drift_sigma_per_s; /* relative rate of change of omega_n (1/s)
+	                                   at the span's centre, where freq, omega_n and
+	                                   zeta hold (imufreq/dampfit.h drift); NaN when
+	                                   only the constant-parameter fit converged */
 	int ok;              /* 1: accepted by imufreq_analyze_fit_valid */
 	char reason[160];    /* why not, when !ok ("rejected: ..." for a fit that failed its
 	                        validity tests) */
