@@ -14,13 +14,15 @@
  *   real input:    x(t) = d + sum_k A_k e^{-sigma_k t} cos(omega_k t + phi_k),  omega_k > 0
  *   complex input: x(t) = d + sum_k c_k e^{(-sigma_k + i omega_k) t},  omega_k signed, so a
  *                  two-mode complex signal (xi = beta + i alpha) gives both modes with signs
- * with a constant offset d (real or complex). With the drift option, each mode's pole
- * s = -sigma + i omega changes linearly, s(t) = s (1 + rho (t - t_ref)) about the window's
- * centre t_ref: e^{-sigma t} cos(omega t) becomes e^{-sigma u} cos(omega u), warped time
- * u = tau + rho tau^2 / 2, tau = t - t_ref: a natural frequency drifting at a relative
- * rate rho at constant damping ratio (a rocket's omega_n follows the dynamic pressure
- * while zeta hardly changes; a constant-frequency fit to such a chirp puts omega_n near
- * the window's start, where the amplitude is, and its envelope misfit into sigma).
+ * with a constant offset d (real or complex); with the trend option d + d' (t - t_ref).
+ * With the drift option, the poles s = -sigma + i omega change linearly at one common
+ * relative rate rho (the +-omega pair of a complex planar motion is one mode),
+ * s(t) = s (1 + rho (t - t_ref)) about the window's centre t_ref: e^{-sigma t} cos(omega t)
+ * becomes e^{-sigma u} cos(omega u), warped time u = tau + rho tau^2 / 2, tau = t - t_ref:
+ * a natural frequency drifting at a relative rate rho at constant damping ratio (a
+ * rocket's omega_n follows the dynamic pressure while zeta hardly changes; a
+ * constant-frequency fit to such a chirp puts omega_n near the window's start, where
+ * the amplitude is, and its envelope misfit into sigma).
  * sigma and omega are then the values at t_ref. Damping ratio zeta = sigma / omega_n,
  * omega_n = sqrt(sigma^2 + omega^2): a second-order system with poles
  * -zeta omega_n +- i omega_n sqrt(1 - zeta^2). freq_hz is the damped frequency.
@@ -39,14 +41,22 @@
  * region Levenberg-Marquardt, analytic Jacobian) and the standard deviations come from the
  * covariance (J^T J)^-1 scaled by the residual variance (white-noise assumption; they are
  * optimistic for coloured noise); with drift, a second NLS stage adds rho, started from
- * the converged constant fit (its failure keeps that fit, drift_fitted = 0). Without refine, or if refinement fails to converge
- * (r.refined = 0, a normal outcome), the pencil estimates are returned with NaN sd_*.
+ * the constant fit (or the pencil's estimates when that did not converge), modes of the
+ * same sign within 25 % of a stronger one left out (a constant fit stands in for a chirp
+ * with such neighbours); it is kept when every pole keeps its sign over the window
+ * (|rho| T < 1), stays oscillatory as above, and the residual is at most 1.5 times the
+ * constant fit's; else the constant fit stands (drift_fitted = 0). Without refine, or if
+ * refinement fails to converge (r.refined = 0, a normal outcome), the pencil estimates
+ * are returned with NaN sd_*.
  *
  * Cost: a QR of the 2(N-L) x (L+1) Hankel matrix and an SVD of its (L+1)^2 R factor,
  * L = min(pencil_fraction N, max_pencil_len), plus the NLS (a few ms for N = 600).
  * Measured (tests/test_dampfit.c): 3.3 Hz, zeta 0.12, 600 samples at 200 Hz, SNR ~26 dB:
  * omega_n within 0.6 %, zeta within 4 % in 40 of 40 trials; RMS error / reported sd
- * 1.0 (omega_n) and 0.8 (zeta).
+ * 1.0 (omega_n) and 0.8 (zeta). A time-varying oscillator (RK4) whose omega_n falls 30 %
+ * over 1.8 s, zeta 0.072, after a 0.15 s forcing pulse, with a trend: the constant fit
+ * of the whole record gives zeta 0.59; imufreq_dampfit_free_start with drift and trend
+ * omega_n within 0.5 % and zeta within 7 %.
  */
 #ifndef IMUFREQ_DAMPFIT_H
 #define IMUFREQ_DAMPFIT_H
@@ -67,8 +77,8 @@ struct imufreq_dampfit_options {
 	double max_zeta;           /* drop poles with |zeta| >= this (not oscillations); 0.8 */
 	int refine;                /* NLS refinement, default 1 */
 	size_t max_iter;           /* NLS iterations, default 200 */
-	int drift;                 /* 1: the refinement adds each mode's drift rho (the
-	                              model below); default 0 (constant parameters) */
+	int drift;                 /* 1: the refinement adds the modes' common drift rho
+	                              (the model above); default 0 (constant parameters) */
 	int trend;                 /* 1: the offset is a line d + d' (t - t_ref) (the drift
 	                              of an integrated attitude from a gyro bias); default 0 */
 };
@@ -86,8 +96,9 @@ struct imufreq_damped_mode {
 	                              strength used to order and select modes */
 	double phase;              /* phi_k or arg c_k, rad */
 	double sd_freq_hz, sd_sigma, sd_omega_n, sd_zeta;   /* 1-sigma; NaN unless refined */
-	double drift;              /* rho, 1/s: relative rate of change of the pole (of
-	                              omega_n at constant zeta); 0 unless drift_fitted */
+	double drift;              /* rho, 1/s (common to the modes): relative rate of
+	                              change of the pole (of omega_n at constant zeta) at
+	                              t_ref_s; 0 unless drift_fitted */
 	double sd_drift;           /* its 1-sigma; NaN unless drift_fitted */
 };
 
@@ -124,9 +135,13 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
  * shifts the oscillation's centre, and its end starts a new response). The modes are
  * fitted from sample max_skip on (assumed free); then, for each start j = 0, 1, ... below
  * max_skip, the amplitudes and offset of those modes (poles fixed) are fitted by linear
- * least squares to samples [j, n), and the first j whose fit leaves a residual sum of
- * squares over [max_skip, n) within (1 + tol) of the fit to [max_skip, n) alone is the
- * free start: earlier samples are then the same free response. The final fit is
+ * least squares to samples [j, n), and the first j whose fit raises the residual sum of
+ * squares over [max_skip, n) above that of the fit to [max_skip, n) alone by at most tol
+ * times the energy of [max_skip, n) about its mean is the free start: earlier samples
+ * are then the same free response (the excess grows with the forced stretch taken in;
+ * relative to the residual it would also grow with any small model error, relative to
+ * the signal it does not). Coarse to fine: at most 16 starts, then single samples back
+ * from the first accepted; each is a small linear least squares. The final fit is
  * imufreq_dampfit over [*skip, n). When the late fit finds no mode, *skip = 0.
  * EINVAL for max_skip >= n or tol <= 0; otherwise as imufreq_dampfit.
  */
