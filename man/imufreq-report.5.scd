@@ -144,7 +144,8 @@ number, added keys do not. Top-level keys, in order:
 	*freq_hz* (damped frequency, signed for the complex signal), *freq_sigma_hz*,
 	*omega_rad_s*, *omega_n_rad_s*, *omega_n_sigma_rad_s*, *zeta*, *zeta_sigma* (all at
 	the span's centre, (t0_s + t1_s) / 2: the model lets omega_n drift linearly at
-	constant zeta), *omega_n_drift_per_s* and *omega_n_drift_sigma_per_s* (the relative
+	constant zeta; zeta and omega_n are the instantaneous system's, the adiabatic
+	amplitude factor taken out of the envelope, see *imufreq*(1)), *omega_n_drift_per_s* and *omega_n_drift_sigma_per_s* (the relative
 	rate of change of omega_n there, 1/s; null when only the constant-parameter fit
 	converged), *second_mode_freq_hz*, *second_mode_zeta* (null with a reason when the
 	fit failed, the sigmas also when the nonlinear refinement did not converge). A fit that fails

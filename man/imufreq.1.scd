@@ -664,8 +664,11 @@ integrator failure, 2 for a bad option.
 	the strongest edge of its pulse, often the onset; samples before the pulse ends are
 	left out when the modes fitted to the window's later part do not describe them), and
 	its model has a natural frequency drifting linearly at constant damping ratio and a
-	linear trend (the angles' drift from a gyro bias), so the values describe the
-	span's centre even while the dynamic pressure changes fast.
+	linear trend (a drifting gyro bias, the angles' integration drift), so the values
+	describe the span's centre even while the dynamic pressure changes fast; zeta is
+	that of the instantaneous system: the envelope's adiabatic factor (amplitude
+	~ omega^-1/2 for an angle, omega^1/2 for a rate, omega^3/2 for a lateral specific
+	force) is taken out of the fitted decay.
 
 	*-o*, *--output* _FILE_
 		Write the JSON report to _FILE_ (*-* for standard output). Written whole or not

@@ -873,6 +873,22 @@ int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
 	return 1;
 }
 
+/* Amplitude ~ omega^gamma of the analysed signal for one mode (see fits()). */
+static double adiabatic_exponent(enum imufreq_signal s)
+{
+	switch (s) {
+	case IMUFREQ_SIG_BETA:
+	case IMUFREQ_SIG_ALPHA:
+	case IMUFREQ_SIG_COMPLEX:
+		return -0.5;
+	case IMUFREQ_SIG_AY:
+	case IMUFREQ_SIG_AZ:
+		return 1.5;
+	default: /* rates: gyro axes, the complex rate */
+		return 0.5;
+	}
+}
+
 /*
  * A damped-oscillation fit (imufreq/dampfit.h, matrix pencil + NLS) of the analysed signal
  * after each disturbance: from 0.05 s after it to fit_window_s, or to the next disturbance
@@ -1105,6 +1121,23 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		if (r.drift_fitted) {
 			f->drift_per_s = dm->drift;
 			f->drift_sigma_per_s = dm->sd_drift;
+			/*
+			 * The envelope of a slowly varying oscillator is not e^{-int zeta w}
+			 * alone: the adiabatic invariant (WKB: x'' + c x' + w^2 x = 0 has
+			 * x ~ w^{-1/2} e^{-int c/2} cos int w) scales an angle's amplitude by
+			 * w^{-1/2}, a rate's (~ d angle / dt) by w^{1/2}, a lateral specific
+			 * force's (~ N_alpha alpha, N_alpha ~ qbar ~ w^2) by w^{3/2}. The fitted
+			 * decay is sigma_env = zeta w_n - gamma rho (rho = w'/w); zeta is
+			 * the damping ratio of the instantaneous system (the theory's), so
+			 * gamma rho goes back in. Measured in bench/accuracy.py: the rate
+			 * signal's zeta 3-7 % high at 18-26 s (rho -0.085/s) without it.
+			 */
+			double gamma = adiabatic_exponent(a->signal);
+			double sg = dm->sigma + gamma * dm->drift;
+			double wn = hypot(sg, dm->omega);
+			f->omega_n_rad_s = wn;
+			f->zeta = sg / wn;
+			f->zeta_sigma = hypot(dm->sd_zeta, gamma * dm->sd_drift / wn);
 		}
 		for (size_t m = 0; m < r.n_modes; m++)
 			if (m != best) {
