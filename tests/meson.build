@@ -97,6 +97,7 @@ cli_tests += ['cli_simulate.sh']
 # -- analyze
 cli_tests += ['analyze_cli.sh', 'analyze_flights.sh', 'analyze_aero_zero.sh',
   'analyze_centroid.sh']
+cli_tests += ['analyze_fits.sh']
 
 # -- compare
 cli_tests += [

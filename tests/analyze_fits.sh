@@ -1,0 +1,52 @@
+#!/bin/sh
+# imufreq analyze: the damped fits after the simulator's impulses against its truth
+# (omega_n and zeta of the flight state at the fitted span's centre), TAP. The paper
+# rocket on a 16 g MEMS IMU with nine 0.2 s impulses (bench/accuracy.py's first
+# scenario): the impulses at 6 s and 13 s are detected at their onset, so a fit that
+# starts 0.05 s after the detection lies inside the pulse (zeta was 37 % low and 140 %
+# high there), and at 13 s omega_n falls 30 % across the 2 s window (transonic).
+. "$IMUFREQ_SRC/tests/tap.sh"
+R="$IMUFREQ_SRC/samples/paper-rocket.json"
+set --
+for i in 1.5,20 3,50 6,50 9,40 13,25 18,12 24,5 31,2 38,1; do
+	set -- "$@" --impulse "${i%,*},0.2,${i#*,},y,0"
+done
+"$IMUFREQ" simulate "$R" -o "$T/log.csv" --truth "$T/truth.csv" --quiet --rate 200 \
+	--sensor mems-16g --seed 1 --imu-position 0.36 "$@"
+ok $? "simulate the MEMS flight with impulses"
+"$IMUFREQ" analyze "$T/log.csv" -q -o "$T/r.json" --imu-position 0.36 --rocket "$R"
+ok $? "analyze it"
+python3 - "$T/r.json" "$T/truth.csv" >"$T/why" 2>&1 <<'PY'
+import bisect, csv, json, math, sys
+r = json.load(open(sys.argv[1]))
+rows = [l for l in open(sys.argv[2]) if not l.startswith("#")]
+tr = list(csv.DictReader(rows))
+tt = [float(x["time_s"]) for x in tr]
+def truth(key, t):
+    i = bisect.bisect_left(tt, t)
+    a, b = float(tr[i - 1][key]), float(tr[i][key])
+    return a + (b - a) * (t - tt[i - 1]) / (tt[i] - tt[i - 1])
+fits = [f for f in r["damped_fits"] if f["after"] == "impulse"]
+bad, got = [], 0
+for f in fits:
+    if f["omega_n_rad_s"] is None:
+        continue
+    got += 1
+    tc = 0.5 * (f["t0_s"] + f["t1_s"])
+    ew = f["omega_n_rad_s"] / truth("omega_n_rad_s", tc) - 1
+    ez = f["zeta"] / truth("zeta", tc) - 1
+    print("# impulse %.2f s: span %.2f-%.2f, omega_n %+.1f %%, zeta %+.1f %%, drift %s"
+          % (f["disturbance_t_s"], f["t0_s"], f["t1_s"], 100 * ew, 100 * ez,
+             f.get("omega_n_drift_per_s")))
+    if abs(ew) > 0.05 or abs(ez) > 0.2:
+        bad.append(f["disturbance_t_s"])
+    # the span starts after the 0.2 s pulse (t0 at or after its end, less 0.03 s)
+    pulse = [t for t in (1.5, 3, 6, 9, 13, 18, 24, 31, 38) if t <= f["disturbance_t_s"] + 0.01]
+    if pulse and f["t0_s"] < pulse[-1] + 0.2 - 0.03:
+        bad.append("start %.3f" % f["t0_s"])
+print("# %d of %d impulse fits reported" % (got, len(fits)))
+assert len(fits) >= 6 and got >= 5 and not bad, bad
+PY
+ok $? "impulse fits within 5 % (omega_n) and 20 % (zeta) of the truth, after the pulse, at least 5 of 6 reported"
+cat "$T/why"
+done_testing
