@@ -784,6 +784,7 @@ int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, dou
 		                         max_skip, n, tol);
 	/* The latest start: its fit describes the free response if any part does. */
 	struct imufreq_dampfit_result late;
+	late.n_modes = 0;
 	int rc = max_skip ? imufreq_dampfit(re + max_skip, im ? im + max_skip : NULL,
 	                                    n - max_skip, fs_hz, o, &late, NULL) : IMUFREQ_ENODATA;
 	if (rc == IMUFREQ_ENOMEM)
@@ -826,5 +827,11 @@ int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, dou
 			return imufreq_error_set(err, rc, "dampfit: out of memory");
 	}
 	*skip = best;
+	if (best == max_skip && max_skip > 0 && rc == IMUFREQ_OK && late.n_modes > 0) {
+		/* The late fit is the fit from there (its reference time back to its own). */
+		late.t_ref_s -= (double)max_skip / fs_hz;
+		*r = late;
+		return IMUFREQ_OK;
+	}
 	return imufreq_dampfit(re + best, im ? im + best : NULL, n - best, fs_hz, o, r, err);
 }
