@@ -269,12 +269,10 @@ static int finite_segments(const double *re, const double *im, size_t n,
  * same with h_k (t_k - t_c). Where the oscillation decays or grows within the window its
  * energy, and so the frequency the peak measures, sits off the window centre.
  */
-static void reassign_times(struct imufreq_analysis *a, const struct imufreq_spectrogram *sg,
-                           const double *re, const double *im, const double *t, int detrend)
+static void reassign_times(struct imufreq_analysis *a, const double *h, const size_t *starts,
+                           const double *ft, const double *re, const double *im,
+                           const double *t, int detrend)
 {
-	const double *h = imufreq_spectrogram_window(sg);
-	const size_t *starts = imufreq_spectrogram_starts(sg);
-	const double *ft = imufreq_spectrogram_times(sg);
 	size_t nw = a->window_len;
 	for (size_t m = 0; m < a->n_modes; m++) {
 		for (size_t f = 0; f < a->n_frames; f++) {
@@ -443,6 +441,77 @@ static int slow_mode(const struct imufreq_analysis *a, int lengthened)
 	return lengthened && nv >= 10 && median_abs_freq(a) < 1.5 * a->band_lo_hz;
 }
 
+/*
+ * The spectral stage's consumer of STFT blocks (imufreq_stft_run_blocks): the peak
+ * tables, one (real signal) or the two halves (complex signal, imufreq_track_two_mode's
+ * bands), and the frame starts. The spectrogram itself is never held whole: on the
+ * one-hour benchmark it was 133 MB (two-sided) written once and read once, and its
+ * page faults cost more CPU time than its FFTs. The tables are the same as from the
+ * whole spectrogram.
+ */
+struct peak_blocks {
+	struct imufreq_peak_options po;         /* as given (|f| band for complex) */
+	int complex_signal;
+	size_t n;                               /* tables: 1 or 2 */
+	struct imufreq_peak_finder *pf[2];
+	struct imufreq_peak_table *pt[2];
+	size_t *starts;                         /* frames */
+	size_t frames;
+	double peak_s;                          /* CPU time in peak finding */
+};
+
+static int peak_block(void *ctx, const struct imufreq_spectrogram *blk, size_t first,
+                      size_t total, struct imufreq_error *err)
+{
+	struct peak_blocks *b = ctx;
+	double t0 = now_s();
+	if (!b->starts) {
+		struct imufreq_spectrogram_info in;
+		imufreq_spectrogram_get_info(blk, &in);
+		struct imufreq_peak_options po[2] = {b->po, b->po};
+		b->n = 1;
+		if (b->complex_signal) {
+			int rc = imufreq_track_two_mode_bands(&in, &b->po, &po[0], &po[1], err);
+			if (rc)
+				return rc;
+			b->n = 2;
+		}
+		b->frames = total;
+		b->starts = malloc(total * sizeof *b->starts);
+		if (!b->starts)
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+		for (size_t k = 0; k < b->n; k++) {
+			b->pf[k] = imufreq_peak_finder_alloc(blk, &po[k], err);
+			if (!b->pf[k])
+				return err ? err->code : IMUFREQ_EINVAL;
+			b->pt[k] = imufreq_peak_table_alloc(total, po[k].max_peaks, &in, err);
+			if (!b->pt[k])
+				return err ? err->code : IMUFREQ_ENOMEM;
+		}
+	}
+	size_t nb = imufreq_spectrogram_frames(blk);
+	memcpy(b->starts + first, imufreq_spectrogram_starts(blk), nb * sizeof *b->starts);
+	for (size_t k = 0; k < b->n; k++) {
+		int rc = imufreq_peak_table_fill(b->pt[k], b->pf[k], blk, first, err);
+		if (rc)
+			return rc;
+	}
+	b->peak_s += now_s() - t0;
+	return IMUFREQ_OK;
+}
+
+static void peak_blocks_release(struct peak_blocks *b)
+{
+	for (size_t k = 0; k < 2; k++) {
+		imufreq_peak_finder_free(b->pf[k]);
+		imufreq_peak_table_free(b->pt[k]);
+		b->pf[k] = NULL;
+		b->pt[k] = NULL;
+	}
+	free(b->starts);
+	b->starts = NULL;
+}
+
 /* Everything spectral() allocates (before it runs again, or for a discarded pass). */
 static void release_spectral(struct imufreq_analysis *a)
 {
@@ -515,8 +584,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	struct imufreq_stft_segment *seg = NULL;
 	size_t nseg = 0;
 	struct imufreq_stft *st = NULL;
-	struct imufreq_spectrogram *sg = NULL;
-	struct imufreq_peak_table *pt = NULL;
+	struct peak_blocks pb = {0};
 	if (rc)
 		goto out;
 	if (finite_segments(sre, im, n, &seg, &nseg)) {
@@ -544,6 +612,14 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	so.complex_input = a->complex_signal;
 	so.f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
 	so.f_max_hz = a->band_hi_hz;
+	/* Peaks over the band as given; below the resolution floor they are dropped with
+	 * their leakage after the tables are made (imufreq_peak_table_resolve, and for the
+	 * complex signal imufreq_track_two_mode_tables with resolve_hz). */
+	imufreq_peak_options_init(&pb.po);
+	pb.po.max_peaks = 6;
+	pb.po.f_lo_hz = a->search_lo_hz;
+	pb.po.f_hi_hz = a->band_hi_hz;
+	pb.complex_signal = a->complex_signal;
 	double t0 = now_s();
 	st = imufreq_stft_alloc(&so, err);
 	if (!st) {
@@ -552,7 +628,8 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	}
 	a->nfft = imufreq_stft_nfft(st);
 	const double *t = imufreq_series_time(p->uniform);
-	rc = imufreq_stft_run(st, sre, im, n, t[i0], seg, nseg, &sg, err);
+	/* 256 frames a block: about 1 MB of coefficients, reused. */
+	rc = imufreq_stft_run_blocks(st, sre, im, n, t[i0], seg, nseg, 256, peak_block, &pb, err);
 	if (rc == IMUFREQ_ENODATA) {
 		rc = warn(a, err, "no STFT frame fits: no stretch of %zu defined samples (%s) in "
 		          "the analysed span", a->window_len, imufreq_signal_name(a->signal));
@@ -560,16 +637,13 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	}
 	if (rc)
 		goto out;
-	a->stage_s[2] = now_s() - t0;
-	t0 = now_s();
-	struct imufreq_peak_options po;
-	imufreq_peak_options_init(&po);
-	po.max_peaks = 6;
+	a->stage_s[2] = now_s() - t0 - pb.peak_s;
+	t0 = now_s() - pb.peak_s;
 	struct imufreq_track_options to;
 	imufreq_track_options_init(&to);
 	to.min_pfr_db = o->min_pfr_db;
 	to.jump_cost_db_per_hz = o->jump_cost_db_per_hz;
-	size_t nf = imufreq_spectrogram_frames(sg);
+	size_t nf = pb.frames;
 	size_t nalloc = nf ? nf : 1;
 	a->n_frames = nf;
 	a->n_modes = a->complex_signal ? 2 : 1;
@@ -589,14 +663,12 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 		goto out;
 	}
-	const double *ft = imufreq_spectrogram_times(sg);
-	const size_t *starts = imufreq_spectrogram_starts(sg);
+	const double *ft = imufreq_peak_table_times(pb.pt[0]);
+	const size_t *starts = pb.starts;
 	if (a->complex_signal) {
 		/* xi_nr is already in the non-rolling frame: no roll-rate shift (track.h). */
 		a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
 		             "positive and negative frequency";
-		po.f_lo_hz = a->search_lo_hz;
-		po.f_hi_hz = a->band_hi_hz;
 		to.resolve_hz = a->band_lo_hz;
 		to.leak_db = 20.0;
 		struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
@@ -604,7 +676,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 			goto out;
 		}
-		rc = imufreq_track_two_mode(sg, &po, &to, NULL, tm, err);
+		rc = imufreq_track_two_mode_tables(pb.pt[0], pb.pt[1], &to, NULL, tm, err);
 		for (size_t f = 0; f < nf && !rc; f++) {
 			from_track(&tm[f].pos, &a->track[0][f]);
 			from_track(&tm[f].neg, &a->track[1][f]);
@@ -619,14 +691,10 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 			goto out;
 	} else {
 		a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
-		/* Peaks over the band as given, then the resolution floor: what lies below it
-		 * and what is only its leakage (20 dB: above Hann's -31.5 dB first sidelobe
-		 * plus noise) is dropped (peak.h imufreq_peak_table_resolve). */
-		po.f_lo_hz = a->search_lo_hz;
-		po.f_hi_hz = a->band_hi_hz;
-		rc = imufreq_peak_table_compute(sg, &po, &pt, err);
-		if (rc)
-			goto out;
+		/* The resolution floor: what lies below it and what is only its leakage (20 dB:
+		 * above Hann's -31.5 dB first sidelobe plus noise) is dropped (peak.h
+		 * imufreq_peak_table_resolve). */
+		struct imufreq_peak_table *pt = pb.pt[0];
 		a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, 20.0);
 		struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
 		if (!tr) {
@@ -642,7 +710,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		if (rc)
 			goto out;
 	}
-	reassign_times(a, sg, sre, im, t + i0, dtr);
+	reassign_times(a, imufreq_stft_window(st), starts, ft, sre, im, t + i0, dtr);
 	mark_disturbed(a, t, i0, starts);
 	for (size_t f = 0; f < nf; f++) {
 		a->p_frame[f] = mean_span(a->est.p, i0 + starts[f], a->window_len);
@@ -671,8 +739,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	                               o->hop_s, &a->res, &a->n_res, err);
 	a->stage_s[3] = now_s() - t0;
 out:
-	imufreq_peak_table_free(pt);
-	imufreq_spectrogram_free(sg);
+	peak_blocks_release(&pb);
 	imufreq_stft_free(st);
 	free(seg);
 	free(re);

@@ -522,6 +522,62 @@ void imufreq_peak_table_free(struct imufreq_peak_table *pt)
 	free(pt);
 }
 
+struct imufreq_peak_table *imufreq_peak_table_alloc(size_t frames, size_t k,
+                                                    const struct imufreq_spectrogram_info *in,
+                                                    struct imufreq_error *err)
+{
+	if (!in || k < 1 || !(in->fs_hz > 0)) {
+		imufreq_error_set(err, IMUFREQ_EINVAL, "peak: bad table arguments");
+		return NULL;
+	}
+	if (k > 64)
+		k = 64;
+	struct imufreq_peak_table *pt = calloc(1, sizeof *pt);
+	if (!pt || frames > SIZE_MAX / sizeof(struct imufreq_peak) / k)
+		goto enomem;
+	size_t nf = frames ? frames : 1;
+	pt->frames = frames;
+	pt->k = k;
+	pt->window_len = in->window_len;
+	pt->hop_s = (double)in->hop / in->fs_hz;
+	pt->times = malloc(nf * sizeof *pt->times);
+	pt->count = calloc(nf, sizeof *pt->count);
+	pt->valid = calloc(nf, 1);
+	pt->peaks = imufreq_spectral_big_alloc(nf * k * sizeof *pt->peaks);
+	if (!pt->times || !pt->count || !pt->valid || !pt->peaks)
+		goto enomem;
+	for (size_t i = 0; i < frames; i++)
+		pt->times[i] = NAN;
+	return pt;
+enomem:
+	imufreq_error_set(err, IMUFREQ_ENOMEM, "peak: out of memory for %zu frames", frames);
+	imufreq_peak_table_free(pt);
+	return NULL;
+}
+
+int imufreq_peak_table_fill(struct imufreq_peak_table *pt, struct imufreq_peak_finder *pf,
+                            const struct imufreq_spectrogram *sg, size_t first,
+                            struct imufreq_error *err)
+{
+	if (!pt || !pf || !sg)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "peak: NULL argument");
+	size_t frames = imufreq_spectrogram_frames(sg);
+	if (first > pt->frames || frames > pt->frames - first)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "peak: frames %zu..%zu outside the "
+		                         "table's %zu", first, first + frames, pt->frames);
+	const double *t = imufreq_spectrogram_times(sg);
+	for (size_t i = 0; i < frames; i++) {
+		size_t f = first + i;
+		pt->times[f] = t[i];
+		pt->valid[f] = (unsigned char)imufreq_spectrogram_frame_valid(sg, i);
+		int rc = imufreq_peak_find(pf, imufreq_spectrogram_frame(sg, i), pt->peaks + f * pt->k,
+		                           pt->k, &pt->count[f], err);
+		if (rc)
+			return rc;
+	}
+	return IMUFREQ_OK;
+}
+
 int imufreq_peak_table_compute(const struct imufreq_spectrogram *sg,
                                const struct imufreq_peak_options *o,
                                struct imufreq_peak_table **out, struct imufreq_error *err)
@@ -532,38 +588,18 @@ int imufreq_peak_table_compute(const struct imufreq_spectrogram *sg,
 	struct imufreq_peak_finder *pf = imufreq_peak_finder_alloc(sg, o, err);
 	if (!pf)
 		return err ? err->code : IMUFREQ_EINVAL;
-	size_t frames = imufreq_spectrogram_frames(sg), k = o->max_peaks > 64 ? 64 : o->max_peaks;
-	struct imufreq_peak_table *pt = calloc(1, sizeof *pt);
-	int rc = IMUFREQ_ENOMEM;
-	if (!pt || frames > SIZE_MAX / sizeof(struct imufreq_peak) / k)
-		goto fail;
-	pt->frames = frames;
-	pt->k = k;
-	pt->window_len = pf->info.window_len;
-	pt->hop_s = (double)pf->info.hop / pf->info.fs_hz;
-	pt->times = malloc(frames * sizeof *pt->times);
-	pt->count = calloc(frames, sizeof *pt->count);
-	pt->valid = malloc(frames);
-	pt->peaks = imufreq_spectral_big_alloc(frames * k * sizeof *pt->peaks);
-	if (!pt->times || !pt->count || !pt->valid || !pt->peaks)
-		goto fail;
-	memcpy(pt->times, imufreq_spectrogram_times(sg), frames * sizeof *pt->times);
-	for (size_t i = 0; i < frames; i++) {
-		pt->valid[i] = (unsigned char)imufreq_spectrogram_frame_valid(sg, i);
-		rc = imufreq_peak_find(pf, imufreq_spectrogram_frame(sg, i), pt->peaks + i * k, k,
-		                       &pt->count[i], err);
-		if (rc)
-			goto fail_rc;
-	}
+	struct imufreq_spectrogram_info in;
+	imufreq_spectrogram_get_info(sg, &in);
+	struct imufreq_peak_table *pt = imufreq_peak_table_alloc(imufreq_spectrogram_frames(sg),
+	                                                         o->max_peaks, &in, err);
+	int rc = pt ? imufreq_peak_table_fill(pt, pf, sg, 0, err) : IMUFREQ_ENOMEM;
 	imufreq_peak_finder_free(pf);
+	if (rc) {
+		imufreq_peak_table_free(pt);
+		return rc;
+	}
 	*out = pt;
 	return IMUFREQ_OK;
-fail:
-	imufreq_error_set(err, IMUFREQ_ENOMEM, "peak: out of memory for %zu frames", frames);
-fail_rc:
-	imufreq_peak_finder_free(pf);
-	imufreq_peak_table_free(pt);
-	return rc;
 }
 
 size_t imufreq_peak_table_frames(const struct imufreq_peak_table *pt) { return pt->frames; }

@@ -505,24 +505,22 @@ void imufreq_spectrogram_free(struct imufreq_spectrogram *sg)
 	free(sg);
 }
 
-int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im, size_t n,
-                     double t0, const struct imufreq_stft_segment *segments, size_t nseg,
-                     struct imufreq_spectrogram **out, struct imufreq_error *err)
+/*
+ * The checks shared by imufreq_stft_run and imufreq_stft_run_blocks, and the number of
+ * frames the segments hold (ENODATA when none).
+ */
+static int run_check(const struct imufreq_stft *st, const double *re, const double *im,
+                     size_t n, double t0, const struct imufreq_stft_segment *segments,
+                     size_t nseg, size_t *frames_out, struct imufreq_error *err)
 {
-	if (!st || !re || !out)
+	if (!st || !re)
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: NULL argument");
-	*out = NULL;
 	if ((im != NULL) != (st->o.complex_input != 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL, st->o.complex_input
 		                         ? "stft: complex transform needs an imaginary part"
 		                         : "stft: real transform given an imaginary part");
 	if (!isfinite(t0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: start time is not finite");
-	struct imufreq_stft_segment whole = {0, n};
-	if (!segments) {
-		segments = &whole;
-		nseg = 1;
-	}
 	const size_t L = st->o.window_len, hop = st->o.hop;
 	size_t frames = 0;
 	for (size_t s = 0; s < nseg; s++) {
@@ -544,14 +542,26 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
 	if (frames == 0)
 		return imufreq_error_set(err, IMUFREQ_ENODATA,
 		                         "stft: no segment holds a whole frame of %zu samples", L);
-	const size_t bins = st->nbins;
+	*frames_out = frames;
+	return IMUFREQ_OK;
+}
+
+/* A spectrogram of frames rows described by st (rows, times, starts and valid unset). */
+static struct imufreq_spectrogram *sg_new(const struct imufreq_stft *st, size_t frames,
+                                          struct imufreq_error *err)
+{
+	const size_t bins = st->nbins, L = st->o.window_len;
 	const size_t stride = (bins + 3) & ~(size_t)3;
-	if (frames > SIZE_MAX / sizeof(double complex) / stride)
-		return imufreq_error_set(err, IMUFREQ_ELIMIT,
-					 "stft: %zu frames x %zu bins too large", frames, bins);
+	if (frames > SIZE_MAX / sizeof(double complex) / stride) {
+		imufreq_error_set(err, IMUFREQ_ELIMIT, "stft: %zu frames x %zu bins too large",
+		                  frames, bins);
+		return NULL;
+	}
 	struct imufreq_spectrogram *sg = calloc(1, sizeof *sg);
-	if (!sg)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory");
+	if (!sg) {
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory");
+		return NULL;
+	}
 	sg->frames = frames;
 	sg->bins = bins;
 	sg->stride = stride;
@@ -563,15 +573,16 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
 	sg->win = malloc(L * sizeof *sg->win);
 	if (!sg->data || !sg->times || !sg->starts || !sg->valid || !sg->freqs || !sg->win) {
 		imufreq_spectrogram_free(sg);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory for %zu frames",
-		                         frames);
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory for %zu frames",
+		                  frames);
+		return NULL;
 	}
 	memcpy(sg->freqs, st->freqs, bins * sizeof *sg->freqs);
 	memcpy(sg->win, st->win, L * sizeof *sg->win);
 	struct imufreq_spectrogram_info *in = &sg->info;
 	in->fs_hz = st->o.fs_hz;
 	in->window_len = L;
-	in->hop = hop;
+	in->hop = st->o.hop;
 	in->nfft = st->nfft;
 	in->window = st->o.window;
 	in->kaiser_beta = st->o.kaiser_beta;
@@ -582,14 +593,42 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
 	in->s1 = st->s1;
 	in->s2 = st->s2;
 	in->enbw_bins = (double)st->nfft * st->s2 / (st->s1 * st->s1);
+	return sg;
+}
 
-	size_t f = 0;
-	/* Frame time at the window's centroid: a linear chirp's spectral peak is the
-	 * instantaneous frequency there (L/2 for periodic Hann, (L-1)/2 for rect). */
+/* Frame time at the window's centroid, in samples from the frame's start: a linear
+ * chirp's spectral peak is the instantaneous frequency there (L/2 for periodic Hann,
+ * (L-1)/2 for rect). */
+static double centroid(const struct imufreq_stft *st)
+{
 	double mom = 0;
-	for (size_t j = 0; j < L; j++)
+	for (size_t j = 0; j < st->o.window_len; j++)
 		mom += (double)j * st->win[j];
-	const double half = mom / st->s1;
+	return mom / st->s1;
+}
+
+int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im, size_t n,
+                     double t0, const struct imufreq_stft_segment *segments, size_t nseg,
+                     struct imufreq_spectrogram **out, struct imufreq_error *err)
+{
+	if (!out)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: NULL argument");
+	*out = NULL;
+	struct imufreq_stft_segment whole = {0, n};
+	if (!segments) {
+		segments = &whole;
+		nseg = 1;
+	}
+	size_t frames = 0;
+	int rc = run_check(st, re, im, n, t0, segments, nseg, &frames, err);
+	if (rc)
+		return rc;
+	struct imufreq_spectrogram *sg = sg_new(st, frames, err);
+	if (!sg)
+		return err ? err->code : IMUFREQ_ENOMEM;
+	const size_t L = st->o.window_len, hop = st->o.hop;
+	const double half = centroid(st);
+	size_t f = 0;
 	for (size_t s = 0; s < nseg; s++) {
 		const struct imufreq_stft_segment *g = &segments[s];
 		if (g->end - g->start < L)
@@ -598,11 +637,55 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
 			sg->starts[f] = j0;
 			sg->times[f] = t0 + ((double)j0 + half) / st->o.fs_hz;
 			sg->valid[f] = transform(st, re + j0, im ? im + j0 : NULL,
-			                         sg->data + f * stride) == IMUFREQ_OK;
+			                         sg->data + f * sg->stride) == IMUFREQ_OK;
 		}
 	}
 	*out = sg;
 	return IMUFREQ_OK;
+}
+
+int imufreq_stft_run_blocks(struct imufreq_stft *st, const double *re, const double *im,
+                            size_t n, double t0, const struct imufreq_stft_segment *segments,
+                            size_t nseg, size_t block_frames, imufreq_stft_block_fn fn,
+                            void *ctx, struct imufreq_error *err)
+{
+	if (!fn || block_frames == 0)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: no block function or size");
+	struct imufreq_stft_segment whole = {0, n};
+	if (!segments) {
+		segments = &whole;
+		nseg = 1;
+	}
+	size_t frames = 0;
+	int rc = run_check(st, re, im, n, t0, segments, nseg, &frames, err);
+	if (rc)
+		return rc;
+	size_t cap = block_frames < frames ? block_frames : frames;
+	struct imufreq_spectrogram *blk = sg_new(st, cap, err);
+	if (!blk)
+		return err ? err->code : IMUFREQ_ENOMEM;
+	const size_t L = st->o.window_len, hop = st->o.hop;
+	const double half = centroid(st);
+	size_t first = 0, k = 0;
+	for (size_t s = 0; s < nseg && !rc; s++) {
+		const struct imufreq_stft_segment *g = &segments[s];
+		if (g->end - g->start < L)
+			continue;
+		for (size_t j0 = g->start; j0 + L <= g->end && !rc; j0 += hop) {
+			blk->starts[k] = j0;
+			blk->times[k] = t0 + ((double)j0 + half) / st->o.fs_hz;
+			blk->valid[k] = transform(st, re + j0, im ? im + j0 : NULL,
+			                          blk->data + k * blk->stride) == IMUFREQ_OK;
+			if (++k == cap || first + k == frames) {
+				blk->frames = k;
+				rc = fn(ctx, blk, first, frames, err);
+				first += k;
+				k = 0;
+			}
+		}
+	}
+	imufreq_spectrogram_free(blk);
+	return rc;
 }
 
 size_t imufreq_spectrogram_frames(const struct imufreq_spectrogram *sg) { return sg->frames; }

@@ -172,16 +172,14 @@ int imufreq_track_ridge(const struct imufreq_peak_table *pt,
 	return IMUFREQ_OK;
 }
 
-int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
-                           const struct imufreq_peak_options *po,
-                           const struct imufreq_track_options *to, const double *roll_rad_s,
-                           struct imufreq_two_mode_point *out, struct imufreq_error *err)
+int imufreq_track_two_mode_bands(const struct imufreq_spectrogram_info *in,
+                                 const struct imufreq_peak_options *po,
+                                 struct imufreq_peak_options *pos,
+                                 struct imufreq_peak_options *neg, struct imufreq_error *err)
 {
-	if (!sg || !po || !to || !out)
+	if (!in || !po || !pos || !neg)
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: NULL argument");
-	struct imufreq_spectrogram_info in;
-	imufreq_spectrogram_get_info(sg, &in);
-	if (!in.complex_input)
+	if (!in->complex_input)
 		return imufreq_error_set(
 			err, IMUFREQ_EINVAL,
 			"track: two-mode tracking needs a two-sided (complex) STFT");
@@ -192,14 +190,27 @@ int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
 					 "track: |f| band [%g, %g] Hz must satisfy 0 <= lo < hi",
 					 lo, hi);
 	/* Keep DC out of both halves: the mode searches start one column away from 0 Hz. */
-	double eps = 0.5 * in.df_hz;
-	struct imufreq_peak_options pp = *po, pn = *po;
-	pp.f_lo_hz = fmax(lo, eps);
-	pp.f_hi_hz = hi;
-	pn.f_lo_hz = -hi;
-	pn.f_hi_hz = -fmax(lo, eps);
-	size_t F = imufreq_spectrogram_frames(sg);
-	struct imufreq_peak_table *tp = NULL, *tn = NULL;
+	double eps = 0.5 * in->df_hz;
+	*pos = *po;
+	*neg = *po;
+	pos->f_lo_hz = fmax(lo, eps);
+	pos->f_hi_hz = hi;
+	neg->f_lo_hz = -hi;
+	neg->f_hi_hz = -fmax(lo, eps);
+	return IMUFREQ_OK;
+}
+
+int imufreq_track_two_mode_tables(struct imufreq_peak_table *tp, struct imufreq_peak_table *tn,
+                                  const struct imufreq_track_options *to,
+                                  const double *roll_rad_s,
+                                  struct imufreq_two_mode_point *out, struct imufreq_error *err)
+{
+	if (!tp || !tn || !to || !out)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: NULL argument");
+	size_t F = imufreq_peak_table_frames(tp);
+	if (imufreq_peak_table_frames(tn) != F)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: the two tables have %zu and "
+		                         "%zu frames", F, imufreq_peak_table_frames(tn));
 	int *unres = NULL;
 	struct imufreq_track_point *rp = imufreq_spectral_big_alloc((F ? F : 1) * sizeof *rp);
 	struct imufreq_track_point *rn = imufreq_spectral_big_alloc((F ? F : 1) * sizeof *rn);
@@ -208,9 +219,6 @@ int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
 		imufreq_error_set(err, rc, "track: out of memory");
 		goto done;
 	}
-	if ((rc = imufreq_peak_table_compute(sg, &pp, &tp, err)) ||
-	    (rc = imufreq_peak_table_compute(sg, &pn, &tn, err)))
-		goto done;
 	if (!(to->resolve_hz >= 0) || !(to->leak_db >= 0)) {
 		rc = imufreq_error_set(err, IMUFREQ_EINVAL, "track: bad resolution floor %g Hz "
 		                       "or leakage margin %g dB", to->resolve_hz, to->leak_db);
@@ -255,10 +263,30 @@ int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
 	}
 	rc = IMUFREQ_OK;
 done:
-	imufreq_peak_table_free(tp);
-	imufreq_peak_table_free(tn);
 	free(unres);
 	free(rp);
 	free(rn);
+	return rc;
+}
+
+int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
+                           const struct imufreq_peak_options *po,
+                           const struct imufreq_track_options *to, const double *roll_rad_s,
+                           struct imufreq_two_mode_point *out, struct imufreq_error *err)
+{
+	if (!sg || !po || !to || !out)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: NULL argument");
+	struct imufreq_spectrogram_info in;
+	imufreq_spectrogram_get_info(sg, &in);
+	struct imufreq_peak_options pp, pn;
+	int rc = imufreq_track_two_mode_bands(&in, po, &pp, &pn, err);
+	if (rc)
+		return rc;
+	struct imufreq_peak_table *tp = NULL, *tn = NULL;
+	if (!(rc = imufreq_peak_table_compute(sg, &pp, &tp, err)) &&
+	    !(rc = imufreq_peak_table_compute(sg, &pn, &tn, err)))
+		rc = imufreq_track_two_mode_tables(tp, tn, to, roll_rad_s, out, err);
+	imufreq_peak_table_free(tp);
+	imufreq_peak_table_free(tn);
 	return rc;
 }

@@ -4,7 +4,8 @@
  * missing samples; the two-mode tracker recovers omega_1, omega_2, omega_n and P of a
  * synthetic complex signal, in the non-rolling frame and from a body-fixed signal with a
  * known roll rate, and drops a line below the resolution floor (either sign) with its
- * leakage on both sides. Truth is the synthesised instantaneous frequency.
+ * leakage on both sides. Truth is the synthesised instantaneous frequency. The STFT
+ * computed in blocks with tables filled block by block tracks bit for bit the same.
  */
 #include <complex.h>
 
@@ -285,6 +286,144 @@ static void test_two_mode_floor(double sgn)
 	free(im);
 }
 
+/* Block consumer of test_blocks: the two halves' tables filled from each block. */
+struct blocks_ctx {
+	struct imufreq_peak_options po[2];
+	struct imufreq_peak_finder *pf[2];
+	struct imufreq_peak_table *pt[2];
+	size_t calls, most, frames_seen, last_end;
+	int ordered;
+};
+
+static int on_block(void *ctx, const struct imufreq_spectrogram *blk, size_t first,
+                    size_t total, struct imufreq_error *err)
+{
+	struct blocks_ctx *c = ctx;
+	if (!c->pf[0]) {
+		struct imufreq_spectrogram_info in;
+		imufreq_spectrogram_get_info(blk, &in);
+		for (int k = 0; k < 2; k++) {
+			c->pf[k] = imufreq_peak_finder_alloc(blk, &c->po[k], err);
+			c->pt[k] = imufreq_peak_table_alloc(total, c->po[k].max_peaks, &in, err);
+			if (!c->pf[k] || !c->pt[k])
+				return IMUFREQ_ENOMEM;
+		}
+	}
+	size_t nb = imufreq_spectrogram_frames(blk);
+	c->calls++;
+	c->most = nb > c->most ? nb : c->most;
+	c->ordered &= first == c->last_end;
+	c->last_end = first + nb;
+	c->frames_seen += nb;
+	for (int k = 0; k < 2; k++) {
+		int rc = imufreq_peak_table_fill(c->pt[k], c->pf[k], blk, first, err);
+		if (rc)
+			return rc;
+	}
+	return IMUFREQ_OK;
+}
+
+static int same_point(const struct imufreq_track_point *a, const struct imufreq_track_point *b)
+{
+	/* bit-identical, NaN equal to NaN */
+#define SAME(x) ((isnan(a->x) && isnan(b->x)) || a->x == b->x)
+	return SAME(t_s) && SAME(freq_hz) && SAME(amplitude) && SAME(snr_db) && SAME(pfr_db) &&
+	       SAME(crlb_hz) && SAME(confidence) && a->flag == b->flag &&
+	       a->candidate == b->candidate;
+#undef SAME
+}
+
+/*
+ * The STFT in blocks (imufreq_stft_run_blocks) with the peak tables filled block by block
+ * and tracked with imufreq_track_two_mode_tables gives what imufreq_track_two_mode gives
+ * on the whole spectrogram, bit for bit, for block sizes that do and do not divide the
+ * frame count, across segments and a frame holding NaN.
+ */
+static void test_blocks(void)
+{
+	const double fs = 200.0;
+	const size_t n = 12000;
+	double *re = malloc(n * sizeof *re), *im = malloc(n * sizeof *im);
+	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+	gsl_rng_set(rng, 11);
+	for (size_t j = 0; j < n; j++) {
+		double t = (double)j / fs;
+		double complex z = 0.8 * cexp(CMPLX(0, 2 * M_PI * (3.0 + 0.02 * t) * t)) +
+		                   0.5 * cexp(CMPLX(0, -2 * M_PI * 1.7 * t + 0.3));
+		re[j] = creal(z) + gsl_ran_gaussian(rng, 0.7);
+		im[j] = cimag(z) + gsl_ran_gaussian(rng, 0.7);
+	}
+	re[5000] = NAN; /* one stretch of frames holds it */
+	struct imufreq_stft_segment seg[3] = {{0, 4000}, {4300, 4500}, {4600, n}};
+	struct imufreq_error err = {0};
+	struct imufreq_stft_options o;
+	imufreq_stft_options_init(&o);
+	o.fs_hz = fs;
+	o.window_len = 400;
+	o.hop = 40;
+	o.zero_pad = 4;
+	o.complex_input = 1;
+	o.f_min_hz = -30;
+	o.f_max_hz = 30;
+	struct imufreq_stft *st = imufreq_stft_alloc(&o, &err);
+	struct imufreq_spectrogram *sg = NULL;
+	int rc = imufreq_stft_run(st, re, im, n, 5.0, seg, 3, &sg, &err);
+	size_t F = rc ? 0 : imufreq_spectrogram_frames(sg);
+	struct imufreq_peak_options po;
+	imufreq_peak_options_init(&po);
+	po.max_peaks = 6;
+	po.f_lo_hz = 0.5;
+	po.f_hi_hz = 30;
+	struct imufreq_track_options to;
+	imufreq_track_options_init(&to);
+	to.resolve_hz = 1.0;
+	struct imufreq_two_mode_point *want = calloc(F ? F : 1, sizeof *want);
+	struct imufreq_two_mode_point *got = calloc(F ? F : 1, sizeof *got);
+	rc = rc ? rc : imufreq_track_two_mode(sg, &po, &to, NULL, want, &err);
+	size_t n_ok = 0;
+	for (size_t i = 0; i < F; i++)
+		n_ok += want[i].pos.flag == IMUFREQ_TRACK_OK;
+	tap_ok(rc == 0 && F > 200 && n_ok > F / 2, "whole run: %zu frames, %zu tracked", F, n_ok);
+	struct imufreq_spectrogram_info in;
+	imufreq_spectrogram_get_info(sg, &in);
+	const size_t sizes[] = {1, 7, 64, 10000};
+	for (size_t b = 0; b < sizeof sizes / sizeof *sizes; b++) {
+		struct blocks_ctx c = {.ordered = 1};
+		int r2 = imufreq_track_two_mode_bands(&in, &po, &c.po[0], &c.po[1], &err);
+		r2 = r2 ? r2 : imufreq_stft_run_blocks(st, re, im, n, 5.0, seg, 3, sizes[b],
+		                                        on_block, &c, &err);
+		r2 = r2 ? r2 : imufreq_track_two_mode_tables(c.pt[0], c.pt[1], &to, NULL, got, &err);
+		int same = r2 == 0;
+		for (size_t i = 0; i < F && same; i++)
+			same = same_point(&want[i].pos, &got[i].pos) &&
+			       same_point(&want[i].neg, &got[i].neg) &&
+			       want[i].unresolved == got[i].unresolved &&
+			       ((isnan(want[i].omega_n) && isnan(got[i].omega_n)) ||
+			        want[i].omega_n == got[i].omega_n);
+		size_t want_calls = (F + sizes[b] - 1) / sizes[b];
+		tap_ok(same && c.ordered && c.frames_seen == F && c.calls == want_calls &&
+		       c.most == (sizes[b] < F ? sizes[b] : F),
+		       "blocks of %zu frames: %zu calls in order, tables and tracks identical to "
+		       "the whole spectrogram's (%s)", sizes[b], c.calls, r2 ? err.msg : "ok");
+		for (int k = 0; k < 2; k++) {
+			imufreq_peak_finder_free(c.pf[k]);
+			imufreq_peak_table_free(c.pt[k]);
+		}
+	}
+	tap_ok(imufreq_stft_run_blocks(st, re, im, n, 5.0, seg, 3, 0, on_block, NULL, &err) ==
+	       IMUFREQ_EINVAL, "a block of 0 frames is refused");
+	struct imufreq_stft_segment tiny = {0, 100};
+	tap_ok(imufreq_stft_run_blocks(st, re, im, n, 5.0, &tiny, 1, 16, on_block, NULL, &err) ==
+	       IMUFREQ_ENODATA, "no frame fits: ENODATA, as imufreq_stft_run");
+	free(want);
+	free(got);
+	imufreq_spectrogram_free(sg);
+	imufreq_stft_free(st);
+	gsl_rng_free(rng);
+	free(re);
+	free(im);
+}
+
 int main(void)
 {
 	gsl_set_error_handler_off();
@@ -293,5 +432,6 @@ int main(void)
 	test_two_mode(1);
 	test_two_mode_floor(1);
 	test_two_mode_floor(-1);
+	test_blocks();
 	return tap_done();
 }

@@ -143,6 +143,21 @@ int imufreq_peak_table_compute(const struct imufreq_spectrogram *sg,
                                const struct imufreq_peak_options *o,
                                struct imufreq_peak_table **out, struct imufreq_error *err);
 void imufreq_peak_table_free(struct imufreq_peak_table *pt);     /* accepts NULL */
+/*
+ * A table filled block by block (with imufreq_stft_run_blocks): alloc makes an empty
+ * table of frames frames of at most k (<= 64) candidates, for spectrograms described by
+ * in (window length and hop); fill finds the peaks of every row of sg with pf and
+ * stores them, with the frame times and valid flags, as frames first .. first +
+ * frames(sg) - 1. Frames never filled have no candidates and NaN times. Filled from
+ * consecutive blocks of one run, the table is identical to imufreq_peak_table_compute's
+ * on the whole spectrogram with pf's options. fill: EINVAL when the rows do not fit.
+ */
+struct imufreq_peak_table *imufreq_peak_table_alloc(size_t frames, size_t k,
+                                                    const struct imufreq_spectrogram_info *in,
+                                                    struct imufreq_error *err);
+int imufreq_peak_table_fill(struct imufreq_peak_table *pt, struct imufreq_peak_finder *pf,
+                            const struct imufreq_spectrogram *sg, size_t first,
+                            struct imufreq_error *err);
 size_t imufreq_peak_table_frames(const struct imufreq_peak_table *pt);
 /* Frame centre times (s), copied from the spectrogram. */
 const double *imufreq_peak_table_times(const struct imufreq_peak_table *pt);

@@ -147,6 +147,24 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
                      double t0, const struct imufreq_stft_segment *segments, size_t nseg,
                      struct imufreq_spectrogram **out, struct imufreq_error *err);
 
+/*
+ * The same frames as imufreq_stft_run, without holding them all: they are computed in
+ * order into one spectrogram of at most block_frames rows (allocated once, reused), and
+ * fn is called for each block with that spectrogram (its frames() is the block's count,
+ * its row j is frame first + j of the whole layout; starts and times as in the whole
+ * run) and the total number of frames. The block is valid only during the call. A
+ * non-zero status from fn stops the run and is returned. Memory: block_frames * bins * 16
+ * bytes, whatever the length of the signal; the coefficients are bit-identical to
+ * imufreq_stft_run's. Errors as imufreq_stft_run's, and EINVAL for block_frames == 0 or
+ * fn == NULL.
+ */
+typedef int (*imufreq_stft_block_fn)(void *ctx, const struct imufreq_spectrogram *block,
+                                     size_t first, size_t total, struct imufreq_error *err);
+int imufreq_stft_run_blocks(struct imufreq_stft *st, const double *re, const double *im,
+                            size_t n, double t0, const struct imufreq_stft_segment *segments,
+                            size_t nseg, size_t block_frames, imufreq_stft_block_fn fn,
+                            void *ctx, struct imufreq_error *err);
+
 /* What describes a spectrogram (copied from the options and the window). */
 struct imufreq_spectrogram_info {
 	double fs_hz;

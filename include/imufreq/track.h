@@ -118,4 +118,22 @@ int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
                            const struct imufreq_track_options *to, const double *roll_rad_s,
                            struct imufreq_two_mode_point *out, struct imufreq_error *err);
 
+
+/*
+ * The two steps of imufreq_track_two_mode, for tables made otherwise (block by block,
+ * imufreq_stft_run_blocks + imufreq_peak_table_fill): _bands gives the peak options of
+ * the positive and the negative half from po's |f| band and the spectrogram's
+ * description (EINVAL as above); _tables applies the resolution floor to both tables (it
+ * changes them) and tracks them, as imufreq_track_two_mode does after computing them.
+ * The tables must have the same frames (EINVAL otherwise).
+ */
+int imufreq_track_two_mode_bands(const struct imufreq_spectrogram_info *in,
+                                 const struct imufreq_peak_options *po,
+                                 struct imufreq_peak_options *pos,
+                                 struct imufreq_peak_options *neg, struct imufreq_error *err);
+int imufreq_track_two_mode_tables(struct imufreq_peak_table *tp, struct imufreq_peak_table *tn,
+                                  const struct imufreq_track_options *to,
+                                  const double *roll_rad_s,
+                                  struct imufreq_two_mode_point *out, struct imufreq_error *err);
+
 #endif
