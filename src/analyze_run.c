@@ -31,6 +31,7 @@ void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
 	imufreq_prepare_options_init(&o->prep);
 	imufreq_estimate_options_init(&o->est);
 	o->est.keep_navigation = 0; /* nothing below reads quat or vel_ned */
+	o->est.keep_position = 0;   /* nor pos_ned, but for a rail length (imufreq_analyze_run) */
 	o->signal = IMUFREQ_SIG_AUTO;
 	o->window_s = 1.0;
 	o->window_auto = 1;
@@ -1172,7 +1173,11 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 		return rc;
 	out->stage_s[0] = now_s() - t0;
 	t0 = now_s();
-	rc = imufreq_estimate_run(&out->prep, &o->est, &out->est, err);
+	/* The rail exit from a rail length reads the distance from the pad. */
+	struct imufreq_estimate_options eo = o->est;
+	if (o->rail_length_m > 0)
+		eo.keep_position = 1;
+	rc = imufreq_estimate_run(&out->prep, &eo, &out->est, err);
 	if (rc)
 		goto fail;
 	out->stage_s[1] = now_s() - t0;

@@ -52,6 +52,7 @@ void imufreq_estimate_options_init(struct imufreq_estimate_options *o)
 	o->rocket = NULL;
 	o->lever_half_span_s = 0;
 	o->keep_navigation = 1;
+	o->keep_position = 1;
 	o->aero_zero = 1;
 	o->aero_zero_bin_s = 0.25;
 }
@@ -299,10 +300,13 @@ static void lever_correct(const struct imufreq_prepared *p, const struct imufreq
 /*
  * The per-row arrays, NaN-filled. quat and vel_ned only when nav (56 bytes a row: on a
  * one-hour 1 kHz log 200 MB that the angles, the tracking and the report do not need),
+ * pos_ned only when pos (24 bytes a row: the aerodynamic-zero fit reads the height from
+ * its own store, the apogee height is kept as the integration passes it),
  * aoa_total and xi_nr only when keep (24 bytes a row; xi_nr is also computed on demand),
  * baro_alt only when baro (there is a vertical aid).
  */
-static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int keep, int baro)
+static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int pos, int keep,
+                        int baro)
 {
 	if (n > SIZE_MAX / (4 * sizeof(double)))
 		return IMUFREQ_ENOMEM;
@@ -312,14 +316,15 @@ static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int keep,
 		e->vel_ned = malloc(3 * n * sizeof(double));
 		ok = e->quat && e->vel_ned;
 	}
-	e->pos_ned = malloc(3 * n * sizeof(double));
+	if (pos)
+		e->pos_ned = malloc(3 * n * sizeof(double));
 	double **plain[9] = {&e->alpha, &e->beta, &e->airspeed, &e->phi, &e->p, &e->q, &e->r};
 	size_t nplain = 7;
 	if (baro)
 		plain[nplain++] = &e->baro_alt;
 	if (keep)
 		plain[nplain++] = &e->aoa_total;
-	ok = ok && e->pos_ned;
+	ok = ok && (!pos || e->pos_ned);
 	for (size_t k = 0; k < nplain; k++) {
 		*plain[k] = malloc(n * sizeof(double));
 		ok = ok && *plain[k];
@@ -334,7 +339,8 @@ static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int keep,
 		imufreq_mem_hint_huge(e->quat, 4 * n * sizeof(double));
 		imufreq_mem_hint_huge(e->vel_ned, 3 * n * sizeof(double));
 	}
-	imufreq_mem_hint_huge(e->pos_ned, 3 * n * sizeof(double));
+	if (pos)
+		imufreq_mem_hint_huge(e->pos_ned, 3 * n * sizeof(double));
 	for (size_t k = 0; k < nplain; k++)
 		imufreq_mem_hint_huge(*plain[k], n * sizeof(double));
 	if (keep)
@@ -346,7 +352,7 @@ static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int keep,
 		for (size_t i = 0; i < 3 * n; i++)
 			e->vel_ned[i] = MISSING;
 	}
-	for (size_t i = 0; i < 3 * n; i++)
+	for (size_t i = 0; pos && i < 3 * n; i++)
 		e->pos_ned[i] = MISSING;
 	for (size_t k = 0; k < nplain; k++) {
 		double *d = *plain[k];
@@ -374,10 +380,11 @@ struct sensor_corr {
 };
 
 /* Rows of the first pass that the aerodynamic-zero fit reads (fb_store): the specific
- * force (3), the attitude quaternion (4) and the NED velocity (3), over the fit's span
- * only (at most AZ_SPAN_S), so that an analysis without --angles never holds the
- * attitude and velocity of every row. */
-#define FB_STRIDE 10
+ * force (3), the attitude quaternion (4), the NED velocity (3) and the down position
+ * (1), over the fit's span only (at most AZ_SPAN_S), so that an analysis without
+ * --angles never holds the attitude, velocity and position of every row. */
+#define FB_STRIDE 11
+#define FB_DOWN 10
 
 /* Frees what keep_navigation = 0 leaves out (the angles need neither). */
 static void drop_navigation(struct imufreq_estimate *e)
@@ -385,6 +392,14 @@ static void drop_navigation(struct imufreq_estimate *e)
 	free(e->quat);
 	free(e->vel_ned);
 	e->quat = e->vel_ned = NULL;
+}
+
+/* Frees the positions keep_position = 0 leaves out (the two-pass restoration of a
+ * clipped accelerometer reads them while it runs). */
+static void drop_position(struct imufreq_estimate *e)
+{
+	free(e->pos_ned);
+	e->pos_ned = NULL;
 }
 
 static int estimate_core(const struct imufreq_prepared *prep,
@@ -498,7 +513,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	 */
 	int npass = (out->n_sat && !ah && aid) ? 2 : 1;
 	int nav = o->keep_navigation || npass == 2;
-	if (alloc_arrays(out, n, nav, o->keep_navigation, aid)) {
+	int posn = o->keep_position || npass == 2;
+	if (alloc_arrays(out, n, nav, posn, o->keep_navigation, aid)) {
 		imufreq_estimate_release(out);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
@@ -530,6 +546,13 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	size_t sat_row = SIZE_MAX;
 	double v[3], res2, resmax, t_apo_est, h_apo_in;
 	size_t nres;
+	/* The down position at the apogee rows (given event; found here), for apogee_alt_m
+	 * without the positions of every row. */
+	const double t_apo_given = prep->events[IMUFREQ_EV_APOGEE].t_s;
+	const size_t ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) :
+	                        SIZE_MAX;
+	size_t i_apo_est = SIZE_MAX;
+	double down_given = MISSING, down_est = MISSING;
 	for (int pass = 0; pass < npass; pass++) {
 	int aid_now = aid && !(npass == 2 && pass == 0);
 	out->baro_rejected_s = 0;
@@ -547,6 +570,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	res2 = resmax = 0;
 	nres = 0;
 	t_apo_est = MISSING;
+	i_apo_est = SIZE_MAX;
+	down_given = down_est = MISSING;
 	double t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
 	h_apo_in = MISSING;
 	double t_baro_ok = t[i0];
@@ -597,9 +622,12 @@ static int estimate_core(const struct imufreq_prepared *prep,
 				memcpy(fbr + 3, q, sizeof q);
 				for (int k = 0; k < 3; k++)
 					fbr[7 + k] = 0;
+				fbr[FB_DOWN] = 0;
 			}
-			for (int k = 0; k < 3; k++)
+			for (int k = 0; posn && k < 3; k++)
 				out->pos_ned[3 * i + k] = 0;
+			if (i == ia_given)
+				down_given = 0;
 			qrot(q, f, fn_prev);
 			out->phi[i] = 0;
 			continue;
@@ -693,6 +721,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			if (!isfinite(t_apo_est) && t[i] > (isfinite(t_bo) ? t_bo : t_lift) &&
 			    vz_prev < 0 && v[2] >= 0) {
 				t_apo_est = t[i];
+				i_apo_est = i;
 				h_apo_in = h_in;
 			}
 		} else {
@@ -706,9 +735,14 @@ static int estimate_core(const struct imufreq_prepared *prep,
 		if (fbr) {
 			memcpy(fbr + 3, q, sizeof q);
 			memcpy(fbr + 7, v, 3 * sizeof v[0]);
+			fbr[FB_DOWN] = x[2];
 		}
-		for (int k = 0; k < 3; k++)
+		for (int k = 0; posn && k < 3; k++)
 			out->pos_ned[3 * i + k] = x[k];
+		if (i == ia_given)
+			down_given = x[2];
+		if (i == i_apo_est)
+			down_est = x[2];
 		out->phi[i] = phi;
 		if (i >= lift && pass == npass - 1) {
 			/* The air-relative velocity in body axes for the angles below, parked in
@@ -752,7 +786,12 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
 		if (ia >= i0 && ia < b) {
-			out->apogee_alt_m = -out->pos_ned[3 * ia + 2];
+			/* The row is the given event's or the one the integration found (the
+			 * uniform time stamps increase, so row_at gives that row back). */
+			double down = ia == ia_given ? down_given : ia == i_apo_est ? down_est : MISSING;
+			if (posn)
+				down = out->pos_ned[3 * ia + 2];
+			out->apogee_alt_m = -down;
 			if (aid && isfinite(out->baro_alt[ia]) && isfinite(h_apo_in))
 				out->pure_inertial_alt_err_m = h_apo_in - out->baro_alt[ia];
 		}
@@ -819,6 +858,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	out->max_abs_roll_rate_rad_s = n_def ? max_p : MISSING;
 	if (!o->keep_navigation)
 		drop_navigation(out);
+	if (!o->keep_position)
+		drop_position(out);
 	return IMUFREQ_OK;
 }
 
@@ -1130,7 +1171,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 				double x = t[ihi] - t[ilo];
 				double an[2] = {e->alpha[ihi], e->beta[ihi]}, fn[2] = {fb[FB_STRIDE * (ihi - fb_lo) + 2], fb[FB_STRIDE * (ihi - fb_lo) + 1]};
 				struct imufreq_atm atm;
-				imufreq_atmosphere(o->launch_alt_m - e->pos_ned[3 * ihi + 2], &atm);
+				imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (ihi - fb_lo) + FB_DOWN], &atm);
 				sq += 0.5 * atm.rho_kgm3 * e->airspeed[ihi] * e->airspeed[ihi];
 				n++;
 				sx += x;
@@ -1223,7 +1264,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 			const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
 			double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
 			double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
-			              sound_speed(o->launch_alt_m - e->pos_ned[3 * i + 2]);
+			              sound_speed(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN]);
 			baro = !(mach > o->baro_mach_lo && mach < o->baro_mach_hi);
 			if (isfinite(clip) && isfinite(ax[i]) && fabs(ax[i]) >= clip)
 				om = o->sat_baro_omega_rad_s;
@@ -1273,7 +1314,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 		double uw2 = vb[0] * vb[0] + vb[2] * vb[2];
 		double sb = vb[1] / V, cb = sqrt(fmax(1 - sb * sb, 1e-12));
 		struct imufreq_atm atm;
-		imufreq_atmosphere(o->launch_alt_m - e->pos_ned[3 * i + 2], &atm);
+		imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN], &atm);
 		double qbar = 0.5 * atm.rho_kgm3 * V * V;
 		double kq;
 		if (o->rocket) {

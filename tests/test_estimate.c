@@ -56,6 +56,49 @@ static double quat_angle_err(const struct flight *f, const struct imufreq_estima
 	return 2 * acos(d > 1 ? 1 : d);
 }
 
+static int same_array(const double *a, const double *b, size_t n)
+{
+	for (size_t i = 0; i < n; i++)
+		if (!(a[i] == b[i] || (isnan(a[i]) && isnan(b[i]))))
+			return 0;
+	return 1;
+}
+
+static int same_num(double a, double b) { return a == b || (isnan(a) && isnan(b)); }
+
+/* keep_position 0 against 1 on the same prepared log: pos_ned NULL, all else identical. */
+static void same_without_position(const struct imufreq_prepared *p,
+                                  const struct imufreq_estimate_options *eo_in, const char *what)
+{
+	struct imufreq_estimate_options eo = *eo_in;
+	struct imufreq_estimate a, b;
+	struct imufreq_error err = {0};
+	eo.keep_position = 1;
+	int rc = imufreq_estimate_run(p, &eo, &a, &err);
+	eo.keep_position = 0;
+	int rc2 = rc ? rc : imufreq_estimate_run(p, &eo, &b, &err);
+	int same = rc == 0 && rc2 == 0 && a.pos_ned && !b.pos_ned;
+	if (same) {
+		size_t n = a.rows;
+		same = same_array(a.alpha, b.alpha, n) && same_array(a.beta, b.beta, n) &&
+		       same_array(a.airspeed, b.airspeed, n) && same_array(a.phi, b.phi, n) &&
+		       same_array(a.p, b.p, n) && same_array(a.q, b.q, n) &&
+		       same_array(a.r, b.r, n) && same_num(a.apogee_alt_m, b.apogee_alt_m) &&
+		       same_num(a.apogee_t_s, b.apogee_t_s) &&
+		       same_num(a.landing_speed_mps, b.landing_speed_mps) &&
+		       same_num(a.sat_dv_mps, b.sat_dv_mps) &&
+		       same_num(a.aero_accel_bias_mps2[1], b.aero_accel_bias_mps2[1]) &&
+		       same_num(a.peak_aoa_rad, b.peak_aoa_rad);
+	}
+	tap_ok(same && isfinite(a.apogee_alt_m), "keep_position 0 (%s): pos_ned NULL; angles, "
+	       "rates, apogee height (%.3f m), aerodynamic zero bit-identical (%s)", what,
+	       rc ? (double)NAN : a.apogee_alt_m, err.msg);
+	if (rc == 0)
+		imufreq_estimate_release(&a);
+	if (rc2 == 0)
+		imufreq_estimate_release(&b);
+}
+
 static void test_clean(void)
 {
 	struct flight f = {.t0 = 3.0, .tb = 3.0, .psi0 = 30 * D2R, .th0 = 84 * D2R, .ph0 = 20 * D2R,
@@ -168,6 +211,16 @@ static void test_clean(void)
 		       "bit-identical");
 		tap_ok(nxi == n && defined > 1000, "imufreq_estimate_xi_nr computes the stored xi_nr "
 		       "bit for bit (%zu of %zu rows, %zu defined)", nxi, n, defined);
+		/* Without the positions too, with the apogee given (its height is kept as
+		 * the integration passes that row): the same numbers. */
+		const double *tu = imufreq_series_time(p.uniform);
+		struct imufreq_prepared pa;
+		po.apogee_s = tu[e.i1 - 1] - 2.0;
+		if (imufreq_prepare_run(log, &po, &pa, &err) == 0) {
+			same_without_position(&pa, &eo, "apogee given");
+			imufreq_prepare_release(&pa);
+		}
+		po.apogee_s = NAN;
 		imufreq_estimate_release(&e2);
 	}
 	imufreq_estimate_release(&e);

@@ -175,7 +175,9 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 /* Everything the pipeline can be told. */
 struct imufreq_analyze_options {
 	struct imufreq_prepare_options prep;
-	struct imufreq_estimate_options est; /* keep_navigation defaults to 0 here */
+	struct imufreq_estimate_options est; /* keep_navigation and keep_position default
+	                                        to 0 here (positions are kept when
+	                                        rail_length_m > 0) */
 	enum imufreq_signal signal;     /* default AUTO */
 	double window_s;                /* STFT window (default 1 s) */
 	int window_auto;                /* 1 (default): window_s may be doubled (to 4 s at

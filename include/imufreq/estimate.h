@@ -85,6 +85,9 @@ struct imufreq_estimate_options {
 	                             per row; 0: they are NULL (80 bytes a row less; the
 	                             other arrays and the summary are the same, and
 	                             imufreq_estimate_xi_nr still gives xi_nr) */
+	int keep_position;        /* 1 (default): keep pos_ned per row; 0: it is NULL (24
+	                             bytes a row less; everything else, apogee_alt_m
+	                             included, is the same) */
 	/*
 	 * The aerodynamic zero (estimate.c has the equations): a rocket without trim feels
 	 * a lateral specific force -Q (beta, alpha), Q = qbar S CN_alpha / m, with no other
@@ -120,7 +123,7 @@ struct imufreq_estimate {
 	double *quat;             /* 4 per row: w, x, y, z (body to NED); NULL unless
 	                             keep_navigation */
 	double *vel_ned;          /* 3 per row, m/s; NULL unless keep_navigation */
-	double *pos_ned;          /* 3 per row, m (from the pad) */
+	double *pos_ned;          /* 3 per row, m (from the pad); NULL unless keep_position */
 	double *alpha, *beta;     /* rad */
 	double *aoa_total;        /* rad; NULL unless keep_navigation */
 	double *airspeed;         /* |v - wind|, m/s */
