@@ -305,34 +305,58 @@ static void lever_correct(const struct imufreq_prepared *p, const struct imufreq
  * aoa_total and xi_nr only when keep (24 bytes a row; xi_nr is also computed on demand),
  * baro_alt only when baro (there is a vertical aid).
  */
+static void *reuse_or_alloc(void **spare, size_t bytes)
+{
+	if (*spare) {
+		void *p = *spare;
+		*spare = NULL;
+		return p;
+	}
+	return malloc(bytes);
+}
+
 static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int pos, int keep,
-                        int baro)
+                        int baro, struct imufreq_estimate *spare)
 {
 	if (n > SIZE_MAX / (4 * sizeof(double)))
 		return IMUFREQ_ENOMEM;
+	/* A previous pass's arrays of the same rows are taken over (see estimate_core). */
+	struct imufreq_estimate none;
+	memset(&none, 0, sizeof none);
+	if (!spare || spare->rows != n)
+		spare = &none;
+#define TAKE(field, count) \
+	(e->field = reuse_or_alloc((void **)&spare->field, (count) * sizeof *e->field))
 	int ok = 1;
 	if (nav) {
-		e->quat = malloc(4 * n * sizeof(double));
-		e->vel_ned = malloc(3 * n * sizeof(double));
+		TAKE(quat, 4 * n);
+		TAKE(vel_ned, 3 * n);
 		ok = e->quat && e->vel_ned;
 	}
 	if (pos)
-		e->pos_ned = malloc(3 * n * sizeof(double));
+		TAKE(pos_ned, 3 * n);
 	double **plain[9] = {&e->alpha, &e->beta, &e->airspeed, &e->phi, &e->p, &e->q, &e->r};
+	double **old[9] = {&spare->alpha, &spare->beta, &spare->airspeed, &spare->phi, &spare->p,
+	                   &spare->q, &spare->r};
 	size_t nplain = 7;
-	if (baro)
+	if (baro) {
+		old[nplain] = &spare->baro_alt;
 		plain[nplain++] = &e->baro_alt;
-	if (keep)
+	}
+	if (keep) {
+		old[nplain] = &spare->aoa_total;
 		plain[nplain++] = &e->aoa_total;
+	}
 	ok = ok && (!pos || e->pos_ned);
 	for (size_t k = 0; k < nplain; k++) {
-		*plain[k] = malloc(n * sizeof(double));
+		*plain[k] = reuse_or_alloc((void **)old[k], n * sizeof(double));
 		ok = ok && *plain[k];
 	}
 	if (keep) {
-		e->xi_nr = malloc(n * sizeof(double complex));
+		TAKE(xi_nr, n);
 		ok = ok && e->xi_nr;
 	}
+#undef TAKE
 	if (!ok)
 		return IMUFREQ_ENOMEM;
 	if (nav) {
@@ -402,10 +426,17 @@ static void drop_position(struct imufreq_estimate *e)
 	e->pos_ned = NULL;
 }
 
+/*
+ * One integration into *out. spare (may be NULL) holds a released earlier pass's arrays
+ * (estimate_run's second pass after the aerodynamic-zero fit): those of the same rows
+ * are taken over instead of allocated, since first-touching fresh pages is what costs
+ * (1.3-1.6 ms of CPU per MB with huge pages on the VM we measured, 40 times a write to
+ * memory already mapped); every row they hold is written again.
+ */
 static int estimate_core(const struct imufreq_prepared *prep,
                          const struct imufreq_estimate_options *o,
                          const struct sensor_corr *corr, double *fb_store,
-                         size_t fb_lo, size_t fb_hi,
+                         size_t fb_lo, size_t fb_hi, struct imufreq_estimate *spare,
                          struct imufreq_estimate *out, struct imufreq_error *err)
 {
 	memset(out, 0, sizeof *out);
@@ -514,7 +545,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	int npass = (out->n_sat && !ah && aid) ? 2 : 1;
 	int nav = o->keep_navigation || npass == 2;
 	int posn = o->keep_position || npass == 2;
-	if (alloc_arrays(out, n, nav, posn, o->keep_navigation, aid)) {
+	if (alloc_arrays(out, n, nav, posn, o->keep_navigation, aid, spare)) {
 		imufreq_estimate_release(out);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
@@ -1466,7 +1497,7 @@ int imufreq_estimate_run(const struct imufreq_prepared *prep,
 	struct sensor_corr none;
 	memset(&none, 0, sizeof none);
 	if (!o->aero_zero) {
-		int rc = estimate_core(prep, o, &none, NULL, 0, 0, out, err);
+		int rc = estimate_core(prep, o, &none, NULL, 0, 0, NULL, out, err);
 		if (!rc)
 			out->aero_zero_why_not = "off";
 		return rc;
@@ -1483,7 +1514,7 @@ int imufreq_estimate_run(const struct imufreq_prepared *prep,
 	double *fb = malloc((fb_hi - fb_lo + 1) * FB_STRIDE * sizeof *fb);
 	if (!fb)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	int rc = estimate_core(prep, o, &none, fb, fb_lo, fb_hi, out, err);
+	int rc = estimate_core(prep, o, &none, fb, fb_lo, fb_hi, NULL, out, err);
 	if (rc) {
 		free(fb);
 		return rc;
@@ -1511,10 +1542,12 @@ int imufreq_estimate_run(const struct imufreq_prepared *prep,
 	corr.gscale_yz[0] = info.theta[9];
 	corr.gscale_yz[1] = info.theta[10];
 	corr.kick_row = info.kick_row;
-	/* The first pass is not needed any more: release it before the second so that
-	 * peak memory is one pass. */
-	imufreq_estimate_release(out);
-	rc = estimate_core(prep, o, &corr, NULL, 0, 0, out, err);
+	/* The first pass is not needed any more: its arrays are written over by the second
+	 * (alloc_arrays), so that peak memory is one pass and no page is faulted twice. */
+	struct imufreq_estimate spare = *out;
+	memset(out, 0, sizeof *out);
+	rc = estimate_core(prep, o, &corr, NULL, 0, 0, &spare, out, err);
+	imufreq_estimate_release(&spare);
 	if (rc)
 		return rc;
 	out->aero_zero_gain = info.gain;
