@@ -10,6 +10,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <gsl/gsl_math.h>
 
@@ -410,6 +413,22 @@ int cmd_analyze(int argc, char **argv)
 		imufreq_rocket_free(rocket);
 		return cli_fail(&err);
 	}
+	/*
+	 * From here on, freed memory stays with the process for the next stage: glibc gives
+	 * every array of 128 kB and more back to the kernel when it is freed, and the next
+	 * stage's array is then fresh pages again, which on the VMs we measured cost 1.3 to
+	 * 1.6 ms of CPU per MB to fault in (40 times a write to mapped memory). The stages'
+	 * temporaries (the event detector's, the aerodynamic-zero fit's, the disturbance
+	 * detector's, the spectral signal, the report's tree) take up the pages the earlier
+	 * ones left: 0.1 to 0.3 s of system time less on the one-hour benchmark log
+	 * (bench/analyze.sh). Set after the log is read, so that the growing arrays of a log
+	 * read from a pipe are still moved by mremap, not copied (peak RSS on the benchmark
+	 * read from stdin: 544 MB either way, 586 MB with the setting made before the read).
+	 */
+#if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
+	mallopt(M_MMAP_THRESHOLD, 1 << 30);
+	mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
 	struct imufreq_analysis a;
 	rc = imufreq_analyze_run(log, &o, &a, &err);
 	if (rc) {
