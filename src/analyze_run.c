@@ -1180,6 +1180,14 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	rc = imufreq_estimate_run(&out->prep, &eo, &out->est, err);
 	if (rc)
 		goto fail;
+	/* Given back before the spectral stage, whose arrays then take up their pages. */
+	if (!o->keep_angles && o->signal != IMUFREQ_SIG_BETA && o->signal != IMUFREQ_SIG_ALPHA &&
+	    o->signal != IMUFREQ_SIG_COMPLEX) {
+		free(out->est.alpha);
+		free(out->est.beta);
+		free(out->est.airspeed);
+		out->est.alpha = out->est.beta = out->est.airspeed = NULL;
+	}
 	out->stage_s[1] = now_s() - t0;
 	choose_span(out, o);
 	choose_signal(out, o);

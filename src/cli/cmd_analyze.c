@@ -391,6 +391,7 @@ int cmd_analyze(int argc, char **argv)
 	o.prep.gap_factor = lo.gap_factor;
 	o.est.keep_navigation = angles_path != NULL; /* velocity and aoa_total columns */
 	o.est.keep_position = angles_path != NULL;   /* the alt_m column */
+	o.keep_angles = angles_path != NULL || plot_path != NULL; /* columns, figure */
 	if (isfinite(o.est.imu_x_m) && !isfinite(o.est.cg_x_m) && !rocket_path)
 		return cli_usage_error("analyze", "--imu-position needs --cg or --rocket");
 	if (isfinite(o.est.cg_x_m) && !isfinite(o.est.imu_x_m))

@@ -171,6 +171,7 @@ static int parse(int argc, char **argv, struct opts *o)
 	imufreq_log_options_init(&o->lo);
 	imufreq_analyze_options_init(&o->ao);
 	o->ao.est.keep_position = 1; /* the measured trajectory's height */
+	o->ao.keep_angles = 1;       /* and airspeed */
 	o->ao.est.launch_alt_m = NAN; /* the rocket file's unless given */
 	int c;
 	while ((c = getopt_long(argc, argv, "o:q", longopts, NULL)) != -1) {
