@@ -1,7 +1,8 @@
 #!/bin/sh
 # Speed of `imufreq analyze` end to end on a one-hour 1 kHz CSV log (issue 5: < 3 s on
-# one core, peak RSS < 800 MB): prints the stage times (--timing), wall time and peak RSS.
-# usage: bench/analyze.sh [IMUFREQ] [LOG]   (the log is generated once if absent)
+# one core, peak RSS < 800 MB): prints CPU time (median and spread of REPEAT runs), peak
+# RSS and the stage times (--timing), for the default signal and for --signal gy.
+# usage: [REPEAT=N] bench/analyze.sh [IMUFREQ] [LOG]   (the log is generated once if absent)
 set -eu
 exe=${1:-build/src/imufreq}
 log=${2:-${TMPDIR:-/tmp}/imufreq-bench-1h-1khz.csv}
@@ -38,15 +39,38 @@ PY
 fi
 ls -l "$log" | awk '{printf "log: %s, %.0f MB\n", $9, $5 / 1e6}'
 # One core; the analysed span is the whole hour (--end) so the STFT (1 s windows, 90 %
-# overlap) runs over all of it.
-cmd="$exe analyze $log --signal gy --end 1e9 --window 1 --hop 0.1 --no-baro -q -o /dev/null --timing"
-python3 - "$cmd" <<'PY'
-import resource, subprocess, sys, time, os
-t0 = time.monotonic()
-p = subprocess.run(["taskset", "-c", "0"] + sys.argv[1].split(), capture_output=True, text=True)
-wall = time.monotonic() - t0
-sys.stderr.write(p.stderr)
-ru = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("exit %d, wall %.2f s, user+sys %.2f s, peak RSS %.0f MB" % (p.returncode, wall,
-      ru.ru_utime + ru.ru_stime, ru.ru_maxrss / 1024))
+# overlap) runs over all of it. Both the default signal (the complex rate q + i r in the
+# non-rolling frame, two-sided, both modes tracked: what a user gets) and one gyro axis
+# (--signal gy, a real signal like the pandas + scipy script the target is set against),
+# each run REPEAT times (default 3): this machine is shared, so the spread is printed with
+# the median, and the stage times are the median run's. CPU time is user + system of the
+# process (page faults are system time), peak RSS its maximum resident set.
+repeat=${REPEAT:-3}
+cmd="$exe analyze $log --end 1e9 --window 1 --hop 0.1 --no-baro -q -o /dev/null --timing"
+python3 - "$cmd" "$repeat" <<'PY'
+import os, subprocess, sys, time
+base, repeat = sys.argv[1].split(), int(sys.argv[2])
+def one(extra):
+    """One run: exit status, CPU (user + sys), system, wall (s), peak RSS (MB), stderr."""
+    t0 = time.monotonic()
+    p = subprocess.Popen(["taskset", "-c", "0"] + base + extra, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True)
+    err = p.stderr.read()
+    _, status, ru = os.wait4(p.pid, 0)   # this child's own rusage
+    p.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.monotonic() - t0
+    return (p.returncode, ru.ru_utime + ru.ru_stime, ru.ru_stime, wall, ru.ru_maxrss / 1024,
+            err)
+for label, extra in (("default signal (complex rate, two-sided)", []),
+                     ("--signal gy (one gyro axis, one-sided)", ["--signal", "gy"])):
+    runs = sorted((one(extra) for _ in range(repeat)), key=lambda r: r[1])
+    med = runs[len(runs) // 2]
+    print("%s: exit %s; CPU (user+sys) median %.2f s, min %.2f, max %.2f over %d runs "
+          "(system %.2f s and wall %.2f s in the median run); peak RSS %.0f to %.0f MB" % (
+          label, ",".join(str(r[0]) for r in runs), med[1], runs[0][1], runs[-1][1], repeat,
+          med[2], med[3], min(r[4] for r in runs), max(r[4] for r in runs)))
+    for line in med[5].splitlines():
+        if line.startswith("timing:"):
+            print("  " + line)
+    sys.stdout.flush()
 PY
