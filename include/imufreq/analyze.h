@@ -183,7 +183,9 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 /* Everything the pipeline can be told. */
 struct imufreq_analyze_options {
 	struct imufreq_prepare_options prep;
-	struct imufreq_estimate_options est; /* keep_navigation defaults to 0 here */
+	struct imufreq_estimate_options est; /* keep_navigation and keep_position default
+	                                        to 0 here (positions are kept when
+	                                        rail_length_m > 0) */
 	enum imufreq_signal signal;     /* default AUTO */
 	double window_s;                /* STFT window (default 1 s) */
 	int window_auto;                /* 1 (default): window_s is not used; the window
@@ -217,6 +219,12 @@ struct imufreq_analyze_options {
 	double fit_window_s;            /* damped fit span after a disturbance (default 2 s) */
 	double t_end_s;                 /* analysis end (log time); NaN (default) = apogee, or
 	                                   the end of the flight segment without one */
+	int keep_angles;                /* 1: the estimator's per-row alpha, beta and airspeed
+	                                   stay in the analysis (est); 0 (default): they are
+	                                   freed (NULL) after the estimator unless the signal
+	                                   is made from them (beta, alpha, complex): 24 bytes
+	                                   a row that nothing after it reads; the peak angles
+	                                   and the rest of the summary are the same */
 };
 
 void imufreq_analyze_options_init(struct imufreq_analyze_options *o);
