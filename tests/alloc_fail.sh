@@ -5,18 +5,14 @@
 # failure libc absorbs, such as a stdio buffer), or exit 1 with an "imufreq: error:"
 # message and no output file; never a crash, an abort or another status.
 # Under `meson test --setup=valgrind` (IMUFREQ_VALGRIND=1) every run is also checked by
-# valgrind for memory errors and leaks (slow: minutes).
+# valgrind for memory errors and leaks (tests/tap.sh; slow: minutes).
 # usage: alloc_fail.sh path/to/libfailmalloc.so
 . "$IMUFREQ_SRC/tests/tap.sh"
 LIB=$1
-VG=
-if [ "${IMUFREQ_VALGRIND:-0}" = 1 ]; then
-	command -v valgrind >/dev/null || skip_all "valgrind not installed"
-	# valgrind must leave our malloc in place (nouserintercepts); failmalloc acts only in
-	# the program named imufreq, not in valgrind's launcher.
-	VG="valgrind -q --soname-synonyms=somalloc=nouserintercepts --error-exitcode=99
-	    --leak-check=full --errors-for-leak-kinds=definite,indirect"
-fi
+# valgrind must leave our malloc in place (nouserintercepts); failmalloc acts only in
+# the program named imufreq, not in the wrapper's shell or valgrind's launcher.
+IMUFREQ_VG_OPTS=--soname-synonyms=somalloc=nouserintercepts
+export IMUFREQ_VG_OPTS
 
 python3 "$IMUFREQ_SRC/tests/imfb_gen.py" "$T/in.imfb" 40 100 --types
 "$IMUFREQ" convert "$T/in.imfb" "$T/want.csv" || exit 1
@@ -49,7 +45,7 @@ check() {
 	while [ "$i" -le "$total" ]; do
 		tried=$((tried + 1))
 		rm -f "$out"
-		LD_PRELOAD="$LIB" IMUFREQ_FAIL_AT=$i $VG "$@" >"$T/stdout" 2>"$T/stderr"
+		LD_PRELOAD="$LIB" IMUFREQ_FAIL_AT=$i "$@" >"$T/stdout" 2>"$T/stderr"
 		st=$?
 		if [ $st -eq 0 ]; then
 			cmp -s "$out" "$want" || { bad=$((bad + 1)); echo "# n=$i: exit 0 but wrong output"; }

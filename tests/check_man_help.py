@@ -5,9 +5,18 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 exe = os.environ["IMUFREQ"]
 src = os.environ["IMUFREQ_SRC"]
+# Under `meson test --setup=valgrind` each run goes through the shell tests' wrapper
+# (tests/valgrind-imufreq.sh) and its logs are checked at the end (tests/valgrind-logs.sh).
+vglog = None
+if os.environ.get("IMUFREQ_VALGRIND") == "1":
+    vglog = tempfile.TemporaryDirectory(prefix="imufreq-vg.")
+    os.environ["IMUFREQ_BIN"] = exe
+    os.environ["IMUFREQ_VG_LOGDIR"] = vglog.name
+    exe = os.path.join(src, "tests", "valgrind-imufreq.sh")
 with open(os.path.join(src, "man", "imufreq.1.scd"), encoding="utf-8") as f:
     man = f.read()
 
@@ -31,4 +40,11 @@ for c, o in sorted(missing):
     n += 1
     print(f"not ok {n} - {c}: {o} is in --help but not in man/imufreq.1.scd")
 print(f"{len(commands)} commands checked, {len(missing)} missing")
-sys.exit(1 if missing else 0)
+vg_bad = 0
+if vglog is not None:
+    vg = subprocess.run([os.path.join(src, "tests", "valgrind-logs.sh"), vglog.name],
+                        capture_output=True, text=True)
+    print(vg.stdout, end="")
+    vg_bad = vg.returncode
+    vglog.cleanup()
+sys.exit(1 if missing or vg_bad else 0)

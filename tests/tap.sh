@@ -3,7 +3,21 @@
 n=0
 failed=0
 T=$(mktemp -d "${TMPDIR:-/tmp}/imufreq-cli.XXXXXX")
-trap 'rm -rf "$T"' EXIT
+# Under `meson test --setup=valgrind` (IMUFREQ_VALGRIND=1) every "$IMUFREQ" of the test
+# runs under valgrind: $IMUFREQ becomes tests/valgrind-imufreq.sh, the binary is
+# $IMUFREQ_BIN, and done_testing adds one check that no run had a memory error or a
+# definite/indirect leak (tests/valgrind-logs.sh). Without valgrind IMUFREQ_BIN=$IMUFREQ.
+IMUFREQ_BIN=$IMUFREQ
+VGLOG=
+if [ "${IMUFREQ_VALGRIND:-0}" = 1 ]; then
+	command -v valgrind >/dev/null || { echo "1..0 # SKIP valgrind not installed"; exit 0; }
+	VGLOG=$(mktemp -d "${TMPDIR:-/tmp}/imufreq-vg.XXXXXX")
+	chmod 755 "$VGLOG" # runs as nobody (cli_faults.sh) write their logs here too
+	IMUFREQ_VG_LOGDIR=$VGLOG
+	IMUFREQ="$IMUFREQ_SRC/tests/valgrind-imufreq.sh"
+	export IMUFREQ IMUFREQ_BIN IMUFREQ_VG_LOGDIR
+fi
+trap 'rm -rf "$T" ${VGLOG:+"$VGLOG"}' EXIT
 ok() { # status description
 	n=$((n + 1))
 	if [ "$1" -eq 0 ]; then echo "ok $n - $2"; else echo "not ok $n - $2"; failed=$((failed + 1)); fi
@@ -29,4 +43,14 @@ PY
 	ok $s "$2"
 	[ $s -eq 0 ] || sed 's/^/# /' "$T/why"
 }
-done_testing() { echo "1..$n"; [ "$failed" -eq 0 ]; exit $?; }
+done_testing() {
+	if [ -n "$VGLOG" ]; then
+		"$IMUFREQ_SRC/tests/valgrind-logs.sh" "$VGLOG" >"$T/valgrind-summary"
+		s=$?
+		grep '^#' "$T/valgrind-summary"
+		ok $s "valgrind: $(tail -n 1 "$T/valgrind-summary")"
+	fi
+	echo "1..$n"
+	[ "$failed" -eq 0 ]
+	exit $?
+}
