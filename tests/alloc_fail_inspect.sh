@@ -6,6 +6,9 @@
 # usage: alloc_fail_inspect.sh path/to/libfailmalloc.so
 . "$IMUFREQ_SRC/tests/tap.sh"
 LIB=$1
+# Under --setup=valgrind: valgrind must leave failmalloc's malloc in place (tests/alloc_fail.sh).
+IMUFREQ_VG_OPTS=--soname-synonyms=somalloc=nouserintercepts
+export IMUFREQ_VG_OPTS
 for f in tabs_ms.tsv; do
 	in="$IMUFREQ_SRC/tests/data/$f"
 	"$IMUFREQ" inspect --json "$in" >"$T/want" 2>/dev/null || exit 1
