@@ -27,7 +27,7 @@ number, added keys do not. Top-level keys, in order:
 
 *input*
 	*name*, *size_bytes* and *sha256* of the log file (null with a reason for standard
-	input), *rows*, *rate_hz* (median), *t_first_s*, *t_last_s*, *channels* (per channel:
+	input, a FIFO or a device: they cannot be read twice), *rows*, *rate_hz* (median), *t_first_s*, *t_last_s*, *channels* (per channel:
 	*column*, *unit* as read, *missing* and *saturated* sample counts),
 	*reader_warnings* (the first 200) and *reader_warning_count*.
 

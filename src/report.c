@@ -3,11 +3,14 @@
  * preparation and estimator stages. Conventions are in include/imufreq/report.h.
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gsl/gsl_math.h>
 #include <nettle/sha2.h>
@@ -128,9 +131,32 @@ int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long lon
 	if (strcmp(path, "-") == 0)
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "standard input cannot be hashed "
 		                         "after it was read");
-	FILE *fp = fopen(path, "rb");
-	if (!fp)
+	/*
+	 * Only a regular file can be read a second time. A FIFO (or a device) was consumed by
+	 * the reader: opening it again would wait for a writer that is gone (analyze of a FIFO
+	 * hung at the end of a finished run). O_NONBLOCK makes the open of a FIFO return at
+	 * once, so that fstat can tell; it has no effect on a regular file's reads.
+	 */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0)
 		return imufreq_error_set(err, IMUFREQ_EIO, "cannot open '%s': %s", path, strerror(errno));
+	struct stat st;
+	if (fstat(fd, &st) != 0) {
+		int e = errno;
+		close(fd);
+		return imufreq_error_set(err, IMUFREQ_EIO, "cannot stat '%s': %s", path, strerror(e));
+	}
+	if (!S_ISREG(st.st_mode)) {
+		close(fd);
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "'%s' is not a regular file and cannot "
+		                         "be hashed after it was read", path);
+	}
+	FILE *fp = fdopen(fd, "rb");
+	if (!fp) {
+		int e = errno;
+		close(fd);
+		return imufreq_error_set(err, IMUFREQ_EIO, "cannot read '%s': %s", path, strerror(e));
+	}
 	struct sha256_ctx c;
 	sha256_init(&c);
 	unsigned char buf[1 << 16];

@@ -142,7 +142,9 @@ python3 "$GEN" "$T/big.imfb" 600000 1000
 mkdir "$T/sig"
 "$IMUFREQ" convert "$T/big.imfb" "$T/sig/big.csv" &
 pid=$!
-sleep 0.5
+# Under valgrind the process needs seconds to start (and convert minutes to write): the
+# signal comes later, after imufreq's own handler is installed.
+if [ "${IMUFREQ_VALGRIND:-0}" = 1 ]; then sleep 10; else sleep 0.5; fi
 kill -TERM $pid 2>/dev/null
 wait $pid
 st=$?

@@ -11,6 +11,12 @@ CSV="$D/imufreq_own.csv"
 # Sanitizer builds reserve terabytes of address space and cannot run under ulimit -v.
 VMEM=2000000
 (ulimit -v $VMEM; exec "$IMUFREQ" --version) >/dev/null 2>&1 || VMEM=unlimited
+# Under valgrind (IMUFREQ_VALGRIND=1) a run is 20-50 times slower and starts in seconds:
+# the waits before a signal or a change of an input are SLOW times longer (a signal sent
+# before imufreq's own handler is installed would test valgrind, and a background job's
+# SIGINT is ignored until then), and the signalled simulate runs at a tenth of the rate.
+SLOW=1 SIM_RATE=10000
+[ "${IMUFREQ_VALGRIND:-0}" = 1 ] && SLOW=20 SIM_RATE=1000
 
 # fails NAME OUTPUT_PATH COMMAND...: exit 1, a message, OUTPUT_PATH absent and no
 # temporary ".name.XXXXXX" left next to it.
@@ -98,14 +104,14 @@ grep -q '^imufreq: error: .*File too large' "$T/stderr"; ok $? "says the file is
 # before the signal, or the test would prove nothing.
 for sig in TERM INT; do
 	rm -f "$T/sim.csv"
-	"$IMUFREQ" simulate "$R" --rate 10000 -o "$T/sim.csv" >/dev/null 2>&1 &
+	"$IMUFREQ" simulate "$R" --rate $SIM_RATE -o "$T/sim.csv" >/dev/null 2>&1 &
 	pid=$!
 	i=0
-	while [ $i -lt 100 ] && [ "$(ls -a "$T" | grep -c '^\.sim\.csv\.')" -eq 0 ]; do
+	while [ $i -lt $((100 * SLOW)) ] && [ "$(ls -a "$T" | grep -c '^\.sim\.csv\.')" -eq 0 ]; do
 		sleep 0.1
 		i=$((i + 1))
 	done
-	[ $i -lt 100 ]; ok $? "simulate: temporary output exists while it runs (SIG$sig case)"
+	[ $i -lt $((100 * SLOW)) ]; ok $? "simulate: temporary output exists while it runs (SIG$sig case)"
 	kill -s "$sig" $pid
 	wait $pid
 	st=$?
@@ -124,7 +130,7 @@ if mkfifo "$T/slow" 2>/dev/null; then
 		wpid=$!
 		"$IMUFREQ" analyze "$T/slow" -q -o "$T/an.json" >/dev/null 2>&1 &
 		apid=$!
-		sleep 1
+		sleep $SLOW
 		kill -0 $apid 2>/dev/null; ok $? "analyze still running when SIG$sig is sent"
 		kill -s "$sig" $apid
 		wait $apid
@@ -184,6 +190,23 @@ if mkfifo "$T/fifo" 2>/dev/null; then
 	expect_status 0 $? "inspect reads a log from a FIFO"
 	grep -q "^rows: *4$" "$T/out"; ok $? "  ... all its rows"
 	fifo_done
+	# analyze reads its log from a FIFO to the end and writes the report: the report's
+	# sha256 of the input must not open the FIFO again (it waited for a writer forever).
+	head -n 2102 "$FLIGHT" >"$T/short.csv"
+	fifo_writer "$T/short.csv"
+	"$IMUFREQ" analyze "$T/fifo" -q -o "$T/fifo.json" >"$T/out" 2>&1 &
+	apid=$!
+	i=0
+	while [ $i -lt $((60 * SLOW)) ] && kill -0 $apid 2>/dev/null; do
+		sleep 1
+		i=$((i + 1))
+	done
+	kill -0 $apid 2>/dev/null && { kill $apid; echo "# analyze of a FIFO still running after $i s: killed"; }
+	wait $apid
+	expect_status 0 $? "analyze reads a log from a FIFO and ends"
+	json "$T/fifo.json" "  ... its report has no sha256 of the FIFO, and says why" \
+		'r["input"]["sha256"] is None and "not a regular file" in r["input"]["sha256_reason"] and r["input"]["rows"] == 2101'
+	fifo_done
 	fifo_writer "$R"
 	"$IMUFREQ" theory "$T/fifo" --dt 0.1 >"$T/out" 2>&1
 	expect_status 0 $? "theory reads the rocket file from a FIFO"
@@ -211,14 +234,14 @@ PY
 cp "$T/grow.csv" "$T/shrink.csv"
 "$IMUFREQ" inspect "$T/shrink.csv" >/dev/null 2>"$T/stderr" &
 pid=$!
-sleep 0.3
+sleep $((SLOW * 3 / 10)).$((SLOW * 3 % 10))
 truncate -s 300 "$T/shrink.csv"
 wait $pid
 st=$?
 [ $st -le 1 ]; ok $? "inspect of a file truncated while read: exit $st, no crash"
 "$IMUFREQ" inspect "$T/grow.csv" >/dev/null 2>"$T/stderr" &
 pid=$!
-sleep 0.3
+sleep $((SLOW * 3 / 10)).$((SLOW * 3 % 10))
 head -c 2000000 "$T/grow.csv" | tail -n +2 >>"$T/grow.csv"
 wait $pid
 st=$?

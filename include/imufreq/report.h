@@ -47,8 +47,9 @@ int imufreq_report_append_number(cJSON *arr, double v);
 int imufreq_report_print(FILE *fp, const cJSON *root, struct imufreq_error *err);
 
 /*
- * SHA-256 of a file's bytes as 64 lowercase hex digits plus NUL, and its size. A path of
- * "-" (stdin) cannot be read twice: IMUFREQ_EINVAL.
+ * SHA-256 of a file's bytes as 64 lowercase hex digits plus NUL, and its size. Only a
+ * regular file can be read twice: "-" (stdin), a FIFO or a device give IMUFREQ_EINVAL
+ * (without waiting for a FIFO's writer).
  */
 int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long long *size,
                                struct imufreq_error *err);
@@ -56,9 +57,9 @@ int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long lon
 void imufreq_report_sha256(const void *data, size_t len, unsigned char digest[32]);
 
 /*
- * The "input" object: name, size_bytes, sha256 (null with reason for stdin), rows, the
- * log's median rate, time span, channels (name -> source column and unit), saturation and
- * missing counts per channel, the reader's warnings (count and the kept ones).
+ * The "input" object: name, size_bytes, sha256 (null with the reason for stdin or a FIFO),
+ * rows, the log's median rate, time span, channels (name -> source column and unit),
+ * saturation and missing counts per channel, the reader's warnings (count and the kept ones).
  */
 struct imufreq_prepared;
 struct imufreq_estimate;
