@@ -29,6 +29,9 @@ if get_option('b_sanitize') == 'none'
        suite: 'alloc', env: test_env, protocol: 'tap', depends: [imufreq_exe, failmalloc],
        timeout: 600)
 endif
+# `meson test -C build --setup=valgrind --num-processes 2`: C tests run under valgrind
+# (valgrind-wrap.sh); the shell tests' imufreq runs too (tap.sh, valgrind-imufreq.sh) and
+# each script fails on any run's memory error or definite/indirect leak (valgrind-logs.sh).
 add_test_setup('valgrind', env: ['IMUFREQ_VALGRIND=1'], timeout_multiplier: 20,
                exe_wrapper: [find_program('valgrind-wrap.sh')])
 
