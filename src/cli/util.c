@@ -125,6 +125,16 @@ static void on_gsl_error(const char *reason, const char *file, int line, int gsl
 	(void)line;
 	if (gsl_errno != GSL_ENOMEM)
 		return; /* the caller gets the status and reports it */
+#if defined(__GNUC__)
+	/*
+	 * Store every callee-saved register in this frame (the technique of conservative
+	 * collectors): a caller's block held only in a register, such as the first of two
+	 * matrices when the second fails, would otherwise be reported "definitely lost" by
+	 * valgrind, whose leak check at exit_group does not see it (tests/alloc_fail.sh under
+	 * --setup=valgrind: dampfit's pencil and amplitude matrices).
+	 */
+	__builtin_unwind_init();
+#endif
 	remove_temps();
 	fprintf(stderr, "imufreq: error: out of memory (%s)\n", reason ? reason : "GSL");
 	_exit(CLI_EXIT_FAILURE);
