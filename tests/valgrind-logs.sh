@@ -11,7 +11,9 @@ for f in "$dir"/vg.*; do
 	runs=$((runs + 1))
 	if ! grep -q 'ERROR SUMMARY: 0 errors' "$f"; then
 		bad=$((bad + 1))
-		if [ $bad -le 5 ]; then
+		if [ ! -s "$f" ]; then
+			[ $bad -le 5 ] && echo "# an empty valgrind log: valgrind did not start (binary missing or rebuilt?)"
+		elif [ $bad -le 5 ]; then
 			echo "# valgrind log of a run with errors ($(grep -m1 'Command:' "$f" | sed 's/^==[0-9]*== //')):"
 			sed -n '/Command:/,$p' "$f" | head -n 40 | sed 's/^/# /'
 		fi
