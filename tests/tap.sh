@@ -12,7 +12,7 @@ VGLOG=
 if [ "${IMUFREQ_VALGRIND:-0}" = 1 ]; then
 	command -v valgrind >/dev/null || { echo "1..0 # SKIP valgrind not installed"; exit 0; }
 	VGLOG=$(mktemp -d "${TMPDIR:-/tmp}/imufreq-vg.XXXXXX")
-	chmod 755 "$VGLOG" # runs as nobody (cli_faults.sh) write their logs here too
+	chmod 1777 "$VGLOG" # runs as nobody (cli_faults.sh) create their logs here too
 	IMUFREQ_VG_LOGDIR=$VGLOG
 	IMUFREQ="$IMUFREQ_SRC/tests/valgrind-imufreq.sh"
 	export IMUFREQ IMUFREQ_BIN IMUFREQ_VG_LOGDIR
