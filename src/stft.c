@@ -607,6 +607,19 @@ static double centroid(const struct imufreq_stft *st)
 	return mom / st->s1;
 }
 
+/* Without segments the whole signal is one (*whole, the caller's); then run_check(). */
+static int run_setup(const struct imufreq_stft *st, const double *re, const double *im, size_t n,
+                     double t0, struct imufreq_stft_segment *whole,
+                     const struct imufreq_stft_segment **segments, size_t *nseg, size_t *frames,
+                     struct imufreq_error *err)
+{
+	if (!*segments) {
+		*segments = whole;
+		*nseg = 1;
+	}
+	return run_check(st, re, im, n, t0, *segments, *nseg, frames, err);
+}
+
 int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im, size_t n,
                      double t0, const struct imufreq_stft_segment *segments, size_t nseg,
                      struct imufreq_spectrogram **out, struct imufreq_error *err)
@@ -615,12 +628,8 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: NULL argument");
 	*out = NULL;
 	struct imufreq_stft_segment whole = {0, n};
-	if (!segments) {
-		segments = &whole;
-		nseg = 1;
-	}
 	size_t frames = 0;
-	int rc = run_check(st, re, im, n, t0, segments, nseg, &frames, err);
+	int rc = run_setup(st, re, im, n, t0, &whole, &segments, &nseg, &frames, err);
 	if (rc)
 		return rc;
 	struct imufreq_spectrogram *sg = sg_new(st, frames, err);
@@ -652,12 +661,8 @@ int imufreq_stft_run_blocks(struct imufreq_stft *st, const double *re, const dou
 	if (!fn || block_frames == 0)
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: no block function or size");
 	struct imufreq_stft_segment whole = {0, n};
-	if (!segments) {
-		segments = &whole;
-		nseg = 1;
-	}
 	size_t frames = 0;
-	int rc = run_check(st, re, im, n, t0, segments, nseg, &frames, err);
+	int rc = run_setup(st, re, im, n, t0, &whole, &segments, &nseg, &frames, err);
 	if (rc)
 		return rc;
 	size_t cap = block_frames < frames ? block_frames : frames;
