@@ -453,9 +453,11 @@ static int parse_or_event(const char *s, size_t len, struct imufreq_trajectory *
 		return 0;
 	memcpy(buf, s, len);
 	buf[len] = '\0';
+	/* The name lies between the two; " occurred" is looked for after "Event ", since
+	 * the two may share the space ("Event occurred at ...": a negative name length). */
 	const char *e = strstr(buf, "Event ");
-	const char *at = strstr(buf, " occurred at t=");
-	if (!e || !at || at < e)
+	const char *at = e ? strstr(e + 6, " occurred at t=") : NULL;
+	if (!at)
 		return 0;
 	char name[32];
 	size_t nl = (size_t)(at - (e + 6));
