@@ -10,21 +10,11 @@ F="$IMUFREQ_SHARED/flights"
 
 # check REPORT "description" PYTHON-EXPRESSION (r = the report, ev(name) = event time,
 # tl = lift-off time); exit status of the expression's truth.
-check() {
-	python3 - "$1" "$3" <<'PY' >"$T/why" 2>&1
-import json, sys
-r = json.load(open(sys.argv[1]))
+JSON_DEFS='
 def ev(k): return r["events"][k]["t_s"]
 tl = ev("liftoff")
-def good(m): return sum(1 for x in m["freq_hz"] if x is not None)
-ok = eval(sys.argv[2])
-print(ok)
-sys.exit(0 if ok else 1)
-PY
-	s=$?
-	ok $s "$2"
-	[ $s -eq 0 ] || sed 's/^/# /' "$T/why"
-}
+def good(m): return sum(1 for x in m["freq_hz"] if x is not None)'
+check() { json "$@"; }
 
 # Hedy (CATS Vega, 100 Hz, longitudinal axis -Y): ts 0 ~ lift-off; the onboard filter
 # (flightInfo.csv) has its maximum height at 33.3 s and the velocity maximum (burnout) at

@@ -30,11 +30,13 @@ expect_status() { # expected actual description
 skip_all() { echo "1..0 # SKIP $1"; exit 0; }
 need_shared() { [ -d "$IMUFREQ_SHARED/flights" ] || skip_all "../shared is absent"; }
 # json FILE "description" PYTHON-EXPRESSION: one check, the expression's truth with r the
-# JSON document in FILE; on failure its output is shown as TAP comments.
+# JSON document in FILE; on failure its output is shown as TAP comments. $JSON_DEFS, when
+# set, is Python run first (helpers the expressions share).
 json() {
-	python3 - "$1" "$3" <<'PY' >"$T/why" 2>&1
+	python3 - "$1" "$3" "${JSON_DEFS:-}" <<'PY' >"$T/why" 2>&1
 import json, sys
 r = json.load(open(sys.argv[1]))
+exec(sys.argv[3])
 ok = eval(sys.argv[2])
 print(ok)
 sys.exit(0 if ok else 1)
