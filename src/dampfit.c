@@ -294,6 +294,34 @@ done:
 	return rc;
 }
 
+/* A linear least-squares problem of ne equations in nu unknowns and its GSL workspace
+ * (ls_amplitudes, fixed_pole_rss); lsq_alloc leaves every member NULL or allocated. */
+struct lsq {
+	gsl_matrix *A, *cov;
+	gsl_vector *y, *x;
+	gsl_multifit_linear_workspace *w;
+};
+
+static void lsq_free(struct lsq *q)
+{
+	gsl_matrix_free(q->A);
+	gsl_matrix_free(q->cov);
+	gsl_vector_free(q->y);
+	gsl_vector_free(q->x);
+	if (q->w)
+		gsl_multifit_linear_free(q->w);
+}
+
+static int lsq_alloc(struct lsq *q, size_t ne, size_t nu)
+{
+	q->A = gsl_matrix_alloc(ne, nu);
+	q->cov = gsl_matrix_alloc(nu, nu);
+	q->y = gsl_vector_alloc(ne);
+	q->x = gsl_vector_alloc(nu);
+	q->w = gsl_multifit_linear_alloc(ne, nu);
+	return q->A && q->cov && q->y && q->x && q->w ? IMUFREQ_OK : IMUFREQ_ENOMEM;
+}
+
 /*
  * Complex least-squares amplitudes of y[j] = d + sum_i c_i z_i^j (d: pole z = 1), as a
  * real system of 2n equations in 2(P + 1) unknowns. c[P] receives d.
@@ -302,12 +330,12 @@ static int ls_amplitudes(const double *re, const double *im, size_t n, const dou
                          size_t P, double complex *c, struct imufreq_error *err)
 {
 	size_t nu = 2 * (P + 1), ne = 2 * n;
-	gsl_matrix *A = gsl_matrix_alloc(ne, nu), *cov = gsl_matrix_alloc(nu, nu);
-	gsl_vector *y = gsl_vector_alloc(ne), *x = gsl_vector_alloc(nu);
-	gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(ne, nu);
-	int rc = IMUFREQ_OK;
-	if (!A || !cov || !y || !x || !w) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+	struct lsq q;
+	int rc = lsq_alloc(&q, ne, nu);
+	gsl_matrix *A = q.A;
+	gsl_vector *y = q.y, *x = q.x;
+	if (rc) {
+		rc = imufreq_error_set(err, rc, "dampfit: out of memory");
 		goto done;
 	}
 	for (size_t i = 0; i <= P; i++) {
@@ -327,19 +355,14 @@ static int ls_amplitudes(const double *re, const double *im, size_t n, const dou
 		gsl_vector_set(y, n + j, im ? im[j] : 0.0);
 	}
 	double chisq;
-	if (gsl_multifit_linear(A, y, x, cov, &chisq, w)) {
+	if (gsl_multifit_linear(A, y, x, q.cov, &chisq, q.w)) {
 		rc = imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: amplitude fit failed");
 		goto done;
 	}
 	for (size_t i = 0; i <= P; i++)
 		c[i] = CMPLX(gsl_vector_get(x, 2 * i), gsl_vector_get(x, 2 * i + 1));
 done:
-	gsl_matrix_free(A);
-	gsl_matrix_free(cov);
-	gsl_vector_free(y);
-	gsl_vector_free(x);
-	if (w)
-		gsl_multifit_linear_free(w);
+	lsq_free(&q);
 	return rc;
 }
 
@@ -711,14 +734,12 @@ static int fixed_pole_rss(const double *re, const double *im, size_t n, double f
 	*rss = HUGE_VAL;
 	if (ne <= nu + 2)
 		return IMUFREQ_OK;
-	gsl_matrix *A = gsl_matrix_alloc(ne, nu), *cov = gsl_matrix_alloc(nu, nu);
-	gsl_vector *y = gsl_vector_alloc(ne), *x = gsl_vector_alloc(nu);
-	gsl_multifit_linear_workspace *w = gsl_multifit_linear_alloc(ne, nu);
-	int rc = IMUFREQ_OK;
-	if (!A || !cov || !y || !x || !w) {
-		rc = IMUFREQ_ENOMEM;
+	struct lsq q;
+	int rc = lsq_alloc(&q, ne, nu);
+	gsl_matrix *A = q.A;
+	gsl_vector *y = q.y, *x = q.x;
+	if (rc)
 		goto done;
-	}
 	gsl_matrix_set_zero(A);
 	for (size_t i = 0; i < m; i++) {
 		double tau = (double)(i + j) / fs - r->t_ref_s;
@@ -745,7 +766,7 @@ static int fixed_pole_rss(const double *re, const double *im, size_t n, double f
 		}
 	}
 	double chisq;
-	if (gsl_multifit_linear(A, y, x, cov, &chisq, w))
+	if (gsl_multifit_linear(A, y, x, q.cov, &chisq, q.w))
 		goto done;
 	double ss = 0;
 	for (size_t i = c - j; i < m; i++) {
@@ -761,12 +782,7 @@ static int fixed_pole_rss(const double *re, const double *im, size_t n, double f
 	}
 	*rss = ss;
 done:
-	gsl_matrix_free(A);
-	gsl_matrix_free(cov);
-	gsl_vector_free(y);
-	gsl_vector_free(x);
-	if (w)
-		gsl_multifit_linear_free(w);
+	lsq_free(&q);
 	return rc;
 }
 
