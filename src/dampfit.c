@@ -174,6 +174,32 @@ static void fill_mode(struct imufreq_damped_mode *m, double amp, double phase, d
 	m->sd_drift = NAN;
 }
 
+/*
+ * G = Y^T Y of the stacked Hankel matrix Y[r][c] = y[r + c], r < n - L, c <= L (both
+ * channels' rows when im): the first row by its sums, then down each diagonal by
+ * G[r+1][c+1] = G[r][c] - y[r] y[c] + y[N+r] y[N+c] (N = n - L), O(n L) in all.
+ */
+static void hankel_gram(const double *re, const double *im, size_t n, size_t L, gsl_matrix *G)
+{
+	const size_t N = n - L, cols = L + 1;
+	for (size_t c = 0; c < cols; c++) {
+		double s = 0;
+		for (size_t k = 0; k < N; k++)
+			s += re[k] * re[k + c] + (im ? im[k] * im[k + c] : 0.0);
+		gsl_matrix_set(G, 0, c, s);
+	}
+	for (size_t r = 0; r + 1 < cols; r++)
+		for (size_t c = r; c + 1 < cols; c++) {
+			double d = re[N + r] * re[N + c] - re[r] * re[c];
+			if (im)
+				d += im[N + r] * im[N + c] - im[r] * im[c];
+			gsl_matrix_set(G, r + 1, c + 1, gsl_matrix_get(G, r, c) + d);
+		}
+	for (size_t r = 1; r < cols; r++)
+		for (size_t c = 0; c < r; c++)
+			gsl_matrix_set(G, r, c, gsl_matrix_get(G, c, r));
+}
+
 /* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
 static int pencil_poles(const double *re, const double *im, size_t n,
                         const struct imufreq_dampfit_options *o, double complex *z,
@@ -191,37 +217,55 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 		return -IMUFREQ_EINVAL;
 	}
 	int rc = -IMUFREQ_ENOMEM;
-	gsl_matrix *Y = gsl_matrix_alloc(rows, cols), *V = gsl_matrix_alloc(cols, cols);
+	gsl_matrix *Y = NULL, *V = gsl_matrix_alloc(cols, cols);
 	gsl_matrix *X = gsl_matrix_alloc(cols, cols);
 	gsl_vector *S = gsl_vector_alloc(cols), *work = gsl_vector_alloc(cols);
 	gsl_matrix *B = NULL, *Cm = NULL;
 	gsl_vector *tau = NULL;
 	gsl_eigen_nonsymm_workspace *ew = NULL;
 	gsl_vector_complex *ev = NULL;
-	if (!Y || !V || !X || !S || !work)
+	if (!V || !X || !S || !work)
 		goto nomem;
-	for (size_t r = 0; r < n - L; r++)
-		for (size_t c = 0; c < cols; c++) {
-			gsl_matrix_set(Y, r, c, re[r + c]);
-			if (im)
-				gsl_matrix_set(Y, n - L + r, c, im[r + c]);
-		}
 	/*
-	 * Only the singular values and V are needed. Y = Q R, and R = U' S V^T has the same S
-	 * and V, so the SVD is taken of the small square R and the tall U is never formed
-	 * (forming it was most of the cost).
+	 * Only the singular values and V are needed: those of the small square R with
+	 * Y = Q R (R = U' S V^T), so the tall U is never formed. R comes from the Cholesky
+	 * factor of the Gram matrix Y^T Y, which the Hankel structure gives in O(n L)
+	 * (hankel_gram): a QR of Y was most of an analysis's fitting time. Squaring the
+	 * condition number costs nothing that is used: the poles come from the singular
+	 * vectors whose values are at least sv_threshold of the largest, accurate to about
+	 * eps (s0 / s_M)^2. Where the Gram matrix is not numerically positive definite (a
+	 * noise-free signal of few modes: Y is rank-deficient), the QR of Y is taken.
 	 */
-	tau = gsl_vector_alloc(cols);
-	if (!tau)
-		goto nomem;
-	if (gsl_linalg_QR_decomp(Y, tau)) {
-		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
-		rc = -IMUFREQ_ENUMERIC;
-		goto done;
+	hankel_gram(re, im, n, L, X);
+	int chol = gsl_linalg_cholesky_decomp1(X);
+	if (chol == GSL_SUCCESS) { /* G = L L^T with L in the lower triangle: R = L^T */
+		for (size_t r = 0; r < cols; r++)
+			for (size_t c = r + 1; c < cols; c++) {
+				gsl_matrix_set(X, r, c, gsl_matrix_get(X, c, r));
+				gsl_matrix_set(X, c, r, 0.0);
+			}
+	} else {
+		Y = gsl_matrix_alloc(rows, cols);
+		if (!Y)
+			goto nomem;
+		for (size_t r = 0; r < n - L; r++)
+			for (size_t c = 0; c < cols; c++) {
+				gsl_matrix_set(Y, r, c, re[r + c]);
+				if (im)
+					gsl_matrix_set(Y, n - L + r, c, im[r + c]);
+			}
+		tau = gsl_vector_alloc(cols);
+		if (!tau)
+			goto nomem;
+		if (gsl_linalg_QR_decomp(Y, tau)) {
+			imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
+			rc = -IMUFREQ_ENUMERIC;
+			goto done;
+		}
+		for (size_t r = 0; r < cols; r++)
+			for (size_t c = 0; c < cols; c++)
+				gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
 	}
-	for (size_t r = 0; r < cols; r++)
-		for (size_t c = 0; c < cols; c++)
-			gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
 	if (gsl_linalg_SV_decomp(X, V, S, work)) {
 		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: SVD failed");
 		rc = -IMUFREQ_ENUMERIC;
