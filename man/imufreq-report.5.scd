@@ -35,7 +35,7 @@ number, added keys do not. Top-level keys, in order:
 	Every option the run used, by its option name with the unit in the key
 	(*window_s* (the window used), *window_auto* (true: no *--window*, the window was
 	sized from the signal, see *stft.window_choice* and *imufreq*(1) *--window*), *hop_s*, *window_fn*, *zero_pad*, *band_lo_hz*, *band_hi_hz*,
-	*min_pfr_db*, *min_cycles*, *detrend* (null with the reason when auto), *jump_cost_db_per_hz*, *roll_threshold_rad_s*, *resonance_tolerance*, *rail_length_m*,
+	*min_pfr_db*, *min_cycles*, *detrend* (null with the reason when auto), *jump_cost_db_per_hz*, *roll_threshold_rad_s*, *resonance_tolerance*, *rail_length_m* (the one used: given, or the *--rocket* file's), *rail_length_source* ("given" or "rocket file"; null without a rail length),
 	*impulse_sigma*, *fit_window_s*, *end_s*, *rate_hz*, *gap_factor*,
 	*liftoff_s*, *burnout_s*, *apogee_s*,
 	*azimuth_deg*, *declination_deg*, *min_airspeed_mps*, *wind_speed_mps*,

@@ -795,7 +795,10 @@ integrator failure, 2 for a bad option.
 
 	*--fit-window* _S_
 		Span of the damped-oscillation fit after each disturbance (default 2 s; shorter
-		when the next disturbance or the end of the span comes first).
+		when the next disturbance or the end of the span comes first). Impulses are at
+		least _S_ apart (the strongest peak within it is the impulse), unless a later
+		one rises more than twice above the decaying response before it: a forcing of
+		its own.
 
 	*--roll-threshold* _R_
 		A frame whose mean |p| (rad/s) exceeds _R_ counts as rolling: its lines are
@@ -805,8 +808,10 @@ integrator failure, 2 for a bad option.
 		Roll resonance where | |p|/omega - 1 | <= _F_ (default 0.1).
 
 	*--rail-length* _M_
-		Rail exit where the estimated distance reaches _M_ metres (default: where the
-		transverse rate first exceeds 8 times its pad rms).
+		Rail exit where the estimated distance from the pad reaches _M_ metres
+		(default: the *--rocket* file's *launch.rail_length_m* when it has one, else
+		where the transverse rate first exceeds 8 times its pad rms, looked for only
+		until the rocket is 30 m from the pad: a later excursion is no rail exit).
 
 	*--end* _T_
 		End of the analysed span, log time (default apogee).

@@ -314,6 +314,22 @@ static int cmp_dist(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
+/*
+ * Whether acc[j] (t[j]) above thr is the rising edge of a forcing of its own: more than
+ * twice the largest acc over the 0.5 s before it (the edge itself, the last 0.05 s, left
+ * out). A response's peaks decay, so none of them is.
+ */
+static int fresh_forcing(const double *acc, const double *t, size_t j, double thr)
+{
+	if (!(acc[j] > thr))
+		return 0;
+	double before = 0;
+	for (size_t k = j; k-- > 0 && t[j] - t[k] <= 0.5;)
+		if (t[j] - t[k] >= 0.05 && acc[k] > before)
+			before = acc[k];
+	return acc[j] > 2 * before;
+}
+
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
                                  const struct imufreq_estimate *e, double t_from, double t_to,
                                  double rail_length_m, double impulse_sigma,
@@ -336,7 +352,7 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 	char how[128];
 	double t_rail = MISSING;
 	/* Rail exit. */
-	if (rail_length_m > 0) {
+	if (rail_length_m > 0 && e->pos_ned) {
 		for (size_t i = a; i < b; i++) {
 			const double *x = e->pos_ned + 3 * i;
 			if (sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) >= rail_length_m) {
@@ -344,6 +360,11 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 				break;
 			}
 		}
+		snprintf(how, sizeof how, "estimated distance from the pad reaches the %.3g m rail",
+		         rail_length_m);
+	} else if (rail_length_m > 0) {
+		if (e->t_rail_exit_s >= t[a] && e->t_rail_exit_s <= t[b - 1])
+			t_rail = e->t_rail_exit_s;
 		snprintf(how, sizeof how, "estimated distance from the pad reaches the %.3g m rail",
 		         rail_length_m);
 	} else {
@@ -359,13 +380,17 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 				}
 		}
 		double thr = fmax(0.05, m ? 8 * sqrt(s2 / (double)m) : 0.05);
-		for (size_t i = a; i < b; i++)
+		/* Only while the rocket can still be on a rail: a later excursion is a gust or
+		 * the growing oscillation, which the impulse search below judges. */
+		const double t_clear = isfinite(e->t_pad_clear_s) ? e->t_pad_clear_s : HUGE_VAL;
+		for (size_t i = a; i < b && t[i] <= t_clear; i++)
 			if (hypot(e->q[i], e->r[i]) > thr) {
 				t_rail = t[i];
 				break;
 			}
 		snprintf(how, sizeof how, "transverse rate |q + i r| first exceeds %.3g rad/s (8x "
-		         "pad rms); give --rail-length for a distance", thr);
+		         "pad rms) within %g m of the pad; give --rail-length for a distance", thr,
+		         IMUFREQ_PAD_CLEAR_M);
 	}
 	int rc = IMUFREQ_OK;
 	if (isfinite(t_rail))
@@ -438,7 +463,16 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 			size_t wend = j, jl = j;
 			double best = acc[j], prev = acc[j];
 			size_t jb = j;
+			int cut = 0;
 			while (wend + 1 < m && t[a + wend + 1] - tj < min_separation_s) {
+				/* A new forcing past this pulse's extent ends the cluster (and is
+				 * not held to the separation): a pulse of its own, not a peak of
+				 * the decaying response. */
+				if (t[a + wend + 1] - t[a + jb] > rail_burnout_sep_s &&
+				    fresh_forcing(acc, t + a, wend + 1, thr)) {
+					cut = 1;
+					break;
+				}
 				wend++;
 				if (acc[wend] > best) {
 					best = acc[wend];
@@ -469,7 +503,7 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 				d[n - 1].t0_s = t[a + j0];
 				d[n - 1].t1_s = fmax(t[a + jl], t[a + jb]);
 			}
-			last = t[a + jb];
+			last = cut ? -HUGE_VAL : t[a + jb];
 			j = wend;
 		}
 	}

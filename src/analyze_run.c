@@ -34,7 +34,7 @@ void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
 	imufreq_prepare_options_init(&o->prep);
 	imufreq_estimate_options_init(&o->est);
 	o->est.keep_navigation = 0; /* nothing below reads quat or vel_ned */
-	o->est.keep_position = 0;   /* nor pos_ned, but for a rail length (imufreq_analyze_run) */
+	o->est.keep_position = 0;   /* nor pos_ned (a rail exit is the estimator's t_rail_exit_s) */
 	o->signal = IMUFREQ_SIG_AUTO;
 	o->window_s = 1.0;
 	o->window_auto = 1;
@@ -1175,10 +1175,23 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 		return rc;
 	out->stage_s[0] = now_s() - t0;
 	t0 = now_s();
-	/* The rail exit from a rail length reads the distance from the pad. */
+	/* A rail length, given or the rocket file's: the estimator notes when the distance
+	 * from the pad reaches it (imufreq_analyze_disturbances). */
 	struct imufreq_estimate_options eo = o->est;
-	if (o->rail_length_m > 0)
-		eo.keep_position = 1;
+	out->rail_length_m = 0;
+	out->rail_length_source = NULL;
+	if (o->rail_length_m > 0) {
+		out->rail_length_m = o->rail_length_m;
+		out->rail_length_source = "given";
+	} else if (o->est.rocket && (imufreq_rocket_has(o->est.rocket) & IMUFREQ_ROCKET_LAUNCH)) {
+		struct imufreq_launch_site site;
+		imufreq_rocket_launch(o->est.rocket, &site);
+		if (site.rail_length_m > 0) {
+			out->rail_length_m = site.rail_length_m;
+			out->rail_length_source = "rocket file";
+		}
+	}
+	eo.rail_length_m = out->rail_length_m;
 	rc = imufreq_estimate_run(&out->prep, &eo, &out->est, err);
 	if (rc)
 		goto fail;
@@ -1198,7 +1211,7 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	/* Disturbances first: the spectral stage flags the frames they force. */
 	t0 = now_s();
 	rc = imufreq_analyze_disturbances(&out->prep, &out->est, out->t_from_s, out->t_to_s,
-	                                  o->rail_length_m, o->impulse_sigma, o->fit_window_s,
+	                                  out->rail_length_m, o->impulse_sigma, o->fit_window_s,
 	                                  &out->dist, &out->n_dist, err);
 	if (rc)
 		goto fail;

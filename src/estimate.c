@@ -53,6 +53,7 @@ void imufreq_estimate_options_init(struct imufreq_estimate_options *o)
 	o->lever_half_span_s = 0;
 	o->keep_navigation = 1;
 	o->keep_position = 1;
+	o->rail_length_m = 0;
 	o->aero_zero = 1;
 	o->aero_zero_bin_s = 0.25;
 }
@@ -440,6 +441,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
                          struct imufreq_estimate *out, struct imufreq_error *err)
 {
 	memset(out, 0, sizeof *out);
+	out->t_rail_exit_s = out->t_pad_clear_s = MISSING;
 	if (!(o->min_airspeed_mps >= 0) || !(o->baro_omega_rad_s > 0) ||
 	    !(o->sat_baro_omega_rad_s > 0) || !(o->wind_speed_mps >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
@@ -584,6 +586,11 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	                        SIZE_MAX;
 	size_t i_apo_est = SIZE_MAX;
 	double down_given = MISSING, down_est = MISSING;
+	/* When the distance from the pad first reaches the rail length and
+	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
+	const double rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
+	const double clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
+	double t_rail = MISSING, t_clear = MISSING;
 	for (int pass = 0; pass < npass; pass++) {
 	int aid_now = aid && !(npass == 2 && pass == 0);
 	out->baro_rejected_s = 0;
@@ -603,6 +610,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	t_apo_est = MISSING;
 	i_apo_est = SIZE_MAX;
 	down_given = down_est = MISSING;
+	t_rail = t_clear = MISSING;
 	double t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
 	h_apo_in = MISSING;
 	double t_baro_ok = t[i0];
@@ -772,6 +780,13 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			out->pos_ned[3 * i + k] = x[k];
 		if (i == ia_given)
 			down_given = x[2];
+		if (!isfinite(t_clear)) {
+			double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+			if (!isfinite(t_rail) && d2 >= rail2)
+				t_rail = t[i];
+			if (d2 >= clear2)
+				t_clear = t[i];
+		}
 		if (i == i_apo_est)
 			down_est = x[2];
 		out->phi[i] = phi;
@@ -810,6 +825,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	out->baro_residual_rms_m = nres ? sqrt(res2 / (double)nres) : MISSING;
 	out->baro_residual_max_m = nres ? resmax : MISSING;
 	out->apogee_t_s = t_apo_est;
+	out->t_rail_exit_s = t_rail;
+	out->t_pad_clear_s = t_clear;
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
 	               prep->events[IMUFREQ_EV_APOGEE].t_s : t_apo_est;
 	out->apogee_alt_m = MISSING;

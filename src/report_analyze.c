@@ -93,8 +93,12 @@ static int settings(cJSON *root, const struct imufreq_analyze_options *o,
 	TRY(imufreq_report_add_number(s, "jump_cost_db_per_hz", o->jump_cost_db_per_hz, NULL));
 	TRY(imufreq_report_add_number(s, "roll_threshold_rad_s", o->roll_threshold_rad_s, NULL));
 	TRY(imufreq_report_add_number(s, "resonance_tolerance", o->resonance_tol, NULL));
-	TRY(imufreq_report_add_number(s, "rail_length_m", o->rail_length_m > 0 ? o->rail_length_m : (double)NAN,
-	                              "not given: rail exit from the transverse rates"));
+	TRY(imufreq_report_add_number(s, "rail_length_m",
+	                              a->rail_length_m > 0 ? a->rail_length_m : (double)NAN,
+	                              "not given (nor in a rocket file): rail exit from the "
+	                              "transverse rates"));
+	TRY(imufreq_report_add_string(s, "rail_length_source", a->rail_length_source,
+	                              "no rail length"));
 	TRY(imufreq_report_add_number(s, "impulse_sigma", o->impulse_sigma, NULL));
 	TRY(imufreq_report_add_number(s, "fit_window_s", o->fit_window_s, NULL));
 	TRY(imufreq_report_add_number(s, "end_s", o->t_end_s, "not given: apogee"));

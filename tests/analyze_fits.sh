@@ -49,4 +49,19 @@ assert len(fits) >= 6 and got >= 5 and not bad, bad
 PY
 ok $? "impulse fits within 5 % (omega_n) and 20 % (zeta) of the truth, after the pulse, at least 5 of 6 reported"
 cat "$T/why"
+
+# Rail exit. With --rocket the rocket file's 6 m rail: where the estimated distance from
+# the pad reaches it, against the simulator's rail exit (the last button leaving).
+t_rail=$(sed -n 's/^# event rail_exit //p' "$T/truth.csv")
+JSON_DEFS="t_rail = $t_rail
+rx = [d for d in r['disturbances'] if d['kind'] == 'rail_exit']"
+json "$T/r.json" "rail exit from the rocket file's rail length within 0.02 s of the truth ($t_rail s)" \
+	'r["settings"]["rail_length_m"] == 6 and r["settings"]["rail_length_source"] == "rocket file" and len(rx) == 1 and abs(rx[0]["t_s"] - t_rail) < 0.02'
+# Without one, from the rates: the simulated rail exit has no tip-off, and the first rate
+# excursion, the impulse at 1.5 s, comes when the rocket is 200 m up (30 m from the pad
+# at 0.54 s, 207 m/s^2): no rail exit, the impulse is an impulse.
+"$IMUFREQ" analyze "$T/log.csv" -q -o "$T/r2.json"
+ok $? "analyze it without a rail length"
+json "$T/r2.json" "without a rail length, no rail exit put at the impulse 1.5 s into the flight" \
+	'r["settings"]["rail_length_m"] is None and all(d["t_s"] < 0.6 for d in rx) and any(d["kind"] == "impulse" and abs(d["t_s"] - 1.5) < 0.25 for d in r["disturbances"])'
 done_testing

@@ -161,12 +161,17 @@ struct imufreq_disturbance {
 };
 
 /*
- * Disturbances over [t_from, t_to]: rail exit (the estimator's distance from the pad
- * reaches rail_length_m when > 0, else the first time the transverse rate |q + i r|
- * exceeds 8 times its pad rms and 0.05 rad/s), burnout (prep event), and impulses: peaks
+ * Disturbances over [t_from, t_to]: rail exit (when rail_length_m > 0, the estimator's
+ * distance from the pad reaches it: its pos_ned rows when kept, else its t_rail_exit_s,
+ * which the estimator must have been run for with the same rail length; else the first
+ * time the transverse rate |q + i r| exceeds 8 times its pad rms and 0.05 rad/s before
+ * the rocket is IMUFREQ_PAD_CLEAR_M from the pad, none when it does not), burnout (prep
+ * event), and impulses: peaks
  * of the transverse angular acceleration |d(q + i r)/dt| (0.02 s smoothing) above
  * impulse_sigma robust standard deviations (1.4826 x median absolute deviation) of
- * itself, at least min_separation_s apart and at least min(min_separation_s, 0.5 s) from
+ * itself, at least min_separation_s apart (unless the later one's rising edge exceeds
+ * twice the largest value over the 0.5 s before it: a forcing of its own, not the
+ * decaying response) and at least min(min_separation_s, 0.5 s) from
  * rail exit and burnout. An impulse's extent [t0_s, t1_s] runs from the first peak above
  * the threshold to the last one that is more than 10 % higher than the peak above the
  * threshold before it (the step at a pulse's end; the response's own peaks decay), both
@@ -214,7 +219,9 @@ struct imufreq_analyze_options {
 	double min_pfr_db;              /* the ridge tracker's peak-to-floor threshold; frames
 	                                   with no candidate above it are low_snr (default 10) */
 	double jump_cost_db_per_hz;     /* tracker cost of a frequency jump (default 20) */
-	double rail_length_m;           /* 0 (default): rail exit from the rates */
+	double rail_length_m;           /* 0 (default): the rocket file's (est.rocket's
+	                                   launch.rail_length_m) when it has one, else rail
+	                                   exit from the rates */
 	double impulse_sigma;           /* impulse detection threshold (default 8) */
 	double fit_window_s;            /* damped fit span after a disturbance (default 2 s) */
 	double t_end_s;                 /* analysis end (log time); NaN (default) = apogee, or
@@ -328,6 +335,8 @@ struct imufreq_analysis {
 	double *omega_pitch;             /* the pitch frequency used for resonance, rad/s */
 	struct imufreq_resonance *res;
 	size_t n_res;
+	double rail_length_m;            /* used: given, the rocket file's, or 0 (rates) */
+	const char *rail_length_source;  /* "given", "rocket file" or NULL (static text) */
 	struct imufreq_disturbance *dist;
 	size_t n_dist;
 	struct imufreq_fit *fits;

@@ -50,6 +50,9 @@
 #include "imufreq/prepare.h"
 #include "imufreq/rocket.h"
 
+/* A distance from the pad beyond any launch rail or tower (t_pad_clear_s below). */
+#define IMUFREQ_PAD_CLEAR_M 30.0
+
 struct imufreq_estimate_options {
 	double min_airspeed_mps;  /* angles masked below this airspeed (default 20 m/s) */
 	double wind_speed_mps;    /* constant wind speed (default 0) */
@@ -88,6 +91,8 @@ struct imufreq_estimate_options {
 	int keep_position;        /* 1 (default): keep pos_ned per row; 0: it is NULL (24
 	                             bytes a row less; everything else, apogee_alt_m
 	                             included, is the same) */
+	double rail_length_m;     /* > 0: t_rail_exit_s is when the distance from the pad
+	                             first reaches it (default 0: NaN) */
 	/*
 	 * The aerodynamic zero (estimate.c has the equations): a rocket without trim feels
 	 * a lateral specific force -Q (beta, alpha), Q = qbar S CN_alpha / m, with no other
@@ -153,6 +158,10 @@ struct imufreq_estimate {
 	double max_airspeed_mps, t_max_airspeed_s;
 	double apogee_alt_m;      /* estimator's height at apogee (NaN when none) */
 	double apogee_t_s;        /* vertical velocity crosses zero (NaN when not found) */
+	double t_rail_exit_s;     /* distance from the pad first >= options' rail_length_m
+	                             (log time; NaN without one or when never reached) */
+	double t_pad_clear_s;     /* distance from the pad first >= IMUFREQ_PAD_CLEAR_M:
+	                             beyond any rail or tower (NaN when never reached) */
 	/* Drift indicators. */
 	double baro_residual_rms_m;   /* rms(h_filter - h_baro) while the baro is used */
 	double baro_residual_max_m;

@@ -57,7 +57,7 @@ const char cmd_analyze_usage[] =
 	"  --roll-threshold R      mean |p| in rad/s above which frames count as rolling\n"
 	"                          (their lines labelled nutation/precession; default 1)\n"
 	"  --resonance-tol F       roll rate within F of the pitch frequency (default 0.1)\n"
-	"  --rail-length M         rail length for the rail-exit disturbance (default: from rates)\n"
+	"  --rail-length M         rail length for rail exit (default: --rocket's, or rates)\n"
 	"  --end T                 end of the analysed span, log time (default apogee)\n"
 	"events and estimator:\n"
 	"  --liftoff T, --burnout T, --apogee T   give event times (log time, s)\n"
