@@ -768,8 +768,9 @@ integrator failure, 2 for a bad option.
 		window a line is not separated from the frame's mean and trend (the main lobe
 		is two bins wide each side): a "peak" there is the leakage of a slow drift (the
 		spurious 1 Hz line between impulses of a 1 s window). Peaks are searched from
-		LO; those below the floor are dropped, and in a frame whose strongest peak lies
-		below it so is every peak more than 20 dB weaker (its sidelobes: Hann's first
+		half a bin (0.5 / window, or LO when lower), so that the drift below LO is seen
+		too; those below the floor are dropped, and so is every peak more than 20 dB
+		weaker than the frame's strongest one below it (its sidelobes: Hann's first
 		is 31.5 dB down), so such a frame is low_snr rather than a wrong line. For the
 		complex signal the strongest line below the floor on either side sets that
 		threshold for both modes (its sidelobes fall on both sides of it). Damped fits still look down to LO (their 2 s span

@@ -491,12 +491,15 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	 * The resolution floor: below min_cycles periods per window a line is not separated
 	 * from the frame's mean and trend (the Hann main lobe is 2 bins wide each side), so
 	 * a "peak" there is the leakage of a slow drift, not an oscillation. Both signals:
-	 * the peaks are searched over the band as given (search_lo_hz) and what lies below
-	 * the floor, at either sign for the complex signal, is dropped with its leakage
-	 * (imufreq_peak_table_resolve, imufreq_track_two_mode resolve_hz).
+	 * the peaks are searched from half a bin (or the band's low edge, when lower:
+	 * search_lo_hz), and what lies below the floor, at either sign for the complex
+	 * signal, is dropped with its leakage (imufreq_peak_table_resolve,
+	 * imufreq_track_two_mode resolve_hz). Searched from the band's edge (0.5 Hz), the
+	 * drift below it was never seen, and the first Hann sidelobe of a 2.75 s window's
+	 * drift, a steady line 1 Hz above it, was tracked through the last 8 s to apogee.
 	 */
 	a->band_lo_hz = fmax(o->band_lo_hz, o->min_cycles / o->window_s);
-	a->search_lo_hz = o->band_lo_hz;
+	a->search_lo_hz = fmin(o->band_lo_hz, 0.5 / o->window_s);
 	a->band_hi_hz = fmin(o->band_hi_hz, 0.45 * fs);
 	if (a->window_len < 8 || n < a->window_len) {
 		return warn(a, err, "too short to analyse: %zu samples in the analysed span, the "
@@ -553,8 +556,8 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	so.complex_input = a->complex_signal;
 	so.f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
 	so.f_max_hz = a->band_hi_hz;
-	/* Peaks over the band as given; below the resolution floor they are dropped with
-	 * their leakage after the tables are made (imufreq_peak_table_resolve, and for the
+	/* Peaks from search_lo_hz; below the resolution floor they are dropped with their
+	 * leakage after the tables are made (imufreq_peak_table_resolve, and for the
 	 * complex signal imufreq_track_two_mode_tables with resolve_hz). */
 	imufreq_peak_options_init(&pb.po);
 	pb.po.max_peaks = 6;

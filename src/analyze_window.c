@@ -138,14 +138,17 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 	struct imufreq_peak_options po;
 	imufreq_peak_options_init(&po);
 	po.max_peaks = 6;
-	po.f_lo_hz = o->band_lo_hz;
+	/* From half a bin: what lies below the floor is found to drop its leakage with it
+	 * (as the spectral stage does, analyze_run.c search_lo_hz). */
+	const double search_lo = fmin(o->band_lo_hz, 0.5 / wc->coarse_window_s);
+	po.f_lo_hz = search_lo;
 	po.f_hi_hz = band_hi;
 	if ((rc = imufreq_peak_table_compute(sg, &po, &pt[0], err)))
 		goto out;
 	size_t ntab = 1;
 	if (cplx) {
 		po.f_lo_hz = -band_hi;
-		po.f_hi_hz = -o->band_lo_hz;
+		po.f_hi_hz = -search_lo;
 		if ((rc = imufreq_peak_table_compute(sg, &po, &pt[1], err)))
 			goto out;
 		ntab = 2;

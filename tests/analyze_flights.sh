@@ -57,7 +57,12 @@ check "$T/jackpot.json" "jackpot: lift-off within 0.4 s before the M state (3337
 check "$T/jackpot.json" "jackpot: burnout within 0.2 s of the C state (3340.0 s)" 'abs(ev("burnout") - 3340.05) < 0.2'
 check "$T/jackpot.json" "jackpot: apogee within 1 s of the filter's maximum height" 'abs(ev("apogee") - 3354.9) < 1.0'
 check "$T/jackpot.json" "jackpot: apogee height within 3 % of 1403.9 m" 'abs(r["estimator"]["apogee_alt_m"] / 1403.9 - 1) < 0.03'
-check "$T/jackpot.json" "jackpot: a track" 'all(good(m) > 50 for m in r["track"])'
+# In the last 4 s before apogee the strongest lines lie at -0.45 and +0.6 Hz, below the
+# 2.12 s window's resolution floor (0.94 Hz); the weaker lines at -1.5 and +2 Hz there,
+# 21-25 dB under them, are taken as their leakage and not tracked (14 and 21 frames
+# fewer than when the search began at the band's 0.5 Hz edge and never saw the lines
+# below it): more than 40 frames a mode.
+check "$T/jackpot.json" "jackpot: a track" 'all(good(m) > 40 for m in r["track"])'
 # PSAS Launch 12 (ADIS16405 at about 807 Hz through samples/psas-l12.layout.json):
 # lift-off about 4.5 s after the first sample, CTI N2501 burn of about 6 s, pitch/yaw
 # spectra about 1.7 Hz early in coast drifting to 0.6 Hz (flights/psas_l12_2015/README.md).

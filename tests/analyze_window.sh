@@ -59,4 +59,27 @@ json "$T/chirp.json" "chirp: the window is the chirp bound 1 / sqrt(df/dt), unde
 "$IMUFREQ" analyze "$T/slow.csv" --signal gy --end 28 --window 1.7 -q -o "$T/given.json"
 json "$T/given.json" "--window 1.7: used as given, reported as given" \
 	'r["settings"]["window_s"] == 1.7 and r["settings"]["window_auto"] is False and r["stft"]["window_choice"]["binding"] == "given" and r["stft"]["window_choice"]["f_line_hz"] is None'
+
+# The drift below the band's edge. The paper rocket with two impulses (6 s and 12 s) and
+# nothing after: near apogee the pitch-over rate grows as the speed falls, a drift well
+# below 0.5 Hz. Searched only from the band's 0.5 Hz edge, it went unseen: the coarse
+# pass took its leakage at the edge for the median line (0.73 Hz, a 2.75 s window) and
+# the track followed its first sidelobe, a steady 1.0 Hz from 30 s to apogee, while the
+# truth's mode fell from 0.92 to 0.35 Hz.
+"$IMUFREQ" simulate "$IMUFREQ_SRC/samples/paper-rocket.json" -o "$T/drift.csv" \
+	--truth "$T/drift-truth.csv" --truth-every 10 --quiet --sensor tactical \
+	--impulse 6,0.2,50,y,0 --impulse 12,0.2,30,z,0
+"$IMUFREQ" analyze "$T/drift.csv" -q -o "$T/drift.json"
+ok $? "analyze the flight with a drift near apogee"
+JSON_DEFS="
+import bisect, csv, math
+rows = [l for l in open('$T/drift-truth.csv') if not l.startswith('#')]
+tr = list(csv.DictReader(rows))
+tt = [float(x['time_s']) for x in tr]
+def f_true(t):
+    return float(tr[min(bisect.bisect_left(tt, t), len(tt) - 1)]['omega_rad_s']) / (2 * math.pi)
+off = [(t, f) for m in r['track'] for t, f in zip(m['t_s'], m['freq_hz'])
+       if f is not None and t > 25 and abs(abs(f) / f_true(t) - 1) > 0.2]"
+json "$T/drift.json" "no line more than 20 % off the truth tracked after 25 s (the drift's sidelobe)" \
+	'not off'
 done_testing
