@@ -150,8 +150,10 @@ number, added keys do not. Top-level keys, in order:
 	above the threshold to the last one that rises 10 % over the peak before it, both within
 	0.5 s of the strongest,
 	since a rectangular pulse peaks at its onset and again at its end, the response's
-	peaks decay, and *t_s*, the strongest peak, may be either; *t_s* for rail exit and
-	burnout), *method*.
+	peaks decay, and *t_s*, the strongest peak, may be either; for an impulse found from
+	the lateral specific force (its *method* says so) from its first step to the last
+	within 0.5 s that reaches half the strongest; *t_s* for rail exit and burnout),
+	*method*.
 
 *damped_fits*
 	After each disturbance: *after*, *disturbance_t_s*, *t0_s*, *t1_s* (fitted span:

@@ -658,7 +658,9 @@ integrator failure, 2 for a bad option.
 	from the nutation and precession lines. Roll resonance: intervals where |p| is within *--resonance-tol*
 	of the pitch frequency (the mode turning with the roll for the complex signal), with
 	their durations. Disturbances (rail exit, burnout, impulses in the transverse angular
-	acceleration) take the frames whose window holds any part of them off the track
+	acceleration, and steps of the lateral specific force where the rates show none: a
+	force through the CG turns the rocket only through the angle of attack it builds)
+	take the frames whose window holds any part of them off the track
 	(flag disturbed; an impulse from its onset to its end: a body-fixed pulse turns with
 	the roll and forces a line near p), and are each followed by a damped-oscillation fit (matrix pencil refined
 	by nonlinear least squares) giving frequency, damping ratio and their standard

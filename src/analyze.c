@@ -330,6 +330,124 @@ static int fresh_forcing(const double *acc, const double *t, size_t j, double th
 	return acc[j] > 2 * before;
 }
 
+struct wsum {
+	double y, z;
+	long missing;
+};
+
+/* Adds (sign 1) or removes (-1) a row of f_y, f_z from a sliding sum. */
+static void wsum_add(struct wsum *s, double y, double z, int sign)
+{
+	if (!isfinite(y) || !isfinite(z)) {
+		s->missing += sign;
+		return;
+	}
+	s->y += sign * y;
+	s->z += sign * z;
+}
+
+/*
+ * Impulses the angular acceleration misses. A force through the CG (the simulator's
+ * impulse at the CG, a pulse of lift) moves the rates only through the angle of attack
+ * it builds over the pulse: the angular acceleration ramps and may stay under its
+ * threshold, while the lateral specific force steps. Its step detector: the difference
+ * of the 0.05 s means of f_y + i f_z after and before each row (0.05 s averages out motor
+ * vibration), against the same robust threshold. A peak above it is an impulse when it
+ * is a forcing of its own (fresh_forcing: the aerodynamic force of a decaying response
+ * steps too) and no disturbance already found lies within min_separation_s of it
+ * (rail_sep_s of rail exit and burnout); its extent runs to the last peak within
+ * rail_sep_s that reaches half the strongest there (a pulse's end steps back).
+ */
+static int lateral_impulses(const struct imufreq_prepared *p, size_t a, size_t b,
+                            double impulse_sigma, double min_separation_s, double rail_sep_s,
+                            struct imufreq_disturbance **d, size_t *n, size_t *cap)
+{
+	const double *fy = imufreq_series_data(p->uniform, IMUFREQ_CH_AY);
+	const double *fz = imufreq_series_data(p->uniform, IMUFREQ_CH_AZ);
+	size_t w = (size_t)lround(0.05 * p->rate_hz), m = b - a;
+	if (!fy || !fz || w < 1 || m < 4 * w + 16)
+		return IMUFREQ_OK;
+	double *step = malloc(m * sizeof *step);
+	if (!step)
+		return IMUFREQ_ENOMEM;
+	imufreq_mem_hint_huge(step, m * sizeof *step);
+	fy += a;
+	fz += a;
+	/* Sliding sums of the w rows before (j - w, j] and after (j, j + w] each row, and
+	 * their missing rows (a window holding one gives no value). */
+	struct wsum before = {0, 0, 0}, after = {0, 0, 0};
+	for (size_t k = 1; k <= w; k++)
+		wsum_add(&after, fy[k], fz[k], 1);
+	wsum_add(&before, fy[0], fz[0], 1);
+	const double scale = p->rate_hz / ((double)w * (double)w); /* mean difference / (w / fs) */
+	size_t ns = 0;
+	for (size_t j = 0; j < m; j++) {
+		if (j > 0) {
+			/* row j moves from after to before, j + w joins after, j - w leaves before */
+			wsum_add(&after, fy[j], fz[j], -1);
+			wsum_add(&before, fy[j], fz[j], 1);
+			if (j + w < m)
+				wsum_add(&after, fy[j + w], fz[j + w], 1);
+			if (j >= w)
+				wsum_add(&before, fy[j - w], fz[j - w], -1);
+		}
+		step[j] = MISSING;
+		if (j + 1 < w || j + w >= m || after.missing || before.missing)
+			continue;
+		double dy = after.y - before.y, dz = after.z - before.z;
+		step[j] = sqrt(dy * dy + dz * dz) * scale; /* specific forces: no overflow */
+		ns++;
+	}
+	struct dev_ctx dc = {step, MISSING};
+	double med = MISSING, mad = MISSING;
+	int rc = IMUFREQ_OK;
+	if (ns <= 16)
+		goto out;
+	if (imufreq_median_of(finite_dev, &dc, 0, m, &med, NULL) ||
+	    (dc.center = med, imufreq_median_of(finite_dev, &dc, 0, m, &mad, NULL))) {
+		rc = IMUFREQ_ENOMEM;
+		goto out;
+	}
+	double thr_s = fmax(med + impulse_sigma * 1.4826 * mad, 3 * med);
+	if (!(thr_s > 0))
+		goto out;
+	char how[128];
+	snprintf(how, sizeof how, "lateral specific-force step above %.3g m/s^3 (median + %.3g "
+	         "robust sigma), a force the rates do not show at once", thr_s, impulse_sigma);
+	const double *t = imufreq_series_time(p->uniform) + a;
+	for (size_t j = 1; j + 1 < m && !rc; j++) {
+		if (!(step[j] > thr_s) || !(step[j] >= step[j - 1]) || !(step[j] > step[j + 1]))
+			continue;
+		int near = 0;
+		for (size_t k = 0; k < *n && !near; k++) {
+			const struct imufreq_disturbance *o = &(*d)[k];
+			double sep = o->kind == IMUFREQ_DIST_IMPULSE ? min_separation_s : rail_sep_s;
+			near = t[j] > o->t0_s - sep && t[j] < o->t1_s + sep;
+		}
+		if (near || !fresh_forcing(step, t, j, thr_s))
+			continue;
+		size_t jb = j, jl = j;
+		for (size_t k = j + 1; k + 1 < m && t[k] - t[j] <= rail_sep_s; k++)
+			if (step[k] > step[jb])
+				jb = k;
+		for (size_t k = j + 1; k + 1 < m && t[k] - t[j] <= rail_sep_s; k++)
+			if (step[k] >= step[k - 1] && step[k] > step[k + 1] && step[k] >= 0.5 * step[jb])
+				jl = k;
+		if (*n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
+			break;
+		rc = push_dist(d, n, cap, IMUFREQ_DIST_IMPULSE, t[jb], how);
+		if (!rc) {
+			(*d)[*n - 1].t0_s = t[j];
+			(*d)[*n - 1].t1_s = t[jl] > t[jb] ? t[jl] : t[jb];
+		}
+		while (j + 1 < m && t[j + 1] - t[jb] < min_separation_s)
+			j++;
+	}
+out:
+	free(step);
+	return rc;
+}
+
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
                                  const struct imufreq_estimate *e, double t_from, double t_to,
                                  double rail_length_m, double impulse_sigma,
@@ -418,7 +536,7 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 		size_t lo = i >= a + half ? i - half : a, hi = i + half < b ? i + half : b - 1;
 		double dq = e->q[hi] - e->q[lo], dr = e->r[hi] - e->r[lo];
 		double dt = t[hi] - t[lo];
-		acc[j] = dt > 0 ? hypot(dq, dr) / dt : MISSING;
+		acc[j] = dt > 0 ? sqrt(dq * dq + dr * dr) / dt : MISSING; /* rates: no overflow */
 		if (isfinite(acc[j]))
 			ns++;
 	}
@@ -508,6 +626,9 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 		}
 	}
 	free(acc);
+	if (!rc)
+		rc = lateral_impulses(p, a, b, impulse_sigma, min_separation_s, rail_burnout_sep_s,
+		                      &d, &n, &cap);
 	if (rc) {
 		free(d);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");

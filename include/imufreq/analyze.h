@@ -175,7 +175,14 @@ struct imufreq_disturbance {
  * rail exit and burnout. An impulse's extent [t0_s, t1_s] runs from the first peak above
  * the threshold to the last one that is more than 10 % higher than the peak above the
  * threshold before it (the step at a pulse's end; the response's own peaks decay), both
- * within min(min_separation_s, 0.5 s) of the strongest peak t_s.
+ * within min(min_separation_s, 0.5 s) of the strongest peak t_s. Then the impulses the
+ * angular acceleration misses (a force through the CG turns the rocket only through the
+ * angle of attack it builds): steps of the lateral specific force f_y + i f_z (the
+ * difference of its 0.05 s means after and before each row) above impulse_sigma robust
+ * standard deviations of themselves, a forcing of their own (more than twice the largest
+ * step over the 0.5 s before), and min_separation_s from every impulse found (0.5 s from
+ * rail exit and burnout); such an impulse's extent runs from that peak to the last one
+ * within 0.5 s that reaches half the strongest there.
  * Sorted by time; *out malloc'd.
  */
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
