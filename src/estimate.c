@@ -780,11 +780,11 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			out->pos_ned[3 * i + k] = x[k];
 		if (i == ia_given)
 			down_given = x[2];
-		if (!isfinite(t_clear)) {
+		if (!isfinite(t_clear) || (!isfinite(t_rail) && rail2 < HUGE_VAL)) {
 			double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
 			if (!isfinite(t_rail) && d2 >= rail2)
 				t_rail = t[i];
-			if (d2 >= clear2)
+			if (!isfinite(t_clear) && d2 >= clear2)
 				t_clear = t[i];
 		}
 		if (i == i_apo_est)
