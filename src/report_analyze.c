@@ -412,12 +412,22 @@ int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a)
 				good += ok;
 			}
 			double med = median_finite(fr, a->n_frames, tmp);
-			fprintf(fp, "track %s: %zu of %zu frames on the ridge, median %.3f Hz "
-			        "(%.2f rad/s)\n", mode_name(a, m), good, a->n_frames, med, 2 * M_PI * med);
+			if (good)
+				fprintf(fp, "track %s: %zu of %zu frames on the ridge, median %.3f Hz "
+				        "(%.2f rad/s)\n", mode_name(a, m), good, a->n_frames, med,
+				        2 * M_PI * med);
+			else
+				fprintf(fp, "track %s: 0 of %zu frames on the ridge\n", mode_name(a, m),
+				        a->n_frames);
 		}
 		if (a->complex_signal) {
 			double on = median_finite(a->omega_n, a->n_frames, tmp);
-			fprintf(fp, "omega_n = sqrt(-w1 w2): median %.2f rad/s (%.3f Hz)\n", on, on / (2 * M_PI));
+			if (isfinite(on))
+				fprintf(fp, "omega_n = sqrt(-w1 w2): median %.2f rad/s (%.3f Hz)\n", on,
+				        on / (2 * M_PI));
+			else
+				fprintf(fp, "omega_n = sqrt(-w1 w2): no frame with both modes above the "
+				        "noise\n");
 		}
 		free(tmp);
 	}
