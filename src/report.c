@@ -155,7 +155,9 @@ int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long lon
 	if (!fp) {
 		int e = errno;
 		close(fd);
-		return imufreq_error_set(err, IMUFREQ_EIO, "cannot read '%s': %s", path, strerror(e));
+		/* Out of memory is the run's failure, not a property of the input. */
+		return imufreq_error_set(err, e == ENOMEM ? IMUFREQ_ENOMEM : IMUFREQ_EIO,
+		                         "cannot read '%s': %s", path, strerror(e));
 	}
 	struct sha256_ctx c;
 	sha256_init(&c);
@@ -198,7 +200,10 @@ int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_s
 	char hex[65];
 	unsigned long long size = 0;
 	struct imufreq_error e2 = {0};
-	if (imufreq_report_sha256_file(path, hex, &size, &e2) == IMUFREQ_OK) {
+	int hrc = imufreq_report_sha256_file(path, hex, &size, &e2);
+	if (hrc == IMUFREQ_ENOMEM)
+		return IMUFREQ_ENOMEM;
+	if (hrc == IMUFREQ_OK) {
 		TRY(imufreq_report_add_number(in, "size_bytes", (double)size, NULL));
 		TRY(imufreq_report_add_string(in, "sha256", hex, NULL));
 	} else {
