@@ -330,6 +330,30 @@ static int fresh_forcing(const double *acc, const double *t, size_t j, double th
 	return acc[j] > 2 * before;
 }
 
+/*
+ * The impulse threshold over the finite v[0..m-1] (ns of them): the median plus sigma
+ * robust standard deviations (1.4826 x the median absolute deviation), and at least 3
+ * times the median (a steady oscillation's nearly constant value, whose tiny spread must
+ * not make every wiggle an impulse). The medians are exact without a sorted copy
+ * (median.h; a full sort of an hour at 1 kHz, twice, once took most of the disturbance
+ * stage). *thr is NaN with 16 values or fewer; returns IMUFREQ_ENOMEM or OK.
+ */
+static int robust_threshold(const double *v, size_t m, size_t ns, double sigma, double *thr)
+{
+	*thr = MISSING;
+	if (ns <= 16)
+		return IMUFREQ_OK;
+	struct dev_ctx dc = {v, MISSING};
+	double med = MISSING, mad = MISSING;
+	if (imufreq_median_of(finite_dev, &dc, 0, m, &med, NULL))
+		return IMUFREQ_ENOMEM;
+	dc.center = med;
+	if (imufreq_median_of(finite_dev, &dc, 0, m, &mad, NULL))
+		return IMUFREQ_ENOMEM;
+	*thr = fmax(med + sigma * 1.4826 * mad, 3 * med);
+	return IMUFREQ_OK;
+}
+
 struct wsum {
 	double y, z;
 	long missing;
@@ -398,18 +422,9 @@ static int lateral_impulses(const struct imufreq_prepared *p, size_t a, size_t b
 		step[j] = sqrt(dy * dy + dz * dz) * scale; /* specific forces: no overflow */
 		ns++;
 	}
-	struct dev_ctx dc = {step, MISSING};
-	double med = MISSING, mad = MISSING;
-	int rc = IMUFREQ_OK;
-	if (ns <= 16)
-		goto out;
-	if (imufreq_median_of(finite_dev, &dc, 0, m, &med, NULL) ||
-	    (dc.center = med, imufreq_median_of(finite_dev, &dc, 0, m, &mad, NULL))) {
-		rc = IMUFREQ_ENOMEM;
-		goto out;
-	}
-	double thr_s = fmax(med + impulse_sigma * 1.4826 * mad, 3 * med);
-	if (!(thr_s > 0))
+	double thr_s;
+	int rc = robust_threshold(step, m, ns, impulse_sigma, &thr_s);
+	if (rc || !(thr_s > 0))
 		goto out;
 	char how[128];
 	snprintf(how, sizeof how, "lateral specific-force step above %.3g m/s^3 (median + %.3g "
@@ -540,21 +555,9 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 		if (isfinite(acc[j]))
 			ns++;
 	}
-	/* The median and the median absolute deviation of the finite acc (median.h: exact,
-	 * without a sorted copy; a full sort of an hour at 1 kHz, twice, once took most of
-	 * the disturbance stage). */
-	struct dev_ctx dc = {acc, MISSING};
-	double med = MISSING, mad = MISSING;
-	if (ns > 16 && imufreq_median_of(finite_dev, &dc, 0, m, &med, NULL))
-		rc = IMUFREQ_ENOMEM;
-	dc.center = med;
-	if (ns > 16 && !rc && imufreq_median_of(finite_dev, &dc, 0, m, &mad, NULL))
-		rc = IMUFREQ_ENOMEM;
-	if (ns > 16 && !rc) {
-		double sig = 1.4826 * mad;
-		/* At least 3 times the median too: a steady oscillation has a nearly constant
-		 * angular acceleration, whose tiny spread must not make every wiggle an impulse. */
-		double thr = fmax(med + impulse_sigma * sig, 3 * med);
+	double thr;
+	rc = robust_threshold(acc, m, ns, impulse_sigma, &thr);
+	if (!rc && ns > 16) {
 		snprintf(how, sizeof how, "transverse angular acceleration peak above %.3g rad/s^2 "
 		         "(median + %.3g robust sigma)", thr, impulse_sigma);
 		double last = -HUGE_VAL;
