@@ -1,60 +1,8 @@
-# libimufreq: one line per module source.
-lib_sources = files(
-  'error.c',
-  'outfile.c',
-  'series.c',
-  'json_internal.c',
-)
-# Each block below belongs to one module group; add lines inside your own block.
-# -- ingest: csv, log dispatch, events
-lib_sources += files('log.c', 'log_csv.c', 'logstats.c', 'events.c')
-
-# -- ingest: binary formats, writers
-lib_sources += files(
-  'imfb.c',
-  'layout.c',
-  'log_bin.c',
-  'logwrite.c',
-  'readall.c',
-)
-
-# -- theory: rocket file, atmosphere, thrust curves, trajectories, point mass
-lib_sources += files(
-  'atmosphere.c',
-  'eng.c',
-  'pointmass.c',
-  'rocket.c',
-  'rocket_geometry.c',
-  'theory.c',
-  'trajectory.c',
-)
-
-# -- aero
-lib_sources += files('aero.c', 'aero_json.c')
-
-# -- simulate
-lib_sources += files(
-  'sim.c',
-  'sim_rocket.c',
-  'sim_sensor.c',
-  'sim_truth.c',
-)
-
-# -- spectral: stft, peak, track, fit
-lib_sources += files('stft.c', 'peak.c', 'track.c', 'dampfit.c')
-
-# -- analyze: prepare, estimate, report
-lib_sources += files('prepare.c', 'estimate.c', 'report.c', 'analyze.c', 'analyze_run.c',
-                     'analyze_window.c',
-                     'report_analyze.c', 'mem.c', 'median.c')
-
-# -- plot, compare
-lib_sources += files(
-  'plot.c',
-  'plot_figures.c',
-  'plot_analysis.c',
-  'compare.c',
-)
+# libimufreq, one folder per stage of DESIGN.md's data flow. Each folder builds a static
+# archive with its own private headers; the shared library is the union of them. Folders
+# depend one way, from the commands down to the core:
+#   core <- ingest, rocket <- aero, theory, sim <- estimate <- spectral <- analyze
+#        <- compare <- report, plot
 # fontconfig (already pulled in by cairo) only so that imufreq_plot_release_caches() can
 # call FcFini() for leak checkers.
 fontconfig_dep = dependency('fontconfig', required: false)
@@ -64,15 +12,27 @@ if cairo_dep.found() and fontconfig_dep.found()
 endif
 
 
-libimufreq = library('imufreq', lib_sources,
-  include_directories: inc,
-  dependencies: [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep],
+lib_deps = [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep]
+lib_c_args = []
+stage_core_inc = include_directories('core')
+stage_libs = []
+stage_incs = []
+foreach stage : ['core', 'ingest', 'rocket', 'aero', 'theory', 'sim', 'estimate', 'spectral',
+                 'analyze', 'compare', 'report', 'plot']
+  subdir(stage)
+endforeach
+
+libimufreq = library('imufreq',
+  link_whole: stage_libs,
+  dependencies: lib_deps,
   version: meson.project_version(),
   install: true)
 
 imufreq_dep = declare_dependency(link_with: libimufreq,
   include_directories: inc,
-  dependencies: [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep])
+  dependencies: lib_deps)
+# White-box unit tests and fuzz targets may include a stage's private headers.
+imufreq_internal_inc = [inc] + stage_incs
 
 install_subdir('../include/imufreq', install_dir: get_option('includedir'))
 

@@ -64,7 +64,7 @@ unit_tests += [
 ]
 
 foreach t : unit_tests
-  exe = executable(t, t + '.c', dependencies: imufreq_dep, include_directories: inc)
+  exe = executable(t, t + '.c', dependencies: imufreq_dep, include_directories: imufreq_internal_inc)
   test(t, exe, protocol: 'tap', suite: 'unit', env: test_env, timeout: 300)
 endforeach
 

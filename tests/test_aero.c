@@ -13,7 +13,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
 
-#include "aero_json.h"
+#include "geometry_json.h"
 #include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 #include "imufreq/theory.h"

@@ -134,4 +134,9 @@ void imufreq_prepare_release(struct imufreq_prepared *p);
  * pad, else baro altitude relative to the pad; NaN when neither is there. */
 double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i);
 
+/* First row of the uniform series at or after t (the last row when t is past the end). */
+size_t imufreq_prepare_row_at(const struct imufreq_prepared *p, double t);
+/* Index of the segment holding uniform row `row`. */
+size_t imufreq_prepare_segment_of(const struct imufreq_prepared *p, size_t row);
+
 #endif

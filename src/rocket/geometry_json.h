@@ -1,5 +1,5 @@
 /*
- * aero_json.h (internal): the "geometry" object of the rocket file (imufreq-rocket(5)).
+ * geometry_json.h (internal): the "geometry" object of the rocket file (imufreq-rocket(5)).
  */
 #ifndef IMUFREQ_AERO_JSON_H
 #define IMUFREQ_AERO_JSON_H

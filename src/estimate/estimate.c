@@ -14,7 +14,7 @@
 
 #include "imufreq/estimate.h"
 #include "mem.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 #include "cmplx.h"
 
 #define MISSING ((double)NAN)

@@ -19,7 +19,7 @@
 #include "imufreq/events.h"
 #include "imufreq/prepare.h"
 #include "median.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 
 #define G0 9.80665
 #define MISSING ((double)NAN)

@@ -16,7 +16,7 @@
 #include "imufreq/analyze.h"
 #include "imufreq/plot.h"
 #include "imufreq/stft.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 
 static double *take(struct imufreq_plot_store *st, size_t n)
 {

@@ -16,7 +16,7 @@
 #include "imufreq/analyze.h"
 #include "median.h"
 #include "mem.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 
 #define MISSING ((double)NAN)
 

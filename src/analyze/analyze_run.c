@@ -24,7 +24,7 @@
 #include "analyze_internal.h"
 #include "cmplx.h"
 #include "mem.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 
 #define MISSING ((double)NAN)
 

@@ -1,6 +1,6 @@
 /*
  * rocket_geometry.c: the rocket file's "geometry" section (rocket_geometry_hook, see
- * rocket_internal.h): parse it (aero_json.c), keep it, and compute the coefficient tables
+ * rocket_internal.h): parse it (geometry_json.c), keep it, and compute the coefficient tables
  * the file's "aero" section does not give.
  *
  * Moment reference: one table cannot follow the CG as propellant burns, and the rocket
@@ -15,7 +15,7 @@
 
 #include <gsl/gsl_math.h>
 
-#include "aero_json.h"
+#include "geometry_json.h"
 #include "imufreq/aero.h"
 #include "imufreq/atmosphere.h"
 #include "rocket_internal.h"

@@ -1,5 +1,5 @@
 /*
- * aero_json.c: the rocket file's "geometry" object (schema in imufreq-rocket(5)).
+ * geometry_json.c: the rocket file's "geometry" object (schema in imufreq-rocket(5)).
  * Every error names the JSON path; unknown keys are errors so that a misspelt key
  * ("root_cord_m") is not silently replaced by a default.
  */
@@ -10,7 +10,7 @@
 
 #include <gsl/gsl_math.h>
 
-#include "aero_json.h"
+#include "geometry_json.h"
 
 /* "notes": a string or an array of strings, allowed in every object (as in the rest of the
  * rocket file) and ignored. */

@@ -18,7 +18,7 @@
 #include "imufreq/analyze.h"
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
-#include "prepare_internal.h"
+#include "imufreq/prepare.h"
 
 /* The strongest free line of coarse frame f (both tables for a complex signal): the
  * candidate of largest peak-to-floor ratio at or above min_pfr_db that is not a line at

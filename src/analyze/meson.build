@@ -1,0 +1,15 @@
+# analyze: the analyze pipeline: window choice, disturbances, tracks and fits of a flight.
+# Headers in this folder are private to it; what crosses folders is in include/imufreq/.
+stage_analyze = static_library('stage_analyze',
+  files(
+    'analyze.c',
+    'analyze_run.c',
+    'analyze_window.c',
+  ),
+  include_directories: [inc, stage_core_inc, include_directories('.')],
+  dependencies: lib_deps,
+  c_args: lib_c_args,
+  pic: true,
+  install: false)
+stage_libs += stage_analyze
+stage_incs += include_directories('.')

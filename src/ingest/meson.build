@@ -1,0 +1,19 @@
+# ingest: logs in and out: CSV and binary readers, imfb, layouts, the log writer, channel statistics.
+# Headers in this folder are private to it; what crosses folders is in include/imufreq/.
+stage_ingest = static_library('stage_ingest',
+  files(
+    'imfb.c',
+    'layout.c',
+    'log.c',
+    'log_bin.c',
+    'log_csv.c',
+    'logstats.c',
+    'logwrite.c',
+  ),
+  include_directories: [inc, stage_core_inc, include_directories('.')],
+  dependencies: lib_deps,
+  c_args: lib_c_args,
+  pic: true,
+  install: false)
+stage_libs += stage_ingest
+stage_incs += include_directories('.')
