@@ -13,7 +13,8 @@ endif
 
 
 lib_deps = [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep]
-lib_c_args = []
+# Only what include/imufreq/ marks IMUFREQ_API is exported from the shared library.
+lib_c_args = ['-fvisibility=hidden']
 stage_core_inc = include_directories('core')
 stage_libs = []
 stage_incs = []
@@ -31,8 +32,13 @@ libimufreq = library('imufreq',
 imufreq_dep = declare_dependency(link_with: libimufreq,
   include_directories: inc,
   dependencies: lib_deps)
-# White-box unit tests and fuzz targets may include a stage's private headers.
+# White-box unit tests may include a stage's private headers and call internal functions:
+# they link the stages' archives, not the shared library (which exports the API only).
 imufreq_internal_inc = [inc] + stage_incs
+libimufreq_internal = static_library('imufreq_internal', link_whole: stage_libs,
+  dependencies: lib_deps, install: false)
+imufreq_internal_dep = declare_dependency(link_with: libimufreq_internal,
+  include_directories: imufreq_internal_inc, dependencies: lib_deps)
 
 install_subdir('../include/imufreq', install_dir: get_option('includedir'))
 

@@ -63,8 +63,12 @@ unit_tests += [
   'test_plot_analysis',
 ]
 
+# Unit tests link the shared library, so that they use the exported API only; the
+# white-box ones (they call a stage's internal functions) link the stages' archives.
+white_box_tests = ['test_aero', 'test_estimate', 'test_median']
 foreach t : unit_tests
-  exe = executable(t, t + '.c', dependencies: imufreq_dep, include_directories: imufreq_internal_inc)
+  exe = executable(t, t + '.c', include_directories: imufreq_internal_inc,
+    dependencies: t in white_box_tests ? imufreq_internal_dep : imufreq_dep)
   test(t, exe, protocol: 'tap', suite: 'unit', env: test_env, timeout: 300)
 endforeach
 
@@ -115,6 +119,11 @@ foreach t : cli_tests
   test(t, sh, args: [files(t)], suite: 'cli', env: test_env, protocol: 'tap',
        depends: imufreq_exe, timeout: 300)
 endforeach
+
+api_env = test_env
+api_env.set('IMUFREQ_LIB', libimufreq.full_path())
+test('public_api.sh', sh, args: [files('public_api.sh')], suite: 'unit', env: api_env,
+     protocol: 'tap', depends: libimufreq)
 
 test('man_matches_help', py, args: [files('check_man_help.py')], suite: 'cli',
      env: test_env, depends: imufreq_exe)

@@ -20,6 +20,7 @@
 #include "imufreq/estimate.h"
 #include "imufreq/prepare.h"
 #include "imufreq/report.h"
+#include "jsonw.h"
 #include "tap.h"
 
 #include "synth_flight.h"

@@ -24,6 +24,8 @@
 #ifndef IMUFREQ_AERO_H
 #define IMUFREQ_AERO_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/rocket.h"
@@ -101,18 +103,18 @@ struct imufreq_aero_geometry {
 };
 
 /* Zero the geometry (no body sections, no fins, default models). */
-void imufreq_aero_geometry_init(struct imufreq_aero_geometry *g);
+IMUFREQ_API void imufreq_aero_geometry_init(struct imufreq_aero_geometry *g);
 
 /*
  * Validate: positive lengths, fins on the body, diameters consistent... Messages name the
  * field relative to the geometry, e.g. "fins[0].root_chord_m: must be positive (got -1)".
  * Returns IMUFREQ_OK or IMUFREQ_EINVAL.
  */
-int imufreq_aero_geometry_check(const struct imufreq_aero_geometry *g, struct imufreq_error *err);
+IMUFREQ_API int imufreq_aero_geometry_check(const struct imufreq_aero_geometry *g, struct imufreq_error *err);
 
 /* Overall length (nose tip to base) and largest body diameter, m. */
-double imufreq_aero_geometry_length(const struct imufreq_aero_geometry *g);
-double imufreq_aero_geometry_max_diameter(const struct imufreq_aero_geometry *g);
+IMUFREQ_API double imufreq_aero_geometry_length(const struct imufreq_aero_geometry *g);
+IMUFREQ_API double imufreq_aero_geometry_max_diameter(const struct imufreq_aero_geometry *g);
 
 /* Flight condition and reference quantities. */
 struct imufreq_aero_conditions {
@@ -125,7 +127,7 @@ struct imufreq_aero_conditions {
 };
 
 /* Sea-level standard values, x_ref_m = NaN (the caller must set it), d_ref_m = 0. */
-void imufreq_aero_conditions_init(struct imufreq_aero_conditions *c);
+IMUFREQ_API void imufreq_aero_conditions_init(struct imufreq_aero_conditions *c);
 
 struct imufreq_aero_result {
 	double mach;
@@ -155,7 +157,7 @@ struct imufreq_aero_result {
  * Coefficients at one Mach number (0 <= mach <= IMUFREQ_AERO_MAX_MACH). The geometry is
  * validated first. Returns IMUFREQ_OK, or IMUFREQ_EINVAL with a message.
  */
-int imufreq_aero_compute(const struct imufreq_aero_geometry *g, double mach,
+IMUFREQ_API int imufreq_aero_compute(const struct imufreq_aero_geometry *g, double mach,
                          const struct imufreq_aero_conditions *c,
                          struct imufreq_aero_result *out, struct imufreq_error *err);
 
@@ -163,7 +165,7 @@ int imufreq_aero_compute(const struct imufreq_aero_geometry *g, double mach,
  * The same over n Mach numbers (any order), out[n] owned by the caller. The geometry is
  * analysed once, so a table costs little more than its points.
  */
-int imufreq_aero_table(const struct imufreq_aero_geometry *g, const double *mach, size_t n,
+IMUFREQ_API int imufreq_aero_table(const struct imufreq_aero_geometry *g, const double *mach, size_t n,
                        const struct imufreq_aero_conditions *c,
                        struct imufreq_aero_result *out, struct imufreq_error *err);
 
@@ -171,17 +173,17 @@ int imufreq_aero_table(const struct imufreq_aero_geometry *g, const double *mach
  * Move the moment reference of a result to x_new_m (exact for linear coefficients):
  * cn_q and cm_q pick up the alpha terms, cm_alphadot the cn_alphadot term.
  */
-void imufreq_aero_transfer(const struct imufreq_aero_result *in, double x_new_m,
+IMUFREQ_API void imufreq_aero_transfer(const struct imufreq_aero_result *in, double x_new_m,
                            struct imufreq_aero_result *out);
 
 /*
  * Refer a result to another reference area and length (a rocket file's reference section
  * may give both): forces scale with S, moments with S l, rate derivatives with S l^2.
  */
-void imufreq_aero_rescale(struct imufreq_aero_result *r, double s_ref_m2, double l_ref_m);
+IMUFREQ_API void imufreq_aero_rescale(struct imufreq_aero_result *r, double s_ref_m2, double l_ref_m);
 
 /* Fill the rocket file's coefficient struct (cm_q and cm_alphadot about r->x_ref_m). */
-void imufreq_aero_to_coeffs(const struct imufreq_aero_result *r, struct imufreq_aero_coeffs *out);
+IMUFREQ_API void imufreq_aero_to_coeffs(const struct imufreq_aero_result *r, struct imufreq_aero_coeffs *out);
 
 /* ---- the rocket file (imufreq-rocket(5), section geometry) ---- */
 
@@ -205,7 +207,7 @@ enum imufreq_aero_coeff_bits {
  */
 
 /* The rocket's geometry; IMUFREQ_ENODATA (and a message) when the file has none. */
-int imufreq_aero_rocket_geometry(const struct imufreq_rocket *r,
+IMUFREQ_API int imufreq_aero_rocket_geometry(const struct imufreq_rocket *r,
                                  struct imufreq_aero_geometry *out, struct imufreq_error *err);
 
 /*
@@ -214,7 +216,7 @@ int imufreq_aero_rocket_geometry(const struct imufreq_rocket *r,
  * flight) or NaN without a mass section, and the Reynolds number per Mach from the
  * standard atmosphere at the launch-site altitude.
  */
-void imufreq_aero_rocket_conditions(const struct imufreq_rocket *r,
+IMUFREQ_API void imufreq_aero_rocket_conditions(const struct imufreq_rocket *r,
                                     struct imufreq_aero_conditions *c);
 
 /*
@@ -224,20 +226,20 @@ void imufreq_aero_rocket_conditions(const struct imufreq_rocket *r,
  * the tables made about the burnout CG. Tables the file gives are returned as they are.
  * Costs one geometry evaluation (a few microseconds) when it applies.
  */
-int imufreq_aero_rocket_at(const struct imufreq_rocket *r, double mach, double x_cg_m,
+IMUFREQ_API int imufreq_aero_rocket_at(const struct imufreq_rocket *r, double mach, double x_cg_m,
                            struct imufreq_aero_coeffs *out, struct imufreq_error *err);
 
 /* Bits of enum imufreq_aero_coeff_bits for the tables that were computed from geometry. */
-unsigned imufreq_aero_rocket_computed(const struct imufreq_rocket *r);
+IMUFREQ_API unsigned imufreq_aero_rocket_computed(const struct imufreq_rocket *r);
 
 /*
  * One line for a CLI: "cn_alpha, x_cp_m, ... computed from geometry (moments about
  * x = 1.126 m)" or "" when nothing was computed. Truncated to fit n bytes.
  */
-void imufreq_aero_rocket_describe(const struct imufreq_rocket *r, char *buf, size_t n);
+IMUFREQ_API void imufreq_aero_rocket_describe(const struct imufreq_rocket *r, char *buf, size_t n);
 
 /* Names of the enums as in the rocket file ("ogive", "double_wedge"...). */
-const char *imufreq_aero_nose_name(enum imufreq_aero_nose_shape s);
-const char *imufreq_aero_section_name(enum imufreq_aero_fin_section s);
+IMUFREQ_API const char *imufreq_aero_nose_name(enum imufreq_aero_nose_shape s);
+IMUFREQ_API const char *imufreq_aero_section_name(enum imufreq_aero_fin_section s);
 
 #endif

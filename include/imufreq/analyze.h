@@ -15,6 +15,8 @@
 #ifndef IMUFREQ_ANALYZE_H
 #define IMUFREQ_ANALYZE_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/dampfit.h"
 #include "imufreq/error.h"
@@ -40,17 +42,17 @@ enum imufreq_signal {
 
 /* "auto", "beta", "alpha", "gx", "gy", "gz", "ay", "az", "complex", "rates"; lookup -1 if
  * unknown. */
-const char *imufreq_signal_name(enum imufreq_signal s);
-int imufreq_signal_from_name(const char *name);
+IMUFREQ_API const char *imufreq_signal_name(enum imufreq_signal s);
+IMUFREQ_API int imufreq_signal_from_name(const char *name);
 /* 1 for the two-sided non-rolling-frame signals (complex, rates). */
-int imufreq_signal_is_complex(enum imufreq_signal s);
+IMUFREQ_API int imufreq_signal_is_complex(enum imufreq_signal s);
 
 /*
  * The analysed signal over rows [i0, i1) of the uniform series: re[] (and im[] for the
  * complex signal), NaN where undefined. re/im must hold i1 - i0 values; im is ignored
  * (may be NULL) for real signals. EINVAL for AUTO (resolve it first) or a missing channel.
  */
-int imufreq_analyze_signal(const struct imufreq_prepared *p, const struct imufreq_estimate *e,
+IMUFREQ_API int imufreq_analyze_signal(const struct imufreq_prepared *p, const struct imufreq_estimate *e,
                            enum imufreq_signal sig, size_t i0, size_t i1, double *re,
                            double *im, struct imufreq_error *err);
 /*
@@ -58,7 +60,7 @@ int imufreq_analyze_signal(const struct imufreq_prepared *p, const struct imufre
  * caller can use it in place instead of copying it; NULL for the complex signal, AUTO, or
  * a channel the log does not have (imufreq_analyze_signal then says why).
  */
-const double *imufreq_analyze_signal_data(const struct imufreq_prepared *p,
+IMUFREQ_API const double *imufreq_analyze_signal_data(const struct imufreq_prepared *p,
                                           const struct imufreq_estimate *e,
                                           enum imufreq_signal sig);
 
@@ -75,7 +77,7 @@ const double *imufreq_analyze_signal_data(const struct imufreq_prepared *p,
  * a frame sees the same signal whatever the extraction range. trim_rows < 3 or a real
  * signal: as imufreq_analyze_signal.
  */
-int imufreq_analyze_signal_trim(const struct imufreq_prepared *p,
+IMUFREQ_API int imufreq_analyze_signal_trim(const struct imufreq_prepared *p,
                                 const struct imufreq_estimate *e, enum imufreq_signal sig,
                                 size_t i0, size_t i1, size_t trim_rows, double *re,
                                 double *im, struct imufreq_error *err);
@@ -102,14 +104,14 @@ enum imufreq_mode_label {
 };
 #define IMUFREQ_MODE_LABEL_COUNT 6
 /* "none", "short_period", "nutation", "precession", "roll_line", "body_line". */
-const char *imufreq_mode_label_name(enum imufreq_mode_label m);
+IMUFREQ_API const char *imufreq_mode_label_name(enum imufreq_mode_label m);
 /*
  * Label a line of frequency f_hz (signed for a complex signal) seen in a frame whose mean
  * roll rate is p_rad_s: complex_nr says the signal is complex and in the non-rolling
  * frame; rolling says |p| is above the roll threshold; res_hz is the frequency resolution
  * (one over the window). NaN f_hz gives NONE.
  */
-enum imufreq_mode_label imufreq_analyze_label(double f_hz, double p_rad_s, int complex_nr,
+IMUFREQ_API enum imufreq_mode_label imufreq_analyze_label(double f_hz, double p_rad_s, int complex_nr,
                                               int rolling, double res_hz);
 
 /* A time interval where the roll rate came within tol of the pitch frequency. */
@@ -126,7 +128,7 @@ struct imufreq_resonance {
  * without omega ends a run. Its duration is from the first to the last frame time plus
  * one hop (hop_s), so one frame lasts one hop. *out is malloc'd (free()), *n_out its length.
  */
-int imufreq_analyze_resonance(const double *t, const double *p, const double *omega,
+IMUFREQ_API int imufreq_analyze_resonance(const double *t, const double *p, const double *omega,
                               size_t n, double tol, double hop_s,
                               struct imufreq_resonance **out, size_t *n_out,
                               struct imufreq_error *err);
@@ -136,7 +138,7 @@ int imufreq_analyze_resonance(const double *t, const double *p, const double *om
  * (slow): omega_n = sqrt(-w1 w2), P = w1 + w2 (= p Ix/Iy). NaN when the signs are not
  * opposite or a value is missing.
  */
-void imufreq_analyze_modes(double w1, double w2, double *omega_n, double *gyro_p);
+IMUFREQ_API void imufreq_analyze_modes(double w1, double w2, double *omega_n, double *gyro_p);
 
 /* Disturbances listed (and fitted) at most, in time order. */
 #define IMUFREQ_ANALYZE_MAX_DISTURBANCES 40
@@ -147,7 +149,7 @@ enum imufreq_disturbance_kind {
 	IMUFREQ_DIST_BURNOUT,
 	IMUFREQ_DIST_IMPULSE,
 };
-const char *imufreq_disturbance_name(enum imufreq_disturbance_kind k);
+IMUFREQ_API const char *imufreq_disturbance_name(enum imufreq_disturbance_kind k);
 
 struct imufreq_disturbance {
 	enum imufreq_disturbance_kind kind;
@@ -185,7 +187,7 @@ struct imufreq_disturbance {
  * within 0.5 s that reaches half the strongest there.
  * Sorted by time; *out malloc'd.
  */
-int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
+IMUFREQ_API int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
                                  const struct imufreq_estimate *e, double t_from, double t_to,
                                  double rail_length_m, double impulse_sigma,
                                  double min_separation_s,
@@ -241,7 +243,7 @@ struct imufreq_analyze_options {
 	                                   and the rest of the summary are the same */
 };
 
-void imufreq_analyze_options_init(struct imufreq_analyze_options *o);
+IMUFREQ_API void imufreq_analyze_options_init(struct imufreq_analyze_options *o);
 
 /* One frame of a tracked mode. */
 struct imufreq_analysis_point {
@@ -364,14 +366,14 @@ struct imufreq_analysis {
  * or 0 with "rejected: ..." written to why (whylen bytes). A forced response (constant
  * amplitude), a growing one, or a transient that decays within a cycle fails.
  */
-int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
+IMUFREQ_API int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
                               const struct imufreq_dampfit_result *r, double span_s,
                               double data_rms, double f_track_hz, char *why, size_t whylen);
 
 /* Run everything on log (not modified). On failure *out is released. */
-int imufreq_analyze_run(const struct imufreq_series *log,
+IMUFREQ_API int imufreq_analyze_run(const struct imufreq_series *log,
                         const struct imufreq_analyze_options *o,
                         struct imufreq_analysis *out, struct imufreq_error *err);
-void imufreq_analyze_release(struct imufreq_analysis *a);
+IMUFREQ_API void imufreq_analyze_release(struct imufreq_analysis *a);
 
 #endif

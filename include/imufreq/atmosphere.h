@@ -8,6 +8,8 @@
 #ifndef IMUFREQ_ATMOSPHERE_H
 #define IMUFREQ_ATMOSPHERE_H
 
+#include "imufreq/visibility.h"
+
 #include "imufreq/error.h"
 
 struct imufreq_atm {
@@ -26,16 +28,16 @@ struct imufreq_atm {
  * Atmosphere at geometric altitude z_m. Returns IMUFREQ_EINVAL (and leaves *out filled
  * with the nearest bound's values) when z is outside [-5 km, 86 km] or not finite.
  */
-int imufreq_atmosphere_e(double z_m, struct imufreq_atm *out);
+IMUFREQ_API int imufreq_atmosphere_e(double z_m, struct imufreq_atm *out);
 
 /*
  * Convenience form for integrators: clamps below -5 km, and above 86 km continues the
  * last layer isothermally (pressure and density decay exponentially), documented as an
  * extrapolation. Never fails for finite z.
  */
-void imufreq_atmosphere(double z_m, struct imufreq_atm *out);
+IMUFREQ_API void imufreq_atmosphere(double z_m, struct imufreq_atm *out);
 
 /* Geometric altitude (m) at which the standard pressure equals p_pa (inverse model). */
-int imufreq_atmosphere_altitude_e(double p_pa, double *z_m);
+IMUFREQ_API int imufreq_atmosphere_altitude_e(double p_pa, double *z_m);
 
 #endif

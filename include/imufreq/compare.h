@@ -15,6 +15,8 @@
 #ifndef IMUFREQ_COMPARE_H
 #define IMUFREQ_COMPARE_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdio.h>
 #include "imufreq/error.h"
@@ -37,11 +39,11 @@ struct imufreq_compare_alignment {
  * Fill *a. user_offset_s NaN means "none" (offset 0, explicit_offset 0). Lift-off times
  * must be finite (EINVAL naming which one otherwise).
  */
-int imufreq_compare_align(double log_liftoff_s, double traj_liftoff_s, double user_offset_s,
+IMUFREQ_API int imufreq_compare_align(double log_liftoff_s, double traj_liftoff_s, double user_offset_s,
                           struct imufreq_compare_alignment *a, struct imufreq_error *err);
 /* t_traj for a time since lift-off t, and back. */
-double imufreq_compare_to_traj(const struct imufreq_compare_alignment *a, double t);
-double imufreq_compare_from_log(const struct imufreq_compare_alignment *a, double t_log);
+IMUFREQ_API double imufreq_compare_to_traj(const struct imufreq_compare_alignment *a, double t);
+IMUFREQ_API double imufreq_compare_from_log(const struct imufreq_compare_alignment *a, double t_log);
 
 /*
  * Linear interpolation of (x[i], y[i]), i < n, at the m points xq into yq (GSL
@@ -50,7 +52,7 @@ double imufreq_compare_from_log(const struct imufreq_compare_alignment *a, doubl
  * span or NaN gives NaN, never an extrapolated value. Fewer than 2 usable samples is
  * ENODATA.
  */
-int imufreq_compare_resample(const double *x, const double *y, size_t n, const double *xq,
+IMUFREQ_API int imufreq_compare_resample(const double *x, const double *y, size_t n, const double *xq,
                              double *yq, size_t m, struct imufreq_error *err);
 
 /* ---- per-frame comparison ---- */
@@ -63,9 +65,9 @@ enum imufreq_compare_phase {
 	IMUFREQ_COMPARE_PHASE_COUNT
 };
 /* "pad", "boost", "coast", "after". */
-const char *imufreq_compare_phase_name(enum imufreq_compare_phase ph);
+IMUFREQ_API const char *imufreq_compare_phase_name(enum imufreq_compare_phase ph);
 /* The phase of time t; end_s NaN means coast never ends. */
-enum imufreq_compare_phase imufreq_compare_phase_of(double t, double burnout_s, double end_s);
+IMUFREQ_API enum imufreq_compare_phase imufreq_compare_phase_of(double t, double burnout_s, double end_s);
 
 /* Summary of one phase (or all frames). Differences are measured minus theory. */
 struct imufreq_compare_stats {
@@ -112,11 +114,11 @@ struct imufreq_compare_result {
  * the tolerance of frac_within (NaN = 0.03). Fills *out (release with _result_release).
  * A NaN measured or theory value only excludes that frame.
  */
-int imufreq_compare_frames(const double *t, const double *measured, const double *sigma,
+IMUFREQ_API int imufreq_compare_frames(const double *t, const double *measured, const double *sigma,
                            const double *theory, const unsigned char *use, size_t n,
                            double burnout_s, double end_s, double agree_rel,
                            struct imufreq_compare_result *out, struct imufreq_error *err);
-void imufreq_compare_result_release(struct imufreq_compare_result *r); /* accepts NULL */
+IMUFREQ_API void imufreq_compare_result_release(struct imufreq_compare_result *r); /* accepts NULL */
 
 /* ---- roll resonance ---- */
 
@@ -124,7 +126,7 @@ struct imufreq_resonance_params {
 	double band;      /* "near": | |p|/ref - 1 | <= band (default 0.10) */
 	double dwell_s;   /* an interval at least this long is dwelling (default 0.5 s) */
 };
-void imufreq_resonance_params_init(struct imufreq_resonance_params *p);
+IMUFREQ_API void imufreq_resonance_params_init(struct imufreq_resonance_params *p);
 
 struct imufreq_resonance_interval {
 	double t_start, t_end, duration;  /* edges interpolated at the band limits, s */
@@ -163,11 +165,11 @@ struct imufreq_resonance_result {
  * the measured pitch frequency, in the same unit) at times t[i] (strictly increasing),
  * i < n. NaN in p or ref breaks intervals. Fills *out (release with _release).
  */
-int imufreq_compare_resonance(const double *t, const double *p, const double *ref, size_t n,
+IMUFREQ_API int imufreq_compare_resonance(const double *t, const double *p, const double *ref, size_t n,
                               const struct imufreq_resonance_params *par,
                               struct imufreq_resonance_result *out, struct imufreq_error *err);
-void imufreq_resonance_result_release(struct imufreq_resonance_result *r); /* accepts NULL */
-const char *imufreq_resonance_verdict_name(enum imufreq_resonance_verdict v);
+IMUFREQ_API void imufreq_resonance_result_release(struct imufreq_resonance_result *r); /* accepts NULL */
+IMUFREQ_API const char *imufreq_resonance_verdict_name(enum imufreq_resonance_verdict v);
 
 /* ---- like with like ---- */
 
@@ -190,10 +192,10 @@ enum imufreq_compare_quantity {
 };
 #define IMUFREQ_Q_COUNT 10
 /* Look a quantity up by its report key; -1 when unknown. */
-int imufreq_compare_quantity_from_name(const char *name);
+IMUFREQ_API int imufreq_compare_quantity_from_name(const char *name);
 /* Key used in the report ("omega", "omega_1", ...), and a sentence saying what it is. */
-const char *imufreq_compare_quantity_name(enum imufreq_compare_quantity q);
-const char *imufreq_compare_quantity_text(enum imufreq_compare_quantity q);
+IMUFREQ_API const char *imufreq_compare_quantity_name(enum imufreq_compare_quantity q);
+IMUFREQ_API const char *imufreq_compare_quantity_text(enum imufreq_compare_quantity q);
 
 struct imufreq_sp_result;
 /*
@@ -201,7 +203,7 @@ struct imufreq_sp_result;
  * positive frequency (magnitudes of the negative modes); NaN where theory leaves it
  * undefined.
  */
-double imufreq_compare_theory_value(const struct imufreq_sp_result *r,
+IMUFREQ_API double imufreq_compare_theory_value(const struct imufreq_sp_result *r,
                                     enum imufreq_compare_quantity q);
 
 /* ---- output ---- */
@@ -212,7 +214,7 @@ double imufreq_compare_theory_value(const struct imufreq_sp_result *r,
  * `%.9g` numbers and empty fields for NaN. extra (may be NULL) adds columns: extra_names[k]
  * heads column k and extra[k][i] is its value at frame i. EIO on a write error.
  */
-int imufreq_compare_write_csv(FILE *f, const struct imufreq_compare_result *r,
+IMUFREQ_API int imufreq_compare_write_csv(FILE *f, const struct imufreq_compare_result *r,
                               size_t n_extra, const char *const *extra_names,
                               const double *const *extra, struct imufreq_error *err);
 
@@ -260,13 +262,13 @@ struct imufreq_compare_more {
 
 struct cJSON;
 /* Build the report as a cJSON tree (*out owned by the caller, cJSON_Delete). */
-int imufreq_compare_to_json(const struct imufreq_compare_report *r, struct cJSON **out,
+IMUFREQ_API int imufreq_compare_to_json(const struct imufreq_compare_report *r, struct cJSON **out,
                             struct imufreq_error *err);
 /*
  * The same, printed (formatted, stable key order; an undefined number is null with a
  * sibling "<key>_reason", as in every imufreq report) to f. EIO on failure.
  */
-int imufreq_compare_write_json(FILE *f, const struct imufreq_compare_report *r,
+IMUFREQ_API int imufreq_compare_write_json(FILE *f, const struct imufreq_compare_report *r,
                                struct imufreq_error *err);
 
 #endif

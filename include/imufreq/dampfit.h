@@ -61,6 +61,8 @@
 #ifndef IMUFREQ_DAMPFIT_H
 #define IMUFREQ_DAMPFIT_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 
@@ -83,7 +85,7 @@ struct imufreq_dampfit_options {
 	                              of an integrated attitude from a gyro bias); default 0 */
 };
 
-void imufreq_dampfit_options_init(struct imufreq_dampfit_options *o);
+IMUFREQ_API void imufreq_dampfit_options_init(struct imufreq_dampfit_options *o);
 
 struct imufreq_damped_mode {
 	double freq_hz;            /* damped frequency omega / (2 pi), signed for complex input */
@@ -124,7 +126,7 @@ struct imufreq_dampfit_result {
  * found (r->n_modes = 0); EINVAL for bad options; ENUMERIC when the SVD or eigen solver
  * fails; ENOMEM.
  */
-int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
+IMUFREQ_API int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
                     const struct imufreq_dampfit_options *o,
                     struct imufreq_dampfit_result *r, struct imufreq_error *err);
 
@@ -145,7 +147,7 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
  * imufreq_dampfit over [*skip, n). When the late fit finds no mode, *skip = 0.
  * EINVAL for max_skip >= n or tol <= 0; otherwise as imufreq_dampfit.
  */
-int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, double fs_hz,
+IMUFREQ_API int imufreq_dampfit_free_start(const double *re, const double *im, size_t n, double fs_hz,
                                size_t max_skip, double tol,
                                const struct imufreq_dampfit_options *o, size_t *skip,
                                struct imufreq_dampfit_result *r, struct imufreq_error *err);

@@ -11,6 +11,8 @@
 #ifndef IMUFREQ_ENG_H
 #define IMUFREQ_ENG_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 
@@ -28,13 +30,13 @@ struct imufreq_eng {
 };
 
 /* Read a file ("-" is not accepted: a rocket file refers to it by name). */
-int imufreq_eng_read(struct imufreq_eng **out, const char *path, struct imufreq_error *err);
+IMUFREQ_API int imufreq_eng_read(struct imufreq_eng **out, const char *path, struct imufreq_error *err);
 /* The same from text in memory; name is used in messages. */
-int imufreq_eng_parse(struct imufreq_eng **out, const char *text, size_t len, const char *name,
+IMUFREQ_API int imufreq_eng_parse(struct imufreq_eng **out, const char *text, size_t len, const char *name,
                       struct imufreq_error *err);
-void imufreq_eng_free(struct imufreq_eng *e);
+IMUFREQ_API void imufreq_eng_free(struct imufreq_eng *e);
 
 /* Total impulse (N s), trapezoidal (exact for the linear curve). */
-double imufreq_eng_total_impulse(const struct imufreq_eng *e);
+IMUFREQ_API double imufreq_eng_total_impulse(const struct imufreq_eng *e);
 
 #endif

@@ -10,6 +10,8 @@
 #ifndef IMUFREQ_ERROR_H
 #define IMUFREQ_ERROR_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 
 enum imufreq_status {
@@ -33,16 +35,16 @@ struct imufreq_error {
 };
 
 /* Short constant text for a status code ("malformed input", ...). Never NULL. */
-const char *imufreq_strerror(int code);
+IMUFREQ_API const char *imufreq_strerror(int code);
 
 /* Reset to IMUFREQ_OK and an empty message. Accepts NULL. */
-void imufreq_error_clear(struct imufreq_error *err);
+IMUFREQ_API void imufreq_error_clear(struct imufreq_error *err);
 
 /*
  * Record an error: sets err->code and formats the message (truncated to fit).
  * Accepts err == NULL. Returns code, so callers can write `return imufreq_error_set(...)`.
  */
-int imufreq_error_set(struct imufreq_error *err, int code, const char *fmt, ...)
+IMUFREQ_API int imufreq_error_set(struct imufreq_error *err, int code, const char *fmt, ...)
 #if defined(__GNUC__)
 	__attribute__((format(printf, 3, 4)))
 #endif
@@ -52,13 +54,13 @@ int imufreq_error_set(struct imufreq_error *err, int code, const char *fmt, ...)
  * Prefix an existing message with context ("rocket.json: " + old message). Accepts NULL.
  * Returns err->code (or IMUFREQ_OK when err is NULL).
  */
-int imufreq_error_prefix(struct imufreq_error *err, const char *fmt, ...)
+IMUFREQ_API int imufreq_error_prefix(struct imufreq_error *err, const char *fmt, ...)
 #if defined(__GNUC__)
 	__attribute__((format(printf, 2, 3)))
 #endif
 	;
 
 /* Version string of the library ("0.1.0"). */
-const char *imufreq_version(void);
+IMUFREQ_API const char *imufreq_version(void);
 
 #endif

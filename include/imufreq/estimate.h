@@ -44,6 +44,8 @@
 #ifndef IMUFREQ_ESTIMATE_H
 #define IMUFREQ_ESTIMATE_H
 
+#include "imufreq/visibility.h"
+
 #include <complex.h>
 #include <stddef.h>
 #include "imufreq/error.h"
@@ -113,7 +115,7 @@ struct imufreq_estimate_options {
 	                             drifted most */
 };
 
-void imufreq_estimate_options_init(struct imufreq_estimate_options *o);
+IMUFREQ_API void imufreq_estimate_options_init(struct imufreq_estimate_options *o);
 
 /* One interval where the axial accelerometer was clipped, and what replaced it. */
 struct imufreq_sat_interval {
@@ -189,23 +191,23 @@ struct imufreq_estimate {
 };
 
 /* Run the estimator. On failure *out is released. */
-int imufreq_estimate_run(const struct imufreq_prepared *prep,
+IMUFREQ_API int imufreq_estimate_run(const struct imufreq_prepared *prep,
                          const struct imufreq_estimate_options *o,
                          struct imufreq_estimate *out, struct imufreq_error *err);
 
-void imufreq_estimate_release(struct imufreq_estimate *e);
+IMUFREQ_API void imufreq_estimate_release(struct imufreq_estimate *e);
 
 /* xi_b = beta + i alpha, xi_nr = xi_b e^{i phi} (the stored value when kept, else the same
  * number computed), mu_b = q + i r and mu_nr = mu_b e^{i phi} at row i (NaN parts where
  * undefined). */
-double complex imufreq_estimate_xi_body(const struct imufreq_estimate *e, size_t i);
-double complex imufreq_estimate_xi_nr(const struct imufreq_estimate *e, size_t i);
-double complex imufreq_estimate_mu_body(const struct imufreq_estimate *e, size_t i);
-double complex imufreq_estimate_mu_nr(const struct imufreq_estimate *e, size_t i);
+IMUFREQ_API double complex imufreq_estimate_xi_body(const struct imufreq_estimate *e, size_t i);
+IMUFREQ_API double complex imufreq_estimate_xi_nr(const struct imufreq_estimate *e, size_t i);
+IMUFREQ_API double complex imufreq_estimate_mu_body(const struct imufreq_estimate *e, size_t i);
+IMUFREQ_API double complex imufreq_estimate_mu_nr(const struct imufreq_estimate *e, size_t i);
 
 /* Euler angles (3-2-1: azimuth, elevation, roll; rad) of the quaternion at row i
  * (keep_navigation only). */
-void imufreq_estimate_euler(const struct imufreq_estimate *e, size_t i, double *psi,
+IMUFREQ_API void imufreq_estimate_euler(const struct imufreq_estimate *e, size_t i, double *psi,
                             double *theta, double *phi);
 
 #endif

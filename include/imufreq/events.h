@@ -10,6 +10,8 @@
 #ifndef IMUFREQ_EVENTS_H
 #define IMUFREQ_EVENTS_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -27,7 +29,7 @@ struct imufreq_events_params {
 	double axis_tol_deg;      /* pad specific force this far from body +x warns (30 deg) */
 };
 
-void imufreq_events_params_init(struct imufreq_events_params *p);
+IMUFREQ_API void imufreq_events_params_init(struct imufreq_events_params *p);
 
 struct imufreq_event {
 	int found;
@@ -56,7 +58,7 @@ struct imufreq_flight_events {
  * has no acceleration at all; events that cannot be found have found = 0 and a method
  * text saying why (that is not an error).
  */
-int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_events_params *p,
+IMUFREQ_API int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_events_params *p,
                          struct imufreq_flight_events *ev, struct imufreq_error *err);
 
 #endif

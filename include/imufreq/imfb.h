@@ -16,6 +16,8 @@
 #ifndef IMUFREQ_IMFB_H
 #define IMUFREQ_IMFB_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdio.h>
 #include "imufreq/error.h"
@@ -28,29 +30,29 @@
 #define IMUFREQ_IMFB_BLOCK_ROWS 16384
 
 /* 1 when the first n bytes of a file start with the imfb magic (n >= 8), else 0. */
-int imufreq_imfb_probe(const void *head, size_t n);
+IMUFREQ_API int imufreq_imfb_probe(const void *head, size_t n);
 
 /* Write s to fp (binary). Does not close fp; a write error is IMUFREQ_EIO. */
-int imufreq_imfb_write(FILE *fp, const struct imufreq_series *s, struct imufreq_error *err);
+IMUFREQ_API int imufreq_imfb_write(FILE *fp, const struct imufreq_series *s, struct imufreq_error *err);
 /* The same with block_rows rows per block (1 .. 2^20; 0 means IMUFREQ_IMFB_BLOCK_ROWS). */
-int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned block_rows,
+IMUFREQ_API int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned block_rows,
                               struct imufreq_error *err);
 
 /* Read the file at path ("-" = stdin). On success *out is a new series the caller frees. */
-int imufreq_imfb_read(const char *path, struct imufreq_series **out, struct imufreq_error *err);
+IMUFREQ_API int imufreq_imfb_read(const char *path, struct imufreq_series **out, struct imufreq_error *err);
 
 /*
  * Read from an open stream; name is used in messages and as the series' source. head/
  * head_len are bytes already consumed from fp (e.g. by format detection; may be 0).
  */
-int imufreq_imfb_read_stream(FILE *fp, const char *name, const void *head, size_t head_len,
+IMUFREQ_API int imufreq_imfb_read_stream(FILE *fp, const char *name, const void *head, size_t head_len,
                              struct imufreq_series **out, struct imufreq_error *err);
 
 /* Read from memory (len bytes at data). */
-int imufreq_imfb_read_buffer(const void *data, size_t len, const char *name,
+IMUFREQ_API int imufreq_imfb_read_buffer(const void *data, size_t len, const char *name,
                              struct imufreq_series **out, struct imufreq_error *err);
 
 /* CRC-32 (IEEE 802.3, reflected, as zlib's crc32()): crc = imufreq_crc32(0, p, n). */
-unsigned long imufreq_crc32(unsigned long crc, const void *p, size_t n);
+IMUFREQ_API unsigned long imufreq_crc32(unsigned long crc, const void *p, size_t n);
 
 #endif

@@ -1,7 +1,32 @@
-/* imufreq/imufreq.h: every public header of libimufreq. */
+/* imufreq/imufreq.h: every public header of libimufreq (tests/meson.build checks that
+ * none is missing and that this header compiles alone). */
 #ifndef IMUFREQ_IMUFREQ_H
 #define IMUFREQ_IMUFREQ_H
+#include "imufreq/aero.h"
+#include "imufreq/analyze.h"
+#include "imufreq/atmosphere.h"
+#include "imufreq/compare.h"
+#include "imufreq/dampfit.h"
+#include "imufreq/eng.h"
 #include "imufreq/error.h"
+#include "imufreq/estimate.h"
+#include "imufreq/events.h"
+#include "imufreq/imfb.h"
+#include "imufreq/layout.h"
+#include "imufreq/log.h"
+#include "imufreq/logstats.h"
+#include "imufreq/logwrite.h"
 #include "imufreq/outfile.h"
+#include "imufreq/peak.h"
+#include "imufreq/plot.h"
+#include "imufreq/prepare.h"
+#include "imufreq/report.h"
+#include "imufreq/rocket.h"
 #include "imufreq/series.h"
+#include "imufreq/sim.h"
+#include "imufreq/stft.h"
+#include "imufreq/theory.h"
+#include "imufreq/track.h"
+#include "imufreq/trajectory.h"
+#include "imufreq/visibility.h"
 #endif

@@ -15,6 +15,8 @@
 #ifndef IMUFREQ_LAYOUT_H
 #define IMUFREQ_LAYOUT_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -31,25 +33,25 @@ struct imufreq_layout;
 #define IMUFREQ_LAYOUT_DATA_MAX ((size_t)256 << 20)
 
 /* Load and check a layout file. On success *out is owned by the caller (layout_free). */
-int imufreq_layout_load(const char *path, struct imufreq_layout **out,
+IMUFREQ_API int imufreq_layout_load(const char *path, struct imufreq_layout **out,
                         struct imufreq_error *err);
 /* The same from len bytes of JSON text; name is used in messages. */
-int imufreq_layout_parse(const char *json, size_t len, const char *name,
+IMUFREQ_API int imufreq_layout_parse(const char *json, size_t len, const char *name,
                          struct imufreq_layout **out, struct imufreq_error *err);
 /* Accepts NULL. */
-void imufreq_layout_free(struct imufreq_layout *l);
+IMUFREQ_API void imufreq_layout_free(struct imufreq_layout *l);
 /* The layout's "name" (never NULL). */
-const char *imufreq_layout_name(const struct imufreq_layout *l);
+IMUFREQ_API const char *imufreq_layout_name(const struct imufreq_layout *l);
 
 /*
  * Decode len bytes of data (a whole file) into a new series (*out, caller frees); name
  * is the source name used in messages. Counts per message id go into the series metadata.
  */
-int imufreq_layout_decode(const struct imufreq_layout *l, const void *data, size_t len,
+IMUFREQ_API int imufreq_layout_decode(const struct imufreq_layout *l, const void *data, size_t len,
                           const char *name, struct imufreq_series **out,
                           struct imufreq_error *err);
 /* Read the file at path ("-" = stdin) and decode it. */
-int imufreq_layout_read(const struct imufreq_layout *l, const char *path,
+IMUFREQ_API int imufreq_layout_read(const struct imufreq_layout *l, const char *path,
                         struct imufreq_series **out, struct imufreq_error *err);
 
 #endif

@@ -13,6 +13,8 @@
 #ifndef IMUFREQ_LOG_H
 #define IMUFREQ_LOG_H
 
+#include "imufreq/visibility.h"
+
 #include "imufreq/error.h"
 #include "imufreq/series.h"
 
@@ -67,30 +69,30 @@ struct imufreq_log_options {
 	char layout[IMUFREQ_LOG_PATH_MAX];
 };
 
-void imufreq_log_options_init(struct imufreq_log_options *o);
+IMUFREQ_API void imufreq_log_options_init(struct imufreq_log_options *o);
 
 /*
  * --map: "time=ts,ax=Ax,gy=Gyro Y" (channel names from imufreq_channel_name(), plus
  * "time"). May be called repeatedly; later entries win.
  */
-int imufreq_log_options_parse_map(struct imufreq_log_options *o, const char *spec,
+IMUFREQ_API int imufreq_log_options_parse_map(struct imufreq_log_options *o, const char *spec,
                                   struct imufreq_error *err);
 /*
  * --unit: "gyro=rad/s,accel=g,time=ms,pressure=hPa,ax=g". Keys are groups (time, accel,
  * gyro, mag, pressure, alt, temp, vel, accel_high) or single channel names. The unit must
  * be one imufreq knows for that group (imufreq-log(5)).
  */
-int imufreq_log_options_parse_units(struct imufreq_log_options *o, const char *spec,
+IMUFREQ_API int imufreq_log_options_parse_units(struct imufreq_log_options *o, const char *spec,
                                     struct imufreq_error *err);
 /* --axes: "x=+y,y=-x,z=+z": body x is sensor +y, ... All three, a proper rotation. */
-int imufreq_log_options_parse_axes(struct imufreq_log_options *o, const char *spec,
+IMUFREQ_API int imufreq_log_options_parse_axes(struct imufreq_log_options *o, const char *spec,
                                    struct imufreq_error *err);
 /*
  * --mount: either successive rotations of the sensor frame about its own (moving) axes,
  * in degrees, right-handed, "z=135" or "z=135,y=-2.5"; or nine numbers, the matrix M with
  * v_body = M * v_sensor, row by row ("0,1,0,-1,0,0,0,0,1").
  */
-int imufreq_log_options_parse_mount(struct imufreq_log_options *o, const char *spec,
+IMUFREQ_API int imufreq_log_options_parse_mount(struct imufreq_log_options *o, const char *spec,
                                     struct imufreq_error *err);
 
 /*
@@ -99,21 +101,21 @@ int imufreq_log_options_parse_mount(struct imufreq_log_options *o, const char *s
  * that channel's group. Unit text is compared loosely ("m/s²", "m/s^2", "mps2", "°/s",
  * "deg/s", "dps", "r/s" = revolutions per second, "mbar", "°C", ...).
  */
-int imufreq_log_unit_scale(int channel, const char *unit, double *scale, double *offset);
+IMUFREQ_API int imufreq_log_unit_scale(int channel, const char *unit, double *scale, double *offset);
 
 /*
  * Read a log. path "-" reads standard input. On success *out owns a new series (free it
  * with imufreq_series_free); on failure *out is NULL and err names file, line, column and
  * the offending text.
  */
-int imufreq_log_read(const char *path, const struct imufreq_log_options *o,
+IMUFREQ_API int imufreq_log_read(const char *path, const struct imufreq_log_options *o,
                      struct imufreq_series **out, struct imufreq_error *err);
 
 /*
  * The same on a log held in memory (CSV or imfb; a layout in o is not used). name is
  * used in messages and as the series' source. The data is only read.
  */
-int imufreq_log_read_buffer(const void *data, size_t len, const char *name,
+IMUFREQ_API int imufreq_log_read_buffer(const void *data, size_t len, const char *name,
                             const struct imufreq_log_options *o,
                             struct imufreq_series **out, struct imufreq_error *err);
 

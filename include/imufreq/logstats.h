@@ -10,6 +10,8 @@
 #ifndef IMUFREQ_LOGSTATS_H
 #define IMUFREQ_LOGSTATS_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -50,9 +52,9 @@ struct imufreq_time_stats {
  * Time statistics of s. gap_factor <= 0 means the default 5. Fills *st, which must be
  * released with imufreq_log_time_stats_release() (also after a failure).
  */
-int imufreq_log_time_stats(const struct imufreq_series *s, double gap_factor,
+IMUFREQ_API int imufreq_log_time_stats(const struct imufreq_series *s, double gap_factor,
                            struct imufreq_time_stats *st, struct imufreq_error *err);
-void imufreq_log_time_stats_release(struct imufreq_time_stats *st);
+IMUFREQ_API void imufreq_log_time_stats_release(struct imufreq_time_stats *st);
 
 /*
  * Count missing samples and find saturation in every channel, filling its
@@ -62,7 +64,7 @@ void imufreq_log_time_stats_release(struct imufreq_time_stats *st);
  * reported by a warning ("constant") instead. Then attach time warnings (gaps,
  * duplicates, backwards) with their source lines. Idempotent for the counts.
  */
-int imufreq_log_check(struct imufreq_series *s, double gap_factor, int min_run,
+IMUFREQ_API int imufreq_log_check(struct imufreq_series *s, double gap_factor, int min_run,
                       struct imufreq_error *err);
 
 /*
@@ -70,6 +72,6 @@ int imufreq_log_check(struct imufreq_series *s, double gap_factor, int min_run,
  * list "row:line row:line ..." of breakpoints, row r being at line
  * r - row_k + line_k for the last breakpoint row_k <= r. 0 when unknown.
  */
-long imufreq_log_row_line(const struct imufreq_series *s, size_t row);
+IMUFREQ_API long imufreq_log_row_line(const struct imufreq_series *s, size_t row);
 
 #endif

@@ -24,6 +24,8 @@
 #ifndef IMUFREQ_LOGWRITE_H
 #define IMUFREQ_LOGWRITE_H
 
+#include "imufreq/visibility.h"
+
 #include <stdio.h>
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -35,18 +37,18 @@
  * The CSV column name imufreq writes for ch ("ax_mps2", "gx_dps", "state"...), or NULL
  * for IMUFREQ_CH_COUNT and out-of-range values. The time column is "time_s".
  */
-const char *imufreq_log_csv_column(enum imufreq_channel ch);
+IMUFREQ_API const char *imufreq_log_csv_column(enum imufreq_channel ch);
 
 /*
  * Write s to fp as described above. The stream is not closed; write errors (full disk)
  * are reported as IMUFREQ_EIO when the caller's own flush/commit reports them too.
  */
-int imufreq_log_write_csv(FILE *fp, const struct imufreq_series *s, struct imufreq_error *err);
+IMUFREQ_API int imufreq_log_write_csv(FILE *fp, const struct imufreq_series *s, struct imufreq_error *err);
 
 /*
  * Format one double as the CSV writer does into buf (size >= 32): shortest of %.15g /
  * %.17g that reads back exactly; "" for NaN. Returns the length.
  */
-int imufreq_log_format_double(char *buf, size_t size, double v);
+IMUFREQ_API int imufreq_log_format_double(char *buf, size_t size, double v);
 
 #endif

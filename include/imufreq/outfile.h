@@ -11,34 +11,36 @@
 #ifndef IMUFREQ_OUTFILE_H
 #define IMUFREQ_OUTFILE_H
 
+#include "imufreq/visibility.h"
+
 #include <stdio.h>
 #include "imufreq/error.h"
 
 struct imufreq_outfile;
 
 /* Open path for writing. On success *out owns the stream; finish with commit or abort. */
-int imufreq_outfile_open(struct imufreq_outfile **out, const char *path,
+IMUFREQ_API int imufreq_outfile_open(struct imufreq_outfile **out, const char *path,
                          struct imufreq_error *err);
 
 /* The stream to write to (owned by the outfile; do not fclose it). */
-FILE *imufreq_outfile_stream(struct imufreq_outfile *of);
+IMUFREQ_API FILE *imufreq_outfile_stream(struct imufreq_outfile *of);
 
 /* The path the user gave ("-" for stdout). */
-const char *imufreq_outfile_path(const struct imufreq_outfile *of);
+IMUFREQ_API const char *imufreq_outfile_path(const struct imufreq_outfile *of);
 
 /*
  * The temporary file's path, or NULL when writing directly (stdout, devices). A CLI may
  * unlink it from a signal handler; the string lives until commit or abort.
  */
-const char *imufreq_outfile_temp_path(const struct imufreq_outfile *of);
+IMUFREQ_API const char *imufreq_outfile_temp_path(const struct imufreq_outfile *of);
 
 /*
  * Flush, fsync and close, then rename the temporary file over the target. Frees of in all
  * cases. On any error the temporary file is removed and the target left as it was.
  */
-int imufreq_outfile_commit(struct imufreq_outfile *of, struct imufreq_error *err);
+IMUFREQ_API int imufreq_outfile_commit(struct imufreq_outfile *of, struct imufreq_error *err);
 
 /* Discard: close and remove the temporary file, free of. Accepts NULL. */
-void imufreq_outfile_abort(struct imufreq_outfile *of);
+IMUFREQ_API void imufreq_outfile_abort(struct imufreq_outfile *of);
 
 #endif

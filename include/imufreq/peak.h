@@ -57,6 +57,8 @@
 #ifndef IMUFREQ_PEAK_H
 #define IMUFREQ_PEAK_H
 
+#include "imufreq/visibility.h"
+
 #include <complex.h>
 #include <stddef.h>
 #include "imufreq/error.h"
@@ -76,8 +78,8 @@ enum imufreq_peak_interp {
 
 /* Name ("auto", "none", "quadratic", "gaussian", "jacobsen", "quinn2", "macleod3") and
  * lookup (-1 when unknown). */
-const char *imufreq_peak_interp_name(enum imufreq_peak_interp m);
-int imufreq_peak_interp_from_name(const char *name);
+IMUFREQ_API const char *imufreq_peak_interp_name(enum imufreq_peak_interp m);
+IMUFREQ_API int imufreq_peak_interp_from_name(const char *name);
 
 struct imufreq_peak_options {
 	enum imufreq_peak_interp interp;  /* default AUTO */
@@ -91,7 +93,7 @@ struct imufreq_peak_options {
 	int bias_correct;                 /* 1 (default): window-exact table correction */
 };
 
-void imufreq_peak_options_init(struct imufreq_peak_options *o);
+IMUFREQ_API void imufreq_peak_options_init(struct imufreq_peak_options *o);
 
 struct imufreq_peak {
 	double freq_hz;      /* interpolated frequency, Hz (signed for two-sided) */
@@ -109,8 +111,8 @@ struct imufreq_peak {
 /* Cramer-Rao standard deviation of a frequency estimate (Hz) for n samples at fs_hz:
  * complex tone with snr = A^2/sigma^2, real tone with eta = A^2/(2 sigma^2). NaN when
  * n < 2 or snr <= 0. */
-double imufreq_crlb_std_complex(double snr, size_t n, double fs_hz);
-double imufreq_crlb_std_real(double eta, size_t n, double fs_hz);
+IMUFREQ_API double imufreq_crlb_std_complex(double snr, size_t n, double fs_hz);
+IMUFREQ_API double imufreq_crlb_std_real(double eta, size_t n, double fs_hz);
 
 struct imufreq_peak_finder;
 
@@ -120,12 +122,12 @@ struct imufreq_peak_finder;
  * than 3 columns, or when the chosen estimator's noiseless response is not monotonic (or is
  * ill-conditioned, slope ratio > 1e3) for this window, so the correction cannot be inverted.
  */
-struct imufreq_peak_finder *imufreq_peak_finder_alloc(const struct imufreq_spectrogram *sg,
+IMUFREQ_API struct imufreq_peak_finder *imufreq_peak_finder_alloc(const struct imufreq_spectrogram *sg,
                                                       const struct imufreq_peak_options *o,
                                                       struct imufreq_error *err);
-void imufreq_peak_finder_free(struct imufreq_peak_finder *pf);   /* accepts NULL */
+IMUFREQ_API void imufreq_peak_finder_free(struct imufreq_peak_finder *pf);   /* accepts NULL */
 /* The estimator actually used (AUTO resolved). */
-enum imufreq_peak_interp imufreq_peak_finder_interp(const struct imufreq_peak_finder *pf);
+IMUFREQ_API enum imufreq_peak_interp imufreq_peak_finder_interp(const struct imufreq_peak_finder *pf);
 
 /*
  * Up to max (<= options.max_peaks) local maxima of |X|^2 in the search band of one row
@@ -133,16 +135,16 @@ enum imufreq_peak_interp imufreq_peak_finder_interp(const struct imufreq_peak_fi
  * apart; the first and last column of the row cannot be peaks (no neighbour).
  * *found receives the count (0 when the row holds NaN or no local maximum).
  */
-int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
+IMUFREQ_API int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
                       struct imufreq_peak *out, size_t max, size_t *found,
                       struct imufreq_error *err);
 
 /* All frames of a spectrogram: K candidates per frame. */
 struct imufreq_peak_table;
-int imufreq_peak_table_compute(const struct imufreq_spectrogram *sg,
+IMUFREQ_API int imufreq_peak_table_compute(const struct imufreq_spectrogram *sg,
                                const struct imufreq_peak_options *o,
                                struct imufreq_peak_table **out, struct imufreq_error *err);
-void imufreq_peak_table_free(struct imufreq_peak_table *pt);     /* accepts NULL */
+IMUFREQ_API void imufreq_peak_table_free(struct imufreq_peak_table *pt);     /* accepts NULL */
 /*
  * A table filled block by block (with imufreq_stft_run_blocks): alloc makes an empty
  * table of frames frames of at most k (<= 64) candidates, for spectrograms described by
@@ -152,28 +154,28 @@ void imufreq_peak_table_free(struct imufreq_peak_table *pt);     /* accepts NULL
  * consecutive blocks of one run, the table is identical to imufreq_peak_table_compute's
  * on the whole spectrogram with pf's options. fill: EINVAL when the rows do not fit.
  */
-struct imufreq_peak_table *imufreq_peak_table_alloc(size_t frames, size_t k,
+IMUFREQ_API struct imufreq_peak_table *imufreq_peak_table_alloc(size_t frames, size_t k,
                                                     const struct imufreq_spectrogram_info *in,
                                                     struct imufreq_error *err);
-int imufreq_peak_table_fill(struct imufreq_peak_table *pt, struct imufreq_peak_finder *pf,
+IMUFREQ_API int imufreq_peak_table_fill(struct imufreq_peak_table *pt, struct imufreq_peak_finder *pf,
                             const struct imufreq_spectrogram *sg, size_t first,
                             struct imufreq_error *err);
-size_t imufreq_peak_table_frames(const struct imufreq_peak_table *pt);
+IMUFREQ_API size_t imufreq_peak_table_frames(const struct imufreq_peak_table *pt);
 /* Frame centre times (s), copied from the spectrogram. */
-const double *imufreq_peak_table_times(const struct imufreq_peak_table *pt);
-size_t imufreq_peak_table_count(const struct imufreq_peak_table *pt, size_t frame);
+IMUFREQ_API const double *imufreq_peak_table_times(const struct imufreq_peak_table *pt);
+IMUFREQ_API size_t imufreq_peak_table_count(const struct imufreq_peak_table *pt, size_t frame);
 /* count() peaks of the frame, strongest first; NULL when frame is out of range. */
-const struct imufreq_peak *imufreq_peak_table_get(const struct imufreq_peak_table *pt,
+IMUFREQ_API const struct imufreq_peak *imufreq_peak_table_get(const struct imufreq_peak_table *pt,
                                                   size_t frame);
 /* 1 when the spectrogram frame had only finite samples. */
-int imufreq_peak_table_valid(const struct imufreq_peak_table *pt, size_t frame);
+IMUFREQ_API int imufreq_peak_table_valid(const struct imufreq_peak_table *pt, size_t frame);
 /*
  * The resolution floor: drop every candidate with |f| < f_floor_hz, and, in a frame whose
  * strongest candidate lies below the floor, every candidate weaker than it by more than
  * leak_db (the window's sidelobes of an unresolved line or of the frame's trend; Hann's
  * first sidelobe is 31.5 dB down). The order of the rest (strongest first) is kept.
  */
-size_t imufreq_peak_table_resolve(struct imufreq_peak_table *pt, double f_floor_hz,
+IMUFREQ_API size_t imufreq_peak_table_resolve(struct imufreq_peak_table *pt, double f_floor_hz,
                                   double leak_db);  /* returns the frames whose strongest
                                                        candidate lay below the floor */
 /*
@@ -183,11 +185,11 @@ size_t imufreq_peak_table_resolve(struct imufreq_peak_table *pt, double f_floor_
  * both tables. Returns the frames whose strongest candidate of both lay below the floor;
  * frame_below (a's frames, may be NULL) receives 1 for each such frame, else 0.
  */
-size_t imufreq_peak_table_resolve_pair(struct imufreq_peak_table *a,
+IMUFREQ_API size_t imufreq_peak_table_resolve_pair(struct imufreq_peak_table *a,
                                        struct imufreq_peak_table *b, double f_floor_hz,
                                        double leak_db, int *frame_below);
 /* Window length N (samples) and hop (s) of the spectrogram the table came from. */
-size_t imufreq_peak_table_window_len(const struct imufreq_peak_table *pt);
-double imufreq_peak_table_hop_s(const struct imufreq_peak_table *pt);
+IMUFREQ_API size_t imufreq_peak_table_window_len(const struct imufreq_peak_table *pt);
+IMUFREQ_API double imufreq_peak_table_hop_s(const struct imufreq_peak_table *pt);
 
 #endif

@@ -18,6 +18,8 @@
 #ifndef IMUFREQ_PLOT_H
 #define IMUFREQ_PLOT_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -38,16 +40,16 @@ enum imufreq_plot_format {
 struct imufreq_plot;
 
 /* Format from the file name's extension (.png or .svg, any case); EINVAL otherwise. */
-int imufreq_plot_format_from_path(const char *path, enum imufreq_plot_format *fmt,
+IMUFREQ_API int imufreq_plot_format_from_path(const char *path, enum imufreq_plot_format *fmt,
                                   struct imufreq_error *err);
 
 /*
  * New empty figure of width x height (pixels for PNG, points for SVG; each 64..16384).
  * title may be NULL (no title line). *out is owned by the caller; free with _free.
  */
-int imufreq_plot_alloc(struct imufreq_plot **out, int width, int height, const char *title,
+IMUFREQ_API int imufreq_plot_alloc(struct imufreq_plot **out, int width, int height, const char *title,
                        struct imufreq_error *err);
-void imufreq_plot_free(struct imufreq_plot *p); /* accepts NULL */
+IMUFREQ_API void imufreq_plot_free(struct imufreq_plot *p); /* accepts NULL */
 
 /* One panel's axes. Limits that are NaN are chosen from the data (see _panel_add). */
 struct imufreq_plot_axes {
@@ -58,7 +60,7 @@ struct imufreq_plot_axes {
 	int legend;         /* draw a legend of the labelled series (default 1) */
 };
 /* All limits NaN, no labels, weight 1, legend on. */
-void imufreq_plot_axes_init(struct imufreq_plot_axes *a);
+IMUFREQ_API void imufreq_plot_axes_init(struct imufreq_plot_axes *a);
 
 /*
  * Add a panel below the existing ones; *index (may be NULL) receives its number, used by
@@ -66,7 +68,7 @@ void imufreq_plot_axes_init(struct imufreq_plot_axes *a);
  * there is one); y spans the data and bands with 5 % padding, or the spectrogram's
  * frequency extent. A degenerate span is widened so that ticks exist.
  */
-int imufreq_plot_panel_add(struct imufreq_plot *p, const struct imufreq_plot_axes *a,
+IMUFREQ_API int imufreq_plot_panel_add(struct imufreq_plot *p, const struct imufreq_plot_axes *a,
                            size_t *index, struct imufreq_error *err);
 
 enum imufreq_plot_mark {
@@ -83,7 +85,7 @@ struct imufreq_plot_style {
 	double band_alpha;     /* opacity of the uncertainty band (0..1) */
 };
 /* A solid line 1.5 px wide in colour rgb, band opacity 0.25, with the given label. */
-void imufreq_plot_style_init(struct imufreq_plot_style *s, uint32_t rgb, const char *label);
+IMUFREQ_API void imufreq_plot_style_init(struct imufreq_plot_style *s, uint32_t rgb, const char *label);
 
 /*
  * A series of n points (x[i], y[i]) on panel. y_lo and y_hi (both or neither; may be NULL)
@@ -91,7 +93,7 @@ void imufreq_plot_style_init(struct imufreq_plot_style *s, uint32_t rgb, const c
  * either breaks the band); for a scatter, a vertical error bar through each point.
  * Labels and arrays are copied.
  */
-int imufreq_plot_series(struct imufreq_plot *p, size_t panel, const double *x,
+IMUFREQ_API int imufreq_plot_series(struct imufreq_plot *p, size_t panel, const double *x,
                         const double *y, size_t n, const double *y_lo, const double *y_hi,
                         const struct imufreq_plot_style *style, struct imufreq_error *err);
 
@@ -99,7 +101,7 @@ int imufreq_plot_series(struct imufreq_plot *p, size_t panel, const double *x,
  * A vertical marker at x on panel (panel == SIZE_MAX: on every panel, labelled on the top
  * one only), drawn as a dashed line in rgb with label written along it (NULL = none).
  */
-int imufreq_plot_event(struct imufreq_plot *p, size_t panel, double x, const char *label,
+IMUFREQ_API int imufreq_plot_event(struct imufreq_plot *p, size_t panel, double x, const char *label,
                        uint32_t rgb, struct imufreq_error *err);
 
 /*
@@ -121,33 +123,33 @@ struct imufreq_plot_image {
 	const char *cbar_label;            /* e.g. "power (dB)"; NULL = "dB" */
 };
 /* Zero matrix, NaN limits, range 60 dB, label "power (dB)". */
-void imufreq_plot_image_init(struct imufreq_plot_image *img);
-int imufreq_plot_spectrogram(struct imufreq_plot *p, size_t panel,
+IMUFREQ_API void imufreq_plot_image_init(struct imufreq_plot_image *img);
+IMUFREQ_API int imufreq_plot_spectrogram(struct imufreq_plot *p, size_t panel,
                              const struct imufreq_plot_image *img, struct imufreq_error *err);
 
 /*
  * Where the data point (x, y) of panel lands in the output (pixels for PNG, points for
  * SVG; origin at the top left, y downward), with the limits that drawing will use.
  */
-int imufreq_plot_to_device(const struct imufreq_plot *p, size_t panel, double x, double y,
+IMUFREQ_API int imufreq_plot_to_device(const struct imufreq_plot *p, size_t panel, double x, double y,
                            double *dx, double *dy, struct imufreq_error *err);
 
 /* Draw and write to stream f (not closed). Write errors are reported as EIO. */
-int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
+IMUFREQ_API int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
                               enum imufreq_plot_format fmt, struct imufreq_error *err);
 
 /*
  * Draw and write to path, whole or not at all (imufreq_outfile); the format comes from
  * the extension; "-" writes PNG to stdout.
  */
-int imufreq_plot_write(const struct imufreq_plot *p, const char *path,
+IMUFREQ_API int imufreq_plot_write(const struct imufreq_plot *p, const char *path,
                        struct imufreq_error *err);
 
 /*
  * Release the process-wide caches of cairo and fontconfig (fonts, glyphs). Only for leak
  * checkers: call once at exit, after the last figure is freed. Harmless without cairo.
  */
-void imufreq_plot_release_caches(void);
+IMUFREQ_API void imufreq_plot_release_caches(void);
 
 /* ---- the report figures ---- */
 
@@ -195,7 +197,7 @@ struct imufreq_plot_flight {
 	const char *const *event_names;
 };
 /* Zero everything, NaN f_max, an empty spectrogram (imufreq_plot_image_init). */
-void imufreq_plot_flight_init(struct imufreq_plot_flight *f);
+IMUFREQ_API void imufreq_plot_flight_init(struct imufreq_plot_flight *f);
 
 /*
  * Build the figure of a flight: the panels selected (and present) stacked, time panels
@@ -203,11 +205,11 @@ void imufreq_plot_flight_init(struct imufreq_plot_flight *f);
  * --plot` uses panels = IMUFREQ_FIG_SPECTROGRAM | IMUFREQ_FIG_FREQ_TIME without theory;
  * `imufreq compare --plot` all of them. ENODATA when no panel has data.
  */
-int imufreq_plot_flight(struct imufreq_plot **out, const struct imufreq_plot_flight *f,
+IMUFREQ_API int imufreq_plot_flight(struct imufreq_plot **out, const struct imufreq_plot_flight *f,
                         struct imufreq_error *err);
 
 /* imufreq_plot_flight, then imufreq_plot_write to path. */
-int imufreq_plot_flight_write(const struct imufreq_plot_flight *f, const char *path,
+IMUFREQ_API int imufreq_plot_flight_write(const struct imufreq_plot_flight *f, const char *path,
                               struct imufreq_error *err);
 
 /*
@@ -226,18 +228,18 @@ struct imufreq_plot_store {
 };
 struct imufreq_analysis;
 struct imufreq_analyze_options;
-int imufreq_plot_from_analysis(struct imufreq_plot_flight *f, struct imufreq_plot_store *store,
+IMUFREQ_API int imufreq_plot_from_analysis(struct imufreq_plot_flight *f, struct imufreq_plot_store *store,
                                const struct imufreq_analysis *a,
                                const struct imufreq_analyze_options *o, const char *title,
                                struct imufreq_error *err);
-void imufreq_plot_store_release(struct imufreq_plot_store *store); /* accepts NULL */
+IMUFREQ_API void imufreq_plot_store_release(struct imufreq_plot_store *store); /* accepts NULL */
 
 /*
  * `imufreq analyze --plot FILE`: the spectrogram with the ridge, roll rate and events,
  * and the frequency against time with its uncertainty band (no theory), written whole
  * or not at all to path (.png or .svg).
  */
-int imufreq_plot_analysis(const struct imufreq_analysis *a,
+IMUFREQ_API int imufreq_plot_analysis(const struct imufreq_analysis *a,
                           const struct imufreq_analyze_options *o, const char *path,
                           struct imufreq_error *err);
 
@@ -246,6 +248,6 @@ int imufreq_plot_analysis(const struct imufreq_analysis *a,
  * Piecewise linear through 17 entries (0, 16, ..., 240, 255) of the published 256-entry
  * table of Smith, van der Walt and Firing (mpl-colormaps, CC0; matplotlib _cm_listed.py).
  */
-void imufreq_plot_viridis(double t, double rgb[3]);
+IMUFREQ_API void imufreq_plot_viridis(double t, double rgb[3]);
 
 #endif

@@ -33,6 +33,8 @@
 #ifndef IMUFREQ_PREPARE_H
 #define IMUFREQ_PREPARE_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -55,7 +57,7 @@ struct imufreq_prepare_options {
 };
 
 /* Fill the defaults above (all given times and the azimuth NaN). */
-void imufreq_prepare_options_init(struct imufreq_prepare_options *o);
+IMUFREQ_API void imufreq_prepare_options_init(struct imufreq_prepare_options *o);
 
 enum imufreq_event_kind {
 	IMUFREQ_EV_PAD = 0,  /* the still segment used for bias/attitude: time = its end */
@@ -68,7 +70,7 @@ enum imufreq_event_kind {
 };
 
 /* "pad", "liftoff", "burnout", "apogee", "deploy1", "deploy2". */
-const char *imufreq_event_name(enum imufreq_event_kind k);
+IMUFREQ_API const char *imufreq_event_name(enum imufreq_event_kind k);
 
 struct imufreq_prep_event {
 	double t_s;          /* log time, NaN when not found */
@@ -123,20 +125,20 @@ struct imufreq_prepared {
  * has fewer than 16 rows in its flight segment or no lift-off is found and none given.
  * On failure *out is released.
  */
-int imufreq_prepare_run(const struct imufreq_series *log,
+IMUFREQ_API int imufreq_prepare_run(const struct imufreq_series *log,
                         const struct imufreq_prepare_options *o,
                         struct imufreq_prepared *out, struct imufreq_error *err);
 
 /* Free what imufreq_prepare_run allocated and zero *p. Accepts NULL. */
-void imufreq_prepare_release(struct imufreq_prepared *p);
+IMUFREQ_API void imufreq_prepare_release(struct imufreq_prepared *p);
 
 /* Altitude (m) from the uniform series at row i: pressure through USSA76 relative to the
  * pad, else baro altitude relative to the pad; NaN when neither is there. */
-double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i);
+IMUFREQ_API double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i);
 
 /* First row of the uniform series at or after t (the last row when t is past the end). */
-size_t imufreq_prepare_row_at(const struct imufreq_prepared *p, double t);
+IMUFREQ_API size_t imufreq_prepare_row_at(const struct imufreq_prepared *p, double t);
 /* Index of the segment holding uniform row `row`. */
-size_t imufreq_prepare_segment_of(const struct imufreq_prepared *p, size_t row);
+IMUFREQ_API size_t imufreq_prepare_segment_of(const struct imufreq_prepared *p, size_t row);
 
 #endif

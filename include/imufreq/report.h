@@ -14,6 +14,8 @@
 #ifndef IMUFREQ_REPORT_H
 #define IMUFREQ_REPORT_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdio.h>
 #include <cjson/cJSON.h>
@@ -24,37 +26,15 @@
 /* Version of the analyze report schema (the `schema` key), bumped on incompatible change. */
 #define IMUFREQ_REPORT_ANALYZE_SCHEMA "imufreq-analyze-report/1"
 
-/* A finite v as a number; otherwise null plus "<key>_reason": reason (or "not defined"). */
-int imufreq_report_add_number(cJSON *obj, const char *key, double v, const char *reason);
-/* Like add_number, scaled (e.g. rad -> deg by 180/pi) when finite. */
-int imufreq_report_add_scaled(cJSON *obj, const char *key, double v, double scale,
-                              const char *reason);
-/* A string; NULL becomes null with the reason. */
-int imufreq_report_add_string(cJSON *obj, const char *key, const char *s, const char *reason);
-int imufreq_report_add_bool(cJSON *obj, const char *key, int b);
-int imufreq_report_add_count(cJSON *obj, const char *key, size_t n);
-/* A new empty object or array under key (NULL on ENOMEM). Owned by obj. */
-cJSON *imufreq_report_add_object(cJSON *obj, const char *key);
-cJSON *imufreq_report_add_array(cJSON *obj, const char *key);
-/* Append to an array: a new object (NULL on ENOMEM), a string. */
-cJSON *imufreq_report_append_object(cJSON *arr);
-int imufreq_report_append_string(cJSON *arr, const char *s);
-/* Append a number, or null when not finite (arrays cannot carry reasons: the schema says
- * what a null element means). */
-int imufreq_report_append_number(cJSON *arr, double v);
-
-/* Print root (formatted, with a final newline) to fp. IMUFREQ_EIO on a write error. */
-int imufreq_report_print(FILE *fp, const cJSON *root, struct imufreq_error *err);
-
 /*
  * SHA-256 of a file's bytes as 64 lowercase hex digits plus NUL, and its size. Only a
  * regular file can be read twice: "-" (stdin), a FIFO or a device give IMUFREQ_EINVAL
  * (without waiting for a FIFO's writer).
  */
-int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long long *size,
+IMUFREQ_API int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long long *size,
                                struct imufreq_error *err);
 /* SHA-256 of a buffer (FIPS 180-4), for tests and small inputs. */
-void imufreq_report_sha256(const void *data, size_t len, unsigned char digest[32]);
+IMUFREQ_API void imufreq_report_sha256(const void *data, size_t len, unsigned char digest[32]);
 
 /*
  * The "input" object: name, size_bytes, sha256 (null with the reason for stdin or a FIFO),
@@ -63,15 +43,15 @@ void imufreq_report_sha256(const void *data, size_t len, unsigned char digest[32
  */
 struct imufreq_prepared;
 struct imufreq_estimate;
-int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_series *log,
+IMUFREQ_API int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_series *log,
                          double median_dt_s, struct imufreq_error *err);
 
 /* The "events" object (one entry per event: t_s, t_from_liftoff_s, method) and "pad". */
-int imufreq_report_events(cJSON *parent, const struct imufreq_prepared *p);
+IMUFREQ_API int imufreq_report_events(cJSON *parent, const struct imufreq_prepared *p);
 /* The "time_base" object: segments, gaps, rate used. */
-int imufreq_report_time_base(cJSON *parent, const struct imufreq_prepared *p);
+IMUFREQ_API int imufreq_report_time_base(cJSON *parent, const struct imufreq_prepared *p);
 /* The "estimator" summary: peaks, drift indicators, aids, saturation intervals. */
-int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
+IMUFREQ_API int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
                              const struct imufreq_estimate *e);
 
 /*
@@ -81,10 +61,19 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
  */
 struct imufreq_analysis;
 struct imufreq_analyze_options;
-int imufreq_report_analyze(cJSON *root, const char *input_path, const struct imufreq_series *log,
+IMUFREQ_API int imufreq_report_analyze(cJSON *root, const char *input_path, const struct imufreq_series *log,
                            const struct imufreq_analyze_options *o,
                            const struct imufreq_analysis *a, struct imufreq_error *err);
+/*
+ * The analyze report of imufreq_report_analyze as JSON text with a final newline into *text
+ * (malloc'd; free it with free()). IMUFREQ_ENOMEM with a message.
+ */
+IMUFREQ_API int imufreq_report_analyze_json(char **text, const char *input_path,
+                                            const struct imufreq_series *log,
+                                            const struct imufreq_analyze_options *o,
+                                            const struct imufreq_analysis *a,
+                                            struct imufreq_error *err);
 /* The ten-second summary for a terminal. IMUFREQ_EIO on a write error. */
-int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a);
+IMUFREQ_API int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a);
 
 #endif

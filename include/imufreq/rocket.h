@@ -11,6 +11,8 @@
 #ifndef IMUFREQ_ROCKET_H
 #define IMUFREQ_ROCKET_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 
@@ -31,16 +33,16 @@ enum imufreq_rocket_part {
  * Relative paths inside the file (a .eng thrust curve) are resolved against the file's
  * directory. *out is owned by the caller (imufreq_rocket_free).
  */
-int imufreq_rocket_load(struct imufreq_rocket **out, const char *path,
+IMUFREQ_API int imufreq_rocket_load(struct imufreq_rocket **out, const char *path,
                         struct imufreq_error *err);
 /* The same from text in memory; name is used in messages, dir resolves relative paths. */
-int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t len,
+IMUFREQ_API int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t len,
                          const char *name, const char *dir, struct imufreq_error *err);
-void imufreq_rocket_free(struct imufreq_rocket *r);
+IMUFREQ_API void imufreq_rocket_free(struct imufreq_rocket *r);
 
 /* Bitmask of enum imufreq_rocket_part present in the file (or derived). */
-unsigned imufreq_rocket_has(const struct imufreq_rocket *r);
-const char *imufreq_rocket_name(const struct imufreq_rocket *r);
+IMUFREQ_API unsigned imufreq_rocket_has(const struct imufreq_rocket *r);
+IMUFREQ_API const char *imufreq_rocket_name(const struct imufreq_rocket *r);
 
 struct imufreq_rocket_reference {
 	double d_m;        /* reference diameter */
@@ -48,7 +50,7 @@ struct imufreq_rocket_reference {
 	double l_m;        /* reference length, d unless given */
 	double length_m;   /* overall length (NaN when not given) */
 };
-void imufreq_rocket_reference(const struct imufreq_rocket *r,
+IMUFREQ_API void imufreq_rocket_reference(const struct imufreq_rocket *r,
                               struct imufreq_rocket_reference *out);
 
 struct imufreq_mass_props {
@@ -62,24 +64,24 @@ struct imufreq_mass_props {
 	double iy_dot;     /* d I_y / dt */
 };
 /* Mass properties at t (s since ignition); constant before 0 and after burnout. */
-void imufreq_rocket_mass(const struct imufreq_rocket *r, double t,
+IMUFREQ_API void imufreq_rocket_mass(const struct imufreq_rocket *r, double t,
                          struct imufreq_mass_props *out);
 
 /* Thrust (N) at t since ignition, 0 outside the burn. */
-double imufreq_rocket_thrust(const struct imufreq_rocket *r, double t);
-double imufreq_rocket_burn_time(const struct imufreq_rocket *r);
+IMUFREQ_API double imufreq_rocket_thrust(const struct imufreq_rocket *r, double t);
+IMUFREQ_API double imufreq_rocket_burn_time(const struct imufreq_rocket *r);
 /* Nozzle exit position from the nose tip, m (NaN when not given). */
-double imufreq_rocket_nozzle_x(const struct imufreq_rocket *r);
+IMUFREQ_API double imufreq_rocket_nozzle_x(const struct imufreq_rocket *r);
 /*
  * Propellant mass, kg: motor.propellant_mass_kg, else lift-off minus burnout mass, else the
  * .eng header's value; NaN when none is known.
  */
-double imufreq_rocket_propellant_mass(const struct imufreq_rocket *r);
+IMUFREQ_API double imufreq_rocket_propellant_mass(const struct imufreq_rocket *r);
 /* Total impulse of the motor, N s (0 without a motor section). */
-double imufreq_rocket_total_impulse(const struct imufreq_rocket *r);
+IMUFREQ_API double imufreq_rocket_total_impulse(const struct imufreq_rocket *r);
 /* Impulse delivered from ignition to t, N s (the mass schedule's burned fraction times
  * the total impulse). */
-double imufreq_rocket_impulse(const struct imufreq_rocket *r, double t);
+IMUFREQ_API double imufreq_rocket_impulse(const struct imufreq_rocket *r, double t);
 
 struct imufreq_aero_coeffs {
 	double mach;
@@ -96,7 +98,7 @@ struct imufreq_aero_coeffs {
  * Coefficients at Mach number mach, interpolated monotonically (no overshoot) in the
  * tables; clamped at the table ends. A coefficient the file does not give is NaN.
  */
-void imufreq_rocket_aero(const struct imufreq_rocket *r, double mach,
+IMUFREQ_API void imufreq_rocket_aero(const struct imufreq_rocket *r, double mach,
                          struct imufreq_aero_coeffs *out);
 
 struct imufreq_launch_site {
@@ -106,6 +108,6 @@ struct imufreq_launch_site {
 	double altitude_m;     /* site altitude above mean sea level */
 	double wind_ned_mps[3];/* constant wind velocity (toward), north/east/down */
 };
-void imufreq_rocket_launch(const struct imufreq_rocket *r, struct imufreq_launch_site *out);
+IMUFREQ_API void imufreq_rocket_launch(const struct imufreq_rocket *r, struct imufreq_launch_site *out);
 
 #endif

@@ -13,8 +13,14 @@
 #ifndef IMUFREQ_SERIES_H
 #define IMUFREQ_SERIES_H
 
+#include "imufreq/visibility.h"
+#include <math.h>
+
 #include <stddef.h>
 #include "imufreq/error.h"
+
+/* The value of a missing sample in every series, estimate and report array (a quiet NaN). */
+#define IMUFREQ_MISSING ((double)NAN)
 
 enum imufreq_channel {
 	IMUFREQ_CH_AX = 0,      /* specific force along body x, m/s^2 */
@@ -41,11 +47,11 @@ enum imufreq_channel {
 };
 
 /* Canonical short name of a channel ("ax", "gy", "pressure", ...), used in --map and JSON. */
-const char *imufreq_channel_name(enum imufreq_channel ch);
+IMUFREQ_API const char *imufreq_channel_name(enum imufreq_channel ch);
 /* SI unit text of a channel ("m/s^2", "rad/s", ...). */
-const char *imufreq_channel_unit(enum imufreq_channel ch);
+IMUFREQ_API const char *imufreq_channel_unit(enum imufreq_channel ch);
 /* Look up a channel by its canonical name; returns -1 when unknown. */
-int imufreq_channel_from_name(const char *name);
+IMUFREQ_API int imufreq_channel_from_name(const char *name);
 
 /* What a reader knows about one channel. Strings are owned by the series. */
 struct imufreq_channel_info {
@@ -60,15 +66,15 @@ struct imufreq_channel_info {
 struct imufreq_series;
 
 /* New empty series; source_name (a file name, "-" for stdin) is copied. NULL on ENOMEM. */
-struct imufreq_series *imufreq_series_alloc(const char *source_name);
+IMUFREQ_API struct imufreq_series *imufreq_series_alloc(const char *source_name);
 /* Free the series and everything it owns. Accepts NULL. */
-void imufreq_series_free(struct imufreq_series *s);
+IMUFREQ_API void imufreq_series_free(struct imufreq_series *s);
 
 /*
  * Declare a channel before pushing rows. column/unit may be NULL. Declaring the same
  * channel twice is EINVAL. Channels may not be added after the first row.
  */
-int imufreq_series_add_channel(struct imufreq_series *s, enum imufreq_channel ch,
+IMUFREQ_API int imufreq_series_add_channel(struct imufreq_series *s, enum imufreq_channel ch,
                                const char *column, const char *unit,
                                struct imufreq_error *err);
 /*
@@ -81,35 +87,35 @@ int imufreq_series_add_channel(struct imufreq_series *s, enum imufreq_channel ch
 
 /* Make room for at least rows samples (optional; push grows geometrically).
  * IMUFREQ_ELIMIT beyond IMUFREQ_SERIES_MAX_BYTES, IMUFREQ_ENOMEM when memory runs out. */
-int imufreq_series_reserve(struct imufreq_series *s, size_t rows, struct imufreq_error *err);
+IMUFREQ_API int imufreq_series_reserve(struct imufreq_series *s, size_t rows, struct imufreq_error *err);
 /*
  * Append one sample at time t (s). v holds IMUFREQ_CH_COUNT values indexed by channel;
  * values of undeclared channels are ignored. v may be NULL for a time-only row (NaN).
  */
-int imufreq_series_push(struct imufreq_series *s, double t, const double *v,
+IMUFREQ_API int imufreq_series_push(struct imufreq_series *s, double t, const double *v,
                         struct imufreq_error *err);
 /*
  * Append n rows at once for a bulk reader: the length grows by n and the caller then
  * writes the new time and channel values through the _mut pointers (their contents are
  * unspecified until written). IMUFREQ_ENOMEM / IMUFREQ_ELIMIT when they do not fit.
  */
-int imufreq_series_extend(struct imufreq_series *s, size_t n, struct imufreq_error *err);
+IMUFREQ_API int imufreq_series_extend(struct imufreq_series *s, size_t n, struct imufreq_error *err);
 /* Drop everything after the first rows samples (rows <= length). */
-void imufreq_series_truncate(struct imufreq_series *s, size_t rows);
+IMUFREQ_API void imufreq_series_truncate(struct imufreq_series *s, size_t rows);
 
-size_t imufreq_series_rows(const struct imufreq_series *s);
-const char *imufreq_series_source(const struct imufreq_series *s);
-int imufreq_series_has(const struct imufreq_series *s, enum imufreq_channel ch);
+IMUFREQ_API size_t imufreq_series_rows(const struct imufreq_series *s);
+IMUFREQ_API const char *imufreq_series_source(const struct imufreq_series *s);
+IMUFREQ_API int imufreq_series_has(const struct imufreq_series *s, enum imufreq_channel ch);
 /* Time array (s), rows long. */
-const double *imufreq_series_time(const struct imufreq_series *s);
-double *imufreq_series_time_mut(struct imufreq_series *s);
+IMUFREQ_API const double *imufreq_series_time(const struct imufreq_series *s);
+IMUFREQ_API double *imufreq_series_time_mut(struct imufreq_series *s);
 /* A channel's samples, rows long, or NULL when the channel is absent. */
-const double *imufreq_series_data(const struct imufreq_series *s, enum imufreq_channel ch);
-double *imufreq_series_data_mut(struct imufreq_series *s, enum imufreq_channel ch);
+IMUFREQ_API const double *imufreq_series_data(const struct imufreq_series *s, enum imufreq_channel ch);
+IMUFREQ_API double *imufreq_series_data_mut(struct imufreq_series *s, enum imufreq_channel ch);
 /* Per-channel facts, NULL when absent. The struct is owned by the series. */
-const struct imufreq_channel_info *imufreq_series_info(const struct imufreq_series *s,
+IMUFREQ_API const struct imufreq_channel_info *imufreq_series_info(const struct imufreq_series *s,
                                                        enum imufreq_channel ch);
-struct imufreq_channel_info *imufreq_series_info_mut(struct imufreq_series *s,
+IMUFREQ_API struct imufreq_channel_info *imufreq_series_info_mut(struct imufreq_series *s,
                                                      enum imufreq_channel ch);
 
 /*
@@ -118,20 +124,20 @@ struct imufreq_channel_info *imufreq_series_info_mut(struct imufreq_series *s,
  * are kept; all are counted. line <= 0 means no line.
  */
 #define IMUFREQ_SERIES_MAX_WARNINGS 200
-int imufreq_series_warn(struct imufreq_series *s, long line, const char *fmt, ...)
+IMUFREQ_API int imufreq_series_warn(struct imufreq_series *s, long line, const char *fmt, ...)
 #if defined(__GNUC__)
 	__attribute__((format(printf, 3, 4)))
 #endif
 	;
-size_t imufreq_series_warning_count(const struct imufreq_series *s); /* all, incl. dropped */
-size_t imufreq_series_warnings_kept(const struct imufreq_series *s);
-const char *imufreq_series_warning(const struct imufreq_series *s, size_t i);
+IMUFREQ_API size_t imufreq_series_warning_count(const struct imufreq_series *s); /* all, incl. dropped */
+IMUFREQ_API size_t imufreq_series_warnings_kept(const struct imufreq_series *s);
+IMUFREQ_API const char *imufreq_series_warning(const struct imufreq_series *s, size_t i);
 
 /* Free-form key/value facts about the source (logger type, format version, serial...). */
-int imufreq_series_set_meta(struct imufreq_series *s, const char *key, const char *value,
+IMUFREQ_API int imufreq_series_set_meta(struct imufreq_series *s, const char *key, const char *value,
                             struct imufreq_error *err);
-size_t imufreq_series_meta_count(const struct imufreq_series *s);
-const char *imufreq_series_meta_key(const struct imufreq_series *s, size_t i);
-const char *imufreq_series_meta_value(const struct imufreq_series *s, size_t i);
+IMUFREQ_API size_t imufreq_series_meta_count(const struct imufreq_series *s);
+IMUFREQ_API const char *imufreq_series_meta_key(const struct imufreq_series *s, size_t i);
+IMUFREQ_API const char *imufreq_series_meta_value(const struct imufreq_series *s, size_t i);
 
 #endif

@@ -17,6 +17,8 @@
 #ifndef IMUFREQ_SIM_H
 #define IMUFREQ_SIM_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdio.h>
 #include "imufreq/atmosphere.h"
@@ -59,11 +61,11 @@ struct imufreq_sim_vehicle {
  * imufreq_aero_transfer, with cn_q and cn_alphadot tabulated here on the same Mach grid);
  * tables the file gives are used as they are. Release with imufreq_sim_vehicle_release.
  */
-int imufreq_sim_vehicle_from_rocket(struct imufreq_sim_vehicle *v,
+IMUFREQ_API int imufreq_sim_vehicle_from_rocket(struct imufreq_sim_vehicle *v,
                                     const struct imufreq_rocket *r,
                                     struct imufreq_error *err);
 /* Free what imufreq_sim_vehicle_from_rocket allocated (v->owned); NULL-safe, idempotent. */
-void imufreq_sim_vehicle_release(struct imufreq_sim_vehicle *v);
+IMUFREQ_API void imufreq_sim_vehicle_release(struct imufreq_sim_vehicle *v);
 
 /* A force applied for a while: the paper's 0.2 s normal impulse. */
 struct imufreq_sim_impulse {
@@ -122,7 +124,7 @@ struct imufreq_sim_options {
 };
 
 /* Defaults: see the comments above. */
-void imufreq_sim_options_init(struct imufreq_sim_options *o);
+IMUFREQ_API void imufreq_sim_options_init(struct imufreq_sim_options *o);
 
 enum imufreq_sim_event_type {
 	IMUFREQ_SIM_EV_IGNITION,
@@ -137,7 +139,7 @@ enum imufreq_sim_event_type {
 	IMUFREQ_SIM_EV_GROUND,
 	IMUFREQ_SIM_EV_TIME_LIMIT,
 };
-const char *imufreq_sim_event_name(enum imufreq_sim_event_type t);
+IMUFREQ_API const char *imufreq_sim_event_name(enum imufreq_sim_event_type t);
 
 struct imufreq_sim_event {
 	enum imufreq_sim_event_type type;
@@ -178,16 +180,16 @@ struct imufreq_sim_result {
  * EINVAL for bad options (message names the field), ENUMERIC when GSL fails (status in
  * the message), ENOMEM.
  */
-int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_sim_options *o,
+IMUFREQ_API int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_sim_options *o,
                     struct imufreq_sim_result **out, struct imufreq_error *err);
-void imufreq_sim_result_free(struct imufreq_sim_result *r);
+IMUFREQ_API void imufreq_sim_result_free(struct imufreq_sim_result *r);
 
 /*
  * Truth CSV, one row per sample, header first (columns in imufreq-rocket(5),
  * "Simulator truth"); a valid trajectory input of `imufreq theory --trajectory`.
  * The theory columns come from imufreq_theory_short_period() at each state.
  */
-int imufreq_sim_write_truth(FILE *fp, const struct imufreq_sim_result *r,
+IMUFREQ_API int imufreq_sim_write_truth(FILE *fp, const struct imufreq_sim_result *r,
                             struct imufreq_error *err);
 
 /* ---- sensor model (src/sim_sensor.c) ---- */
@@ -225,12 +227,12 @@ struct imufreq_sensor_model {
 
 /* Presets: "ideal", "mems-16g" (16 g / 2000 dps MEMS part), "mems-32g" (the same at 32 g),
  * "tactical". EINVAL otherwise. */
-int imufreq_sensor_preset(struct imufreq_sensor_model *m, const char *name,
+IMUFREQ_API int imufreq_sensor_preset(struct imufreq_sensor_model *m, const char *name,
                           struct imufreq_error *err);
 /* Sensor JSON (imufreq-log(5), "Sensor model file"); errors name the JSON path. */
-int imufreq_sensor_parse(struct imufreq_sensor_model *m, const char *text, size_t len,
+IMUFREQ_API int imufreq_sensor_parse(struct imufreq_sensor_model *m, const char *text, size_t len,
                          const char *name, struct imufreq_error *err);
-int imufreq_sensor_load(struct imufreq_sensor_model *m, const char *path,
+IMUFREQ_API int imufreq_sensor_load(struct imufreq_sensor_model *m, const char *path,
                         struct imufreq_error *err);
 
 /* Where the IMU sits: x from the nose tip (aft > 0); y, z from the roll axis. */
@@ -245,7 +247,7 @@ struct imufreq_imu_mount {
  * randomness from gsl_rng_mt19937 seeded with seed: the same seed gives the same log.
  * *out is owned by the caller (imufreq_series_free).
  */
-int imufreq_sim_imu(const struct imufreq_sim_result *r, const struct imufreq_sensor_model *m,
+IMUFREQ_API int imufreq_sim_imu(const struct imufreq_sim_result *r, const struct imufreq_sensor_model *m,
                     const struct imufreq_imu_mount *pos, unsigned long seed,
                     struct imufreq_series **out, struct imufreq_error *err);
 

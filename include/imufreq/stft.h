@@ -52,6 +52,8 @@
 #ifndef IMUFREQ_STFT_H
 #define IMUFREQ_STFT_H
 
+#include "imufreq/visibility.h"
+
 #include <complex.h>
 #include <stddef.h>
 #include "imufreq/error.h"
@@ -80,14 +82,14 @@ enum imufreq_power_scale {
 
 /* Window name ("hann", "hamming", "blackman", "blackman-harris", "rect", "flattop",
  * "kaiser") and lookup; lookup returns -1 when unknown. */
-const char *imufreq_window_name(enum imufreq_window w);
-int imufreq_window_from_name(const char *name);
+IMUFREQ_API const char *imufreq_window_name(enum imufreq_window w);
+IMUFREQ_API int imufreq_window_from_name(const char *name);
 
 /*
  * Fill w[0..len-1] with the periodic window (kaiser_beta only for Kaiser). EINVAL when
  * len == 0 or the window is unknown.
  */
-int imufreq_window_fill(enum imufreq_window win, double kaiser_beta, size_t len, double *w,
+IMUFREQ_API int imufreq_window_fill(enum imufreq_window win, double kaiser_beta, size_t len, double *w,
                         struct imufreq_error *err);
 
 struct imufreq_stft_options {
@@ -104,7 +106,7 @@ struct imufreq_stft_options {
 };
 
 /* Defaults as stated above; hop is 0 meaning "window_len / 4" at alloc time. */
-void imufreq_stft_options_init(struct imufreq_stft_options *o);
+IMUFREQ_API void imufreq_stft_options_init(struct imufreq_stft_options *o);
 
 /* A half-open range [start, end) of sample indices. */
 struct imufreq_stft_segment {
@@ -115,17 +117,17 @@ struct imufreq_stft;
 struct imufreq_spectrogram;
 
 /* Check the options, make the window and the FFTW plan. NULL on error (err says why). */
-struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *o,
+IMUFREQ_API struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *o,
                                         struct imufreq_error *err);
 /* Destroy plans and buffers. Accepts NULL. */
-void imufreq_stft_free(struct imufreq_stft *st);
+IMUFREQ_API void imufreq_stft_free(struct imufreq_stft *st);
 
 /* Number of FFT points, number of kept bins, and the kept bins' frequencies (Hz). */
-size_t imufreq_stft_nfft(const struct imufreq_stft *st);
-size_t imufreq_stft_bins(const struct imufreq_stft *st);
-const double *imufreq_stft_freqs(const struct imufreq_stft *st);
+IMUFREQ_API size_t imufreq_stft_nfft(const struct imufreq_stft *st);
+IMUFREQ_API size_t imufreq_stft_bins(const struct imufreq_stft *st);
+IMUFREQ_API const double *imufreq_stft_freqs(const struct imufreq_stft *st);
 /* The window coefficients, window_len long. */
-const double *imufreq_stft_window(const struct imufreq_stft *st);
+IMUFREQ_API const double *imufreq_stft_window(const struct imufreq_stft *st);
 
 /*
  * Transform one frame: window_len samples re[0..L-1] (+ i im[], im NULL for real input;
@@ -133,7 +135,7 @@ const double *imufreq_stft_window(const struct imufreq_stft *st);
  * imufreq_stft_bins() coefficients in the scaling above. ENODATA (out filled with NaN) when
  * a sample is not finite.
  */
-int imufreq_stft_frame(struct imufreq_stft *st, const double *re, const double *im,
+IMUFREQ_API int imufreq_stft_frame(struct imufreq_stft *st, const double *re, const double *im,
                        double complex *out, struct imufreq_error *err);
 
 /*
@@ -143,7 +145,7 @@ int imufreq_stft_frame(struct imufreq_stft *st, const double *re, const double *
  * frame fits (no segment of at least window_len samples); ENOMEM. Memory:
  * frames * bins * 16 bytes; use f_min_hz/f_max_hz to keep only the band you need.
  */
-int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im, size_t n,
+IMUFREQ_API int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im, size_t n,
                      double t0, const struct imufreq_stft_segment *segments, size_t nseg,
                      struct imufreq_spectrogram **out, struct imufreq_error *err);
 
@@ -160,7 +162,7 @@ int imufreq_stft_run(struct imufreq_stft *st, const double *re, const double *im
  */
 typedef int (*imufreq_stft_block_fn)(void *ctx, const struct imufreq_spectrogram *block,
                                      size_t first, size_t total, struct imufreq_error *err);
-int imufreq_stft_run_blocks(struct imufreq_stft *st, const double *re, const double *im,
+IMUFREQ_API int imufreq_stft_run_blocks(struct imufreq_stft *st, const double *re, const double *im,
                             size_t n, double t0, const struct imufreq_stft_segment *segments,
                             size_t nseg, size_t block_frames, imufreq_stft_block_fn fn,
                             void *ctx, struct imufreq_error *err);
@@ -179,35 +181,35 @@ struct imufreq_spectrogram_info {
 	double enbw_bins;               /* equivalent noise bandwidth in FFT bins: nfft s2 / s1^2 */
 };
 
-void imufreq_spectrogram_free(struct imufreq_spectrogram *sg);   /* accepts NULL */
-size_t imufreq_spectrogram_frames(const struct imufreq_spectrogram *sg);
-size_t imufreq_spectrogram_bins(const struct imufreq_spectrogram *sg);
-void imufreq_spectrogram_get_info(const struct imufreq_spectrogram *sg,
+IMUFREQ_API void imufreq_spectrogram_free(struct imufreq_spectrogram *sg);   /* accepts NULL */
+IMUFREQ_API size_t imufreq_spectrogram_frames(const struct imufreq_spectrogram *sg);
+IMUFREQ_API size_t imufreq_spectrogram_bins(const struct imufreq_spectrogram *sg);
+IMUFREQ_API void imufreq_spectrogram_get_info(const struct imufreq_spectrogram *sg,
                                   struct imufreq_spectrogram_info *info);
 /* Frame centre times t0 + (start + c) / fs (s), one per frame, with c = sum j w_j / S1
  * the window's centroid: L/2 for the periodic Hann window (as scipy.signal.stft
  * reports), (L-1)/2 for rect. A linear chirp's spectral peak is its frequency there. */
-const double *imufreq_spectrogram_times(const struct imufreq_spectrogram *sg);
+IMUFREQ_API const double *imufreq_spectrogram_times(const struct imufreq_spectrogram *sg);
 /* Index of each frame's first sample in the input signal. */
-const size_t *imufreq_spectrogram_starts(const struct imufreq_spectrogram *sg);
+IMUFREQ_API const size_t *imufreq_spectrogram_starts(const struct imufreq_spectrogram *sg);
 /* Bin frequencies (Hz), ascending, one per column. */
-const double *imufreq_spectrogram_freqs(const struct imufreq_spectrogram *sg);
+IMUFREQ_API const double *imufreq_spectrogram_freqs(const struct imufreq_spectrogram *sg);
 /* The window coefficients (window_len). */
-const double *imufreq_spectrogram_window(const struct imufreq_spectrogram *sg);
+IMUFREQ_API const double *imufreq_spectrogram_window(const struct imufreq_spectrogram *sg);
 /* Row of frame i (bins coefficients); NULL when i is out of range. */
-const double complex *imufreq_spectrogram_frame(const struct imufreq_spectrogram *sg, size_t i);
+IMUFREQ_API const double complex *imufreq_spectrogram_frame(const struct imufreq_spectrogram *sg, size_t i);
 /* 1 when frame i had only finite samples, else 0. */
-int imufreq_spectrogram_frame_valid(const struct imufreq_spectrogram *sg, size_t i);
+IMUFREQ_API int imufreq_spectrogram_frame_valid(const struct imufreq_spectrogram *sg, size_t i);
 /*
  * Mean of a per-sample series x[0..n-1] (same sampling as the transformed signal, e.g.
  * the roll rate p for imufreq_track_two_mode(), airspeed, dynamic pressure) over each
  * frame's window_len samples, into out[frames]; NaN for a frame holding a non-finite
  * sample. EINVAL when n is shorter than the signal the frames were taken from.
  */
-int imufreq_spectrogram_frame_mean(const struct imufreq_spectrogram *sg, const double *x,
+IMUFREQ_API int imufreq_spectrogram_frame_mean(const struct imufreq_spectrogram *sg, const double *x,
                                    size_t n, double *out, struct imufreq_error *err);
 /* Row i as power in the chosen scale into out[bins]. EINVAL when i is out of range. */
-int imufreq_spectrogram_power(const struct imufreq_spectrogram *sg, size_t i,
+IMUFREQ_API int imufreq_spectrogram_power(const struct imufreq_spectrogram *sg, size_t i,
                               enum imufreq_power_scale scale, double *out,
                               struct imufreq_error *err);
 

@@ -22,6 +22,8 @@
 #ifndef IMUFREQ_THEORY_H
 #define IMUFREQ_THEORY_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/rocket.h"
@@ -58,7 +60,7 @@ struct imufreq_sp_result {
  * Returns IMUFREQ_EINVAL (outputs NaN, reason set) for non-physical inputs: negative or
  * non-finite airspeed or density, mass, I_y, S or l not positive, I_x negative.
  */
-int imufreq_theory_short_period(const struct imufreq_sp_input *in,
+IMUFREQ_API int imufreq_theory_short_period(const struct imufreq_sp_input *in,
                                 struct imufreq_sp_result *out);
 
 /* ---- along a trajectory ---- */
@@ -90,7 +92,7 @@ struct imufreq_theory_options {
 	                            negligible without lifting surfaces ahead) and flagged;
 	                            0: missing, so zeta is NaN */
 };
-void imufreq_theory_options_init(struct imufreq_theory_options *o);
+IMUFREQ_API void imufreq_theory_options_init(struct imufreq_theory_options *o);
 
 struct imufreq_theory_point {
 	double t_s;              /* trajectory time */
@@ -110,7 +112,7 @@ struct imufreq_theory_point {
  * has everything but the damping (then zeta is NaN). *out (n = t->n entries) is owned by
  * the caller (free()).
  */
-int imufreq_theory_along(const struct imufreq_rocket *r, const struct imufreq_trajectory *t,
+IMUFREQ_API int imufreq_theory_along(const struct imufreq_rocket *r, const struct imufreq_trajectory *t,
                          const struct imufreq_theory_options *o,
                          struct imufreq_theory_point **out, struct imufreq_error *err);
 
@@ -135,7 +137,7 @@ struct imufreq_theory_summary {
 };
 
 /* Summarise points; tol is the relative roll-resonance band (0.1 for 10 %). */
-void imufreq_theory_summarize(const struct imufreq_theory_point *p, size_t n, double tol,
+IMUFREQ_API void imufreq_theory_summarize(const struct imufreq_theory_point *p, size_t n, double tol,
                               struct imufreq_theory_summary *s);
 
 #endif

@@ -35,6 +35,8 @@
 #ifndef IMUFREQ_TRACK_H
 #define IMUFREQ_TRACK_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include "imufreq/error.h"
 #include "imufreq/peak.h"
@@ -53,7 +55,7 @@ struct imufreq_track_options {
 	                                 line, dB; default 20 */
 };
 
-void imufreq_track_options_init(struct imufreq_track_options *o);
+IMUFREQ_API void imufreq_track_options_init(struct imufreq_track_options *o);
 
 enum imufreq_track_flag {
 	IMUFREQ_TRACK_OK = 0,
@@ -65,7 +67,7 @@ enum imufreq_track_flag {
 };
 
 /* "ok", "no_data", "low_snr", "off_ridge", "disturbed". */
-const char *imufreq_track_flag_name(enum imufreq_track_flag f);
+IMUFREQ_API const char *imufreq_track_flag_name(enum imufreq_track_flag f);
 
 struct imufreq_track_point {
 	double t_s;                   /* frame centre time */
@@ -80,7 +82,7 @@ struct imufreq_track_point {
  * elements (caller-owned). EINVAL for bad options; ENOMEM. A table without any node gives
  * every frame LOW_SNR / NO_DATA and returns OK.
  */
-int imufreq_track_ridge(const struct imufreq_peak_table *pt,
+IMUFREQ_API int imufreq_track_ridge(const struct imufreq_peak_table *pt,
                         const struct imufreq_track_options *o,
                         struct imufreq_track_point *out, struct imufreq_error *err);
 
@@ -113,7 +115,7 @@ struct imufreq_two_mode_point {
  * such lines are seen and their leakage rejected.
  * out has imufreq_spectrogram_frames(sg) elements. EINVAL for a one-sided spectrogram.
  */
-int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
+IMUFREQ_API int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
                            const struct imufreq_peak_options *po,
                            const struct imufreq_track_options *to, const double *roll_rad_s,
                            struct imufreq_two_mode_point *out, struct imufreq_error *err);
@@ -127,11 +129,11 @@ int imufreq_track_two_mode(const struct imufreq_spectrogram *sg,
  * changes them) and tracks them, as imufreq_track_two_mode does after computing them.
  * The tables must have the same frames (EINVAL otherwise).
  */
-int imufreq_track_two_mode_bands(const struct imufreq_spectrogram_info *in,
+IMUFREQ_API int imufreq_track_two_mode_bands(const struct imufreq_spectrogram_info *in,
                                  const struct imufreq_peak_options *po,
                                  struct imufreq_peak_options *pos,
                                  struct imufreq_peak_options *neg, struct imufreq_error *err);
-int imufreq_track_two_mode_tables(struct imufreq_peak_table *tp, struct imufreq_peak_table *tn,
+IMUFREQ_API int imufreq_track_two_mode_tables(struct imufreq_peak_table *tp, struct imufreq_peak_table *tn,
                                   const struct imufreq_track_options *to,
                                   const double *roll_rad_s,
                                   struct imufreq_two_mode_point *out, struct imufreq_error *err);

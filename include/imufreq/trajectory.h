@@ -14,6 +14,8 @@
 #ifndef IMUFREQ_TRAJECTORY_H
 #define IMUFREQ_TRAJECTORY_H
 
+#include "imufreq/visibility.h"
+
 #include <stddef.h>
 #include <stdio.h>
 #include "imufreq/error.h"
@@ -76,9 +78,9 @@ enum imufreq_traj_column {
 
 /* Allocate n points with the required columns and the optional ones in cols (bitmask of
  * enum imufreq_traj_column). Arrays are filled with NaN. */
-int imufreq_trajectory_alloc(struct imufreq_trajectory **out, size_t n, unsigned cols,
+IMUFREQ_API int imufreq_trajectory_alloc(struct imufreq_trajectory **out, size_t n, unsigned cols,
                              struct imufreq_error *err);
-void imufreq_trajectory_free(struct imufreq_trajectory *t);
+IMUFREQ_API void imufreq_trajectory_free(struct imufreq_trajectory *t);
 
 /*
  * OpenRocket exports: CN_alpha = CN / alpha only where |alpha| exceeds this. OpenRocket
@@ -89,9 +91,9 @@ void imufreq_trajectory_free(struct imufreq_trajectory *t);
 #define IMUFREQ_TRAJ_CN_MIN_AOA_DEG 0.05
 
 /* Time of the first event of this kind, or NaN. */
-double imufreq_trajectory_event_time(const struct imufreq_trajectory *t, int kind);
+IMUFREQ_API double imufreq_trajectory_event_time(const struct imufreq_trajectory *t, int kind);
 /* Add an event (ignored beyond IMUFREQ_TRAJ_MAX_EVENTS). */
-void imufreq_trajectory_add_event(struct imufreq_trajectory *t, int kind, double t_s,
+IMUFREQ_API void imufreq_trajectory_add_event(struct imufreq_trajectory *t, int kind, double t_s,
                                   const char *name);
 
 /*
@@ -104,10 +106,10 @@ void imufreq_trajectory_add_event(struct imufreq_trajectory *t, int kind, double
  * Densities, Mach numbers and dynamic pressures the file does not give come from USSA76.
  * Errors name the file and line: "flight.csv:17: v_mps: \"1.2.3\" is not a number".
  */
-int imufreq_trajectory_read(struct imufreq_trajectory **out, const char *path,
+IMUFREQ_API int imufreq_trajectory_read(struct imufreq_trajectory **out, const char *path,
                             double site_altitude_m, struct imufreq_error *err);
 /* The same from text in memory (name for messages). */
-int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, size_t len,
+IMUFREQ_API int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, size_t len,
                              const char *name, double site_altitude_m,
                              struct imufreq_error *err);
 
@@ -116,7 +118,7 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
  * numbers; optional columns only when present; events as "# event NAME T_S" lines
  * before the header.
  */
-int imufreq_trajectory_write_csv(FILE *fp, const struct imufreq_trajectory *t,
+IMUFREQ_API int imufreq_trajectory_write_csv(FILE *fp, const struct imufreq_trajectory *t,
                                  struct imufreq_error *err);
 
 struct imufreq_point_mass_options {
@@ -129,7 +131,7 @@ struct imufreq_point_mass_options {
 	double v0_mps;      /* initial speed along the rail (default 0) */
 	int constant_gravity; /* 1: g0 everywhere (for tests); 0 (default): g(z) of USSA76 */
 };
-void imufreq_point_mass_options_init(struct imufreq_point_mass_options *o);
+IMUFREQ_API void imufreq_point_mass_options_init(struct imufreq_point_mass_options *o);
 
 /*
  * 3-DOF point-mass trajectory of the rocket file (mass, motor, aero.ca_on/ca_off and
@@ -141,7 +143,7 @@ void imufreq_point_mass_options_init(struct imufreq_point_mass_options *o);
  * with GSL's rk8pd driver to the stated tolerance; events rail exit, burnout, Mach 1 (both
  * directions) and apogee are located to 1e-9 s by re-integration.
  */
-int imufreq_trajectory_point_mass(struct imufreq_trajectory **out,
+IMUFREQ_API int imufreq_trajectory_point_mass(struct imufreq_trajectory **out,
                                   const struct imufreq_rocket *r,
                                   const struct imufreq_point_mass_options *o,
                                   struct imufreq_error *err);

@@ -18,7 +18,6 @@
 #include "mem.h"
 #include "imufreq/prepare.h"
 
-#define MISSING ((double)NAN)
 
 static const char *const signal_names[IMUFREQ_SIG_COUNT] = {
 	"auto", "beta", "alpha", "gx", "gy", "gz", "ay", "az", "complex", "rates",
@@ -124,7 +123,7 @@ static void moving_mean(const double *x, size_t n, size_t h, double *out)
 			}
 			lo++;
 		}
-		out[i] = isfinite(x[i]) && c ? s / (double)c : MISSING;
+		out[i] = isfinite(x[i]) && c ? s / (double)c : IMUFREQ_MISSING;
 	}
 }
 
@@ -263,7 +262,7 @@ void imufreq_analyze_modes(double w1, double w2, double *omega_n, double *gyro_p
 		*omega_n = sqrt(-w1 * w2);
 		*gyro_p = w1 + w2;
 	} else {
-		*omega_n = *gyro_p = MISSING;
+		*omega_n = *gyro_p = IMUFREQ_MISSING;
 	}
 }
 
@@ -285,7 +284,7 @@ static double finite_dev(const void *ctx, size_t i)
 	const struct dev_ctx *c = ctx;
 	double v = c->x[i];
 	if (!isfinite(v))
-		return MISSING;
+		return IMUFREQ_MISSING;
 	return isnan(c->center) ? v : fabs(v - c->center);
 }
 
@@ -340,11 +339,11 @@ static int fresh_forcing(const double *acc, const double *t, size_t j, double th
  */
 static int robust_threshold(const double *v, size_t m, size_t ns, double sigma, double *thr)
 {
-	*thr = MISSING;
+	*thr = IMUFREQ_MISSING;
 	if (ns <= 16)
 		return IMUFREQ_OK;
-	struct dev_ctx dc = {v, MISSING};
-	double med = MISSING, mad = MISSING;
+	struct dev_ctx dc = {v, IMUFREQ_MISSING};
+	double med = IMUFREQ_MISSING, mad = IMUFREQ_MISSING;
 	if (imufreq_median_of(finite_dev, &dc, 0, m, &med, NULL))
 		return IMUFREQ_ENOMEM;
 	dc.center = med;
@@ -415,7 +414,7 @@ static int lateral_impulses(const struct imufreq_prepared *p, size_t a, size_t b
 			if (j >= w)
 				wsum_add(&before, fy[j - w], fz[j - w], -1);
 		}
-		step[j] = MISSING;
+		step[j] = IMUFREQ_MISSING;
 		if (j + 1 < w || j + w >= m || after.missing || before.missing)
 			continue;
 		double dy = after.y - before.y, dz = after.z - before.z;
@@ -483,7 +482,7 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 	struct imufreq_disturbance *d = NULL;
 	size_t n = 0, cap = 0;
 	char how[128];
-	double t_rail = MISSING;
+	double t_rail = IMUFREQ_MISSING;
 	/* Rail exit. */
 	if (rail_length_m > 0 && e->pos_ned) {
 		for (size_t i = a; i < b; i++) {
@@ -551,7 +550,7 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 		size_t lo = i >= a + half ? i - half : a, hi = i + half < b ? i + half : b - 1;
 		double dq = e->q[hi] - e->q[lo], dr = e->r[hi] - e->r[lo];
 		double dt = t[hi] - t[lo];
-		acc[j] = dt > 0 ? sqrt(dq * dq + dr * dr) / dt : MISSING; /* rates: no overflow */
+		acc[j] = dt > 0 ? sqrt(dq * dq + dr * dr) / dt : IMUFREQ_MISSING; /* rates: no overflow */
 		if (isfinite(acc[j]))
 			ns++;
 	}

@@ -26,7 +26,6 @@
 #include "mem.h"
 #include "imufreq/prepare.h"
 
-#define MISSING ((double)NAN)
 
 void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
 {
@@ -46,14 +45,14 @@ void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
 	o->detrend = -1; /* auto */
 	o->band_hi_hz = 30;
 	o->roll_threshold_rad_s = 1.0;
-	o->trim_window_s = MISSING;
+	o->trim_window_s = IMUFREQ_MISSING;
 	o->resonance_tol = 0.1;
 	o->min_pfr_db = 10;
 	o->jump_cost_db_per_hz = 20;
 	o->rail_length_m = 0;
 	o->impulse_sigma = 8;
 	o->fit_window_s = 2.0;
-	o->t_end_s = MISSING;
+	o->t_end_s = IMUFREQ_MISSING;
 }
 
 static void release_spectral(struct imufreq_analysis *a);
@@ -226,7 +225,7 @@ static double mean_span(const double *x, size_t i, size_t len)
 			s += x[k];
 			n++;
 		}
-	return n ? s / (double)n : MISSING;
+	return n ? s / (double)n : IMUFREQ_MISSING;
 }
 
 /*
@@ -344,14 +343,14 @@ static void reassign_times(struct imufreq_analysis *a, const double *h, const si
 static void from_track(const struct imufreq_track_point *t, struct imufreq_analysis_point *o)
 {
 	o->t_s = t->t_s;
-	o->t_centroid_s = MISSING;
+	o->t_centroid_s = IMUFREQ_MISSING;
 	o->flag = t->flag;
 	o->valid = t->flag == IMUFREQ_TRACK_OK;
 	o->low_snr = t->flag == IMUFREQ_TRACK_LOW_SNR;
-	o->freq_hz = o->valid ? t->freq_hz : MISSING;
-	o->amplitude = o->valid ? t->amplitude : MISSING;
-	o->snr_db = o->valid ? t->snr_db : MISSING;
-	o->crlb_hz = o->valid ? t->crlb_hz : MISSING;
+	o->freq_hz = o->valid ? t->freq_hz : IMUFREQ_MISSING;
+	o->amplitude = o->valid ? t->amplitude : IMUFREQ_MISSING;
+	o->snr_db = o->valid ? t->snr_db : IMUFREQ_MISSING;
+	o->crlb_hz = o->valid ? t->crlb_hz : IMUFREQ_MISSING;
 }
 
 /*
@@ -375,10 +374,10 @@ static void mark_disturbed(struct imufreq_analysis *a, const double *t, size_t i
 			struct imufreq_analysis_point *q = &a->track[m][f];
 			q->flag = IMUFREQ_TRACK_DISTURBED;
 			q->valid = q->low_snr = 0;
-			q->freq_hz = q->amplitude = q->snr_db = q->crlb_hz = MISSING;
+			q->freq_hz = q->amplitude = q->snr_db = q->crlb_hz = IMUFREQ_MISSING;
 		}
 		if (a->omega_n)
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = MISSING;
+			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
 	}
 }
 
@@ -624,9 +623,9 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		for (size_t f = 0; f < nf && !rc; f++) {
 			from_track(&tm[f].pos, &a->track[0][f]);
 			from_track(&tm[f].neg, &a->track[1][f]);
-			a->omega_n[f] = tm[f].ok ? tm[f].omega_n : MISSING;
-			a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : MISSING;
-			a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : MISSING;
+			a->omega_n[f] = tm[f].ok ? tm[f].omega_n : IMUFREQ_MISSING;
+			a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : IMUFREQ_MISSING;
+			a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : IMUFREQ_MISSING;
 			a->n_unresolved += tm[f].unresolved && tm[f].pos.flag != IMUFREQ_TRACK_OK &&
 			                   tm[f].neg.flag != IMUFREQ_TRACK_OK;
 		}
@@ -648,7 +647,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		rc = imufreq_track_ridge(pt, &to, tr, err);
 		for (size_t f = 0; f < nf && !rc; f++) {
 			from_track(&tr[f], &a->track[0][f]);
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = MISSING;
+			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
 		}
 		free(tr);
 		if (rc)
@@ -670,14 +669,14 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		if (a->complex_signal && isfinite(a->omega_n[f]) &&
 		    (a->track[0][f].label == IMUFREQ_MODE_ROLL_LINE ||
 		     a->track[1][f].label == IMUFREQ_MODE_ROLL_LINE))
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = MISSING;
+			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
 		/* Resonance compares |p| with the mode turning with the spin (p = omega_F,
 		 * refs/theory.md 2.2); a real signal's one line is the pitch frequency. */
 		size_t m = a->complex_signal && a->p_frame[f] < 0 ? 1 : 0;
 		/* Not a line sitting at the roll rate itself (trim): |p| against it says nothing. */
 		a->omega_pitch[f] = a->track[m][f].valid &&
 		                    a->track[m][f].label != IMUFREQ_MODE_ROLL_LINE ?
-		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : MISSING;
+		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : IMUFREQ_MISSING;
 	}
 	rc = imufreq_analyze_resonance(ft, a->p_frame, a->omega_pitch, nf, o->resonance_tol,
 	                               o->hop_s, &a->res, &a->n_res, err);
@@ -793,7 +792,7 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 static double track_freq_near(const struct imufreq_analysis *a, double t0, double t1, int sgn)
 {
 	if (!a->n_frames)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	double half = 0.5 * (double)a->window_len / a->prep.rate_hz;
 	double v[64];
 	size_t n = 0;
@@ -808,7 +807,7 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
 		}
 	}
 	if (!n)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	gsl_sort(v, 1, n);
 	return gsl_stats_median_from_sorted_data(v, 1, n);
 }
@@ -944,10 +943,10 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	for (size_t k = 0; k < a->n_dist && !rc; k++) {
 		struct imufreq_fit *f = &a->fits[a->n_fits++];
 		f->dist = a->dist[k];
-		f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = MISSING;
-		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = MISSING;
-		f->freq2_hz = f->zeta2 = MISSING;
-		f->drift_per_s = f->drift_sigma_per_s = MISSING;
+		f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = IMUFREQ_MISSING;
+		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
+		f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
+		f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
 		double t0 = a->dist[k].t_s + 0.05;
 		double t1 = fmin(a->dist[k].t_s + o->fit_window_s, a->t_to_s);
 		if (k + 1 < a->n_dist)
@@ -1063,7 +1062,7 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 			                                                   dm->freq_hz > 0 ? 1 : -1) : ftr;
 			/* below the STFT's resolution floor the track cannot confirm the fit */
 			if (af < a->band_lo_hz)
-				ftr_s = MISSING;
+				ftr_s = IMUFREQ_MISSING;
 			if (imufreq_analyze_fit_valid(dm, &r, span, data_rms, ftr_s, why, sizeof why))
 				best = m;
 			else if (!n_in)

@@ -440,20 +440,23 @@ int cmd_analyze(int argc, char **argv)
 	int status = CLI_EXIT_OK;
 	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts0);
 	if (out_path) {
-		cJSON *root = cJSON_CreateObject();
+		char *text = NULL;
 		struct imufreq_outfile *of = NULL;
-		rc = root ? imufreq_report_analyze(root, path, log, &o, &a, &err) :
-		            imufreq_error_set(&err, IMUFREQ_ENOMEM, "out of memory");
+		rc = imufreq_report_analyze_json(&text, path, log, &o, &a, &err);
 		if (!rc)
 			rc = cli_output_open(&of, out_path, &err);
 		if (!rc) {
-			rc = imufreq_report_print(imufreq_outfile_stream(of), root, &err);
+			FILE *fp = imufreq_outfile_stream(of);
+			size_t len = strlen(text);
+			if (fwrite(text, 1, len, fp) != len)
+				rc = imufreq_error_set(&err, IMUFREQ_EIO, "writing the report: %s",
+				                       strerror(errno));
 			if (rc)
 				cli_output_abort(of);
 			else
 				rc = cli_output_commit(of, &err);
 		}
-		cJSON_Delete(root);
+		free(text);
 		if (rc)
 			status = cli_fail(&err);
 	}

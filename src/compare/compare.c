@@ -15,6 +15,7 @@
 
 #include "imufreq/compare.h"
 #include "imufreq/report.h"
+#include "jsonw.h"
 #include "imufreq/theory.h"
 
 int imufreq_compare_align(double log_liftoff_s, double traj_liftoff_s, double user_offset_s,

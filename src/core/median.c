@@ -8,10 +8,10 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/error.h"
+#include "imufreq/series.h"
 #include "median.h"
 #include "mem.h"
 
-#define MISSING ((double)NAN)
 
 /*
  * Order statistic r (0-based) when below values lie under lo, eq_lo equal lo, the nin in
@@ -21,7 +21,7 @@ static double rank_in_bracket(size_t r, size_t below, double lo, size_t eq_lo, d
                               size_t nin, double hi, size_t eq_hi)
 {
 	if (r < below)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	r -= below;
 	if (r < eq_lo)
 		return lo;
@@ -29,7 +29,7 @@ static double rank_in_bracket(size_t r, size_t below, double lo, size_t eq_lo, d
 	if (r < nin)
 		return gsl_stats_select(buf, 1, nin, r);
 	r -= nin;
-	return r < eq_hi ? hi : MISSING;
+	return r < eq_hi ? hi : IMUFREQ_MISSING;
 }
 
 static int median_copy(double (*val)(const void *, size_t), const void *ctx, size_t first,
@@ -46,7 +46,7 @@ static int median_copy(double (*val)(const void *, size_t), const void *ctx, siz
 		if (!isnan(v))
 			d[m++] = v;
 	}
-	*median = m ? gsl_stats_median(d, 1, m) : MISSING; /* quickselect, reorders d */
+	*median = m ? gsl_stats_median(d, 1, m) : IMUFREQ_MISSING; /* quickselect, reorders d */
 	if (count)
 		*count = m;
 	free(d);
@@ -57,7 +57,7 @@ int imufreq_median_of(double (*val)(const void *ctx, size_t i), const void *ctx,
                       size_t n, double *median, size_t *count)
 {
 	enum { SAMPLE = 4096 };
-	*median = MISSING;
+	*median = IMUFREQ_MISSING;
 	if (count)
 		*count = 0;
 	if (n <= first)

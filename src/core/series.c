@@ -1,7 +1,6 @@
 #include <math.h>
 
 /* NaN as a double, without float promotion warnings. */
-#define MISSING ((double)NAN)
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -144,7 +143,7 @@ int imufreq_series_add_channel(struct imufreq_series *s, enum imufreq_channel ch
 	s->unit[ch] = u;
 	s->data[ch] = d;
 	s->info[ch] = (struct imufreq_channel_info){
-		.column = c, .unit = u, .saturation_value = MISSING};
+		.column = c, .unit = u, .saturation_value = IMUFREQ_MISSING};
 	return IMUFREQ_OK;
 }
 
@@ -208,7 +207,7 @@ int imufreq_series_push(struct imufreq_series *s, double t, const double *v,
 	s->time[i] = t;
 	for (int c = 0; c < IMUFREQ_CH_COUNT; c++)
 		if (s->present[c])
-			s->data[c][i] = v ? v[c] : MISSING;
+			s->data[c][i] = v ? v[c] : IMUFREQ_MISSING;
 	return IMUFREQ_OK;
 }
 

@@ -17,7 +17,6 @@
 #include "imufreq/prepare.h"
 #include "cmplx.h"
 
-#define MISSING ((double)NAN)
 #define R_EARTH 6371008.8 /* mean Earth radius, m, for g(h) = g0 (R/(R+h))^2 */
 
 /*
@@ -46,9 +45,9 @@ void imufreq_estimate_options_init(struct imufreq_estimate_options *o)
 	o->baro_gate_frac = 0.05;
 	o->baro_gate_growth_mps = 5;
 	o->mask_after_apogee = 1;
-	o->peak_margin_s = MISSING;
-	o->imu_x_m = MISSING;
-	o->cg_x_m = MISSING;
+	o->peak_margin_s = IMUFREQ_MISSING;
+	o->imu_x_m = IMUFREQ_MISSING;
+	o->cg_x_m = IMUFREQ_MISSING;
 	o->rocket = NULL;
 	o->lever_half_span_s = 0;
 	o->keep_navigation = 1;
@@ -373,19 +372,19 @@ static int alloc_arrays(struct imufreq_estimate *e, size_t n, int nav, int pos, 
 	/* NaN first: rows outside the integrated span stay undefined. */
 	if (nav) {
 		for (size_t i = 0; i < 4 * n; i++)
-			e->quat[i] = MISSING;
+			e->quat[i] = IMUFREQ_MISSING;
 		for (size_t i = 0; i < 3 * n; i++)
-			e->vel_ned[i] = MISSING;
+			e->vel_ned[i] = IMUFREQ_MISSING;
 	}
 	for (size_t i = 0; pos && i < 3 * n; i++)
-		e->pos_ned[i] = MISSING;
+		e->pos_ned[i] = IMUFREQ_MISSING;
 	for (size_t k = 0; k < nplain; k++) {
 		double *d = *plain[k];
 		for (size_t i = 0; i < n; i++)
-			d[i] = MISSING;
+			d[i] = IMUFREQ_MISSING;
 	}
 	for (size_t i = 0; keep && i < n; i++)
-		e->xi_nr[i] = CMPLX(MISSING, MISSING);
+		e->xi_nr[i] = CMPLX(IMUFREQ_MISSING, IMUFREQ_MISSING);
 	return IMUFREQ_OK;
 }
 
@@ -441,7 +440,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
                          struct imufreq_estimate *out, struct imufreq_error *err)
 {
 	memset(out, 0, sizeof *out);
-	out->t_rail_exit_s = out->t_pad_clear_s = MISSING;
+	out->t_rail_exit_s = out->t_pad_clear_s = IMUFREQ_MISSING;
 	if (!(o->min_airspeed_mps >= 0) || !(o->baro_omega_rad_s > 0) ||
 	    !(o->sat_baro_omega_rad_s > 0) || !(o->wind_speed_mps >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
@@ -524,7 +523,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	size_t sat_cap = 0;
 	if (isfinite(clip)) {
 		out->accel_source = sat_src;
-		double start = MISSING;
+		double start = IMUFREQ_MISSING;
 		for (size_t i = lift; i <= b; i++) {
 			int c = i < b && isfinite(ax[i]) && fabs(ax[i]) >= clip;
 			if (c && !isfinite(start))
@@ -534,7 +533,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 					imufreq_estimate_release(out);
 					return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 				}
-				start = MISSING;
+				start = IMUFREQ_MISSING;
 			}
 		}
 	}
@@ -568,7 +567,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	/* The high-range channel as specific force (prepare.h accel_high_offset_mps2). */
 	double ah_off = isfinite(prep->accel_high_offset_mps2) ? prep->accel_high_offset_mps2 : 0;
 	size_t lever_m = 1;
-	out->lever_arm_m[0] = out->lever_arm_m[1] = MISSING;
+	out->lever_arm_m[0] = out->lever_arm_m[1] = IMUFREQ_MISSING;
 	if (lever) {
 		double m = floor(o->lever_half_span_s / dt + 0.5);
 		lever_m = m >= 1 ? (size_t)m : 1;
@@ -585,12 +584,12 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	const size_t ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) :
 	                        SIZE_MAX;
 	size_t i_apo_est = SIZE_MAX;
-	double down_given = MISSING, down_est = MISSING;
+	double down_given = IMUFREQ_MISSING, down_est = IMUFREQ_MISSING;
 	/* When the distance from the pad first reaches the rail length and
 	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
 	const double rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
 	const double clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
-	double t_rail = MISSING, t_clear = MISSING;
+	double t_rail = IMUFREQ_MISSING, t_clear = IMUFREQ_MISSING;
 	for (int pass = 0; pass < npass; pass++) {
 	int aid_now = aid && !(npass == 2 && pass == 0);
 	out->baro_rejected_s = 0;
@@ -607,12 +606,12 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	double h_in = 0, v_in = 0;
 	res2 = resmax = 0;
 	nres = 0;
-	t_apo_est = MISSING;
+	t_apo_est = IMUFREQ_MISSING;
 	i_apo_est = SIZE_MAX;
-	down_given = down_est = MISSING;
-	t_rail = t_clear = MISSING;
+	down_given = down_est = IMUFREQ_MISSING;
+	t_rail = t_clear = IMUFREQ_MISSING;
 	double t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
-	h_apo_in = MISSING;
+	h_apo_in = IMUFREQ_MISSING;
 	double t_baro_ok = t[i0];
 	for (size_t i = i0; i < b; i++) {
 		double w[3] = {gx[i] - gbias[0], gy[i] - gbias[1], gz[i] - gbias[2]};
@@ -710,7 +709,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			v_in = vin_n;
 			memcpy(fn_prev, fn, sizeof fn);
 			/* Barometric aid: second-order complementary filter on the vertical. */
-			double hb = aid_now ? out->baro_alt[i] : MISSING;
+			double hb = aid_now ? out->baro_alt[i] : IMUFREQ_MISSING;
 			if (aid_now && isfinite(hb)) {
 				double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
 				double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
@@ -821,22 +820,22 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			sat_acc = sat_dv / ((double)nside * dt);
 	}
 	}
-	out->sat_dv_mps = npass == 2 ? sat_dv : MISSING;
-	out->baro_residual_rms_m = nres ? sqrt(res2 / (double)nres) : MISSING;
-	out->baro_residual_max_m = nres ? resmax : MISSING;
+	out->sat_dv_mps = npass == 2 ? sat_dv : IMUFREQ_MISSING;
+	out->baro_residual_rms_m = nres ? sqrt(res2 / (double)nres) : IMUFREQ_MISSING;
+	out->baro_residual_max_m = nres ? resmax : IMUFREQ_MISSING;
 	out->apogee_t_s = t_apo_est;
 	out->t_rail_exit_s = t_rail;
 	out->t_pad_clear_s = t_clear;
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
 	               prep->events[IMUFREQ_EV_APOGEE].t_s : t_apo_est;
-	out->apogee_alt_m = MISSING;
-	out->pure_inertial_alt_err_m = MISSING;
+	out->apogee_alt_m = IMUFREQ_MISSING;
+	out->pure_inertial_alt_err_m = IMUFREQ_MISSING;
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
 		if (ia >= i0 && ia < b) {
 			/* The row is the given event's or the one the integration found (the
 			 * uniform time stamps increase, so row_at gives that row back). */
-			double down = ia == ia_given ? down_given : ia == i_apo_est ? down_est : MISSING;
+			double down = ia == ia_given ? down_given : ia == i_apo_est ? down_est : IMUFREQ_MISSING;
 			if (posn)
 				down = out->pos_ned[3 * ia + 2];
 			out->apogee_alt_m = -down;
@@ -844,16 +843,16 @@ static int estimate_core(const struct imufreq_prepared *prep,
 				out->pure_inertial_alt_err_m = h_apo_in - out->baro_alt[ia];
 		}
 	}
-	out->landing_speed_mps = b > i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : MISSING;
+	out->landing_speed_mps = b > i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : IMUFREQ_MISSING;
 
 	/* Angles. */
-	out->peak_alpha_rad = out->peak_beta_rad = out->peak_aoa_rad = MISSING;
-	out->t_peak_alpha_s = out->t_peak_beta_s = out->t_peak_aoa_s = MISSING;
-	out->max_airspeed_mps = out->t_max_airspeed_s = MISSING;
+	out->peak_alpha_rad = out->peak_beta_rad = out->peak_aoa_rad = IMUFREQ_MISSING;
+	out->t_peak_alpha_s = out->t_peak_beta_s = out->t_peak_aoa_s = IMUFREQ_MISSING;
+	out->max_airspeed_mps = out->t_max_airspeed_s = IMUFREQ_MISSING;
 	double sum_p = 0, max_p = 0;
 	size_t n_def = 0;
 	out->peak_t0_s = t[lift];
-	out->peak_t1_s = b > 0 ? t[b - 1] : MISSING;
+	out->peak_t1_s = b > 0 ? t[b - 1] : IMUFREQ_MISSING;
 	if (isfinite(t_apo) && t_apo > t[lift]) {
 		double margin = o->peak_margin_s;
 		if (!(margin >= 0))
@@ -862,7 +861,7 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	}
 	for (size_t i = lift; i < b; i++) {
 		double vb[3] = {out->alpha[i], out->beta[i], out->airspeed[i]};
-		out->alpha[i] = out->beta[i] = MISSING;
+		out->alpha[i] = out->beta[i] = IMUFREQ_MISSING;
 		double V = sqrt(vb[0] * vb[0] + vb[1] * vb[1] + vb[2] * vb[2]);
 		out->airspeed[i] = V;
 		int masked_apo = o->mask_after_apogee && isfinite(t_apo) && t[i] > t_apo;
@@ -902,8 +901,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			max_p = fabs(out->p[i]);
 		n_def++;
 	}
-	out->mean_abs_roll_rate_rad_s = n_def ? sum_p / (double)n_def : MISSING;
-	out->max_abs_roll_rate_rad_s = n_def ? max_p : MISSING;
+	out->mean_abs_roll_rate_rad_s = n_def ? sum_p / (double)n_def : IMUFREQ_MISSING;
+	out->max_abs_roll_rate_rad_s = n_def ? max_p : IMUFREQ_MISSING;
 	if (!o->keep_navigation)
 		drop_navigation(out);
 	if (!o->keep_position)
@@ -1009,7 +1008,7 @@ static double az_gain_rocket(const struct imufreq_estimate_options *o, double ta
 	imufreq_rocket_aero(o->rocket, mach, &c);
 	imufreq_rocket_mass(o->rocket, tau > 0 ? tau : 0, &mp);
 	double k = ref.s_m2 * c.cn_alpha / mp.mass_kg;
-	return isfinite(k) && k > 0 ? k : MISSING;
+	return isfinite(k) && k > 0 ? k : IMUFREQ_MISSING;
 }
 
 /* The direction cosine matrix of q as columns: col[c] = C e_c (body axis c in NED). */
@@ -1305,7 +1304,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 		memcpy(fn0, fn1, sizeof fn0);
 		dcm_cols(q1, col1);
 		dcm_apply(col1, fb + FB_STRIDE * (i - fb_lo), fn1);
-		double hb = aid ? e->baro_alt[i] : MISSING;
+		double hb = aid ? e->baro_alt[i] : IMUFREQ_MISSING;
 		int baro = 0;
 		double om = o->baro_omega_rad_s;
 		if (aid && isfinite(hb)) {
@@ -1453,7 +1452,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 		w0[j] = 1 / (sig_f * sig_f + qa * qa);
 		w[j] = 1;
 	}
-	double th[AZ_NP] = {0}, scale = MISSING;
+	double th[AZ_NP] = {0}, scale = IMUFREQ_MISSING;
 	int ok = 0;
 	for (int it = 0; it < 8; it++) {
 		double N[AZ_NP][AZ_NP] = {{0}}, r[AZ_NP] = {0};
@@ -1575,9 +1574,9 @@ int imufreq_estimate_run(const struct imufreq_prepared *prep,
 		out->aero_gyro_scale[k] = info.theta[9 + k];
 		out->aero_trim_rad[k] = info.theta[11 + k];
 	}
-	out->aero_velocity_step_mps = info.kick_row != SIZE_MAX ? info.theta[6] : MISSING;
+	out->aero_velocity_step_mps = info.kick_row != SIZE_MAX ? info.theta[6] : IMUFREQ_MISSING;
 	out->aero_velocity_step_t_s = info.kick_row != SIZE_MAX ?
-	                              imufreq_series_time(prep->uniform)[info.kick_row] : MISSING;
+	                              imufreq_series_time(prep->uniform)[info.kick_row] : IMUFREQ_MISSING;
 	for (int k = 0; k < 3; k++) {
 		out->aero_accel_bias_mps2[k] = info.theta[k];
 		out->aero_gyro_bias_change_rad_s[k] = info.theta[3 + k];

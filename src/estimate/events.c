@@ -24,7 +24,6 @@
 #include "imufreq/events.h"
 #include "mem.h"
 
-#define MISSING ((double)NAN)
 #define G0 9.80665
 
 void imufreq_events_params_init(struct imufreq_events_params *p)
@@ -81,7 +80,7 @@ static void set_event(struct imufreq_event *e, const double *t, size_t row, cons
 static void not_found(struct imufreq_event *e, const char *why)
 {
 	e->found = 0;
-	e->t_s = MISSING;
+	e->t_s = IMUFREQ_MISSING;
 	e->row = 0;
 	snprintf(e->method, sizeof e->method, "%s", why);
 }
@@ -96,11 +95,11 @@ static void mean_std(const double *q, size_t a, size_t b, double *mean, double *
 			s += q[i];
 			n++;
 		}
-	*mean = n ? s / (double)n : MISSING;
+	*mean = n ? s / (double)n : IMUFREQ_MISSING;
 	for (size_t i = a; i < b; i++)
 		if (isfinite(q[i]))
 			ss += (q[i] - *mean) * (q[i] - *mean);
-	*sd = n > 1 ? sqrt(ss / (double)(n - 1)) : (n ? 0.0 : MISSING);
+	*sd = n > 1 ? sqrt(ss / (double)(n - 1)) : (n ? 0.0 : IMUFREQ_MISSING);
 }
 
 static double median_of(const double *q, size_t a, size_t b, double *scratch)
@@ -109,7 +108,7 @@ static double median_of(const double *q, size_t a, size_t b, double *scratch)
 	for (size_t i = a; i < b; i++)
 		if (isfinite(q[i]))
 			scratch[n++] = q[i];
-	return n ? gsl_stats_median(scratch, 1, n) : MISSING;
+	return n ? gsl_stats_median(scratch, 1, n) : IMUFREQ_MISSING;
 }
 
 /* Order a and b (finite values). */
@@ -129,7 +128,7 @@ static double med5(const double *x, size_t n, size_t i)
 		if (isfinite(x[j]))
 			w[k++] = x[j];
 	if (!k)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	if (k == 5) {
 		/* The usual case, by the 7 compare-exchanges of the optimal median-of-5 network
 		 * (N. Devillard, "Fast median search", 1998): branch-free, where the insertion
@@ -243,10 +242,10 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		pp = &def;
 	}
 	memset(ev, 0, sizeof *ev);
-	ev->pad_end_s = ev->pad_accel_norm_mps2 = ev->pad_accel_std_mps2 = MISSING;
-	ev->pad_axis_angle_deg = MISSING;
+	ev->pad_end_s = ev->pad_accel_norm_mps2 = ev->pad_accel_std_mps2 = IMUFREQ_MISSING;
+	ev->pad_axis_angle_deg = IMUFREQ_MISSING;
 	for (int k = 0; k < 3; k++)
-		ev->pad_accel_mps2[k] = ev->pad_gyro_rad_s[k] = MISSING;
+		ev->pad_accel_mps2[k] = ev->pad_gyro_rad_s[k] = IMUFREQ_MISSING;
 	not_found(&ev->pad, "not searched");
 	not_found(&ev->liftoff, "not searched");
 	not_found(&ev->burnout, "not searched");
@@ -280,7 +279,7 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
 	imufreq_mem_hint_huge(q, n * sizeof *q);
-	double b0 = MISSING;
+	double b0 = IMUFREQ_MISSING;
 	if (three) {
 		for (size_t i = 0; i < n; i++)
 			q[i] = sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
@@ -335,7 +334,7 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 	while (j0 > 0 && isfinite(q[j0 - 1]) && q[j0 - 1] - b0 > band0)
 		j0--;
 	size_t blk_hi = j0, pad_lo = j0, pad_hi = j0;
-	double ref = MISSING;
+	double ref = IMUFREQ_MISSING;
 	int skipped = 0;
 	while (blk_hi > 0 && t[j0 > 0 ? j0 - 1 : 0] - t[blk_hi - 1] <= pp->pad_window_s) {
 		size_t lo = blk_hi;

@@ -22,7 +22,6 @@
 #include "imufreq/prepare.h"
 
 #define G0 9.80665
-#define MISSING ((double)NAN)
 
 void imufreq_prepare_options_init(struct imufreq_prepare_options *o)
 {
@@ -36,8 +35,8 @@ void imufreq_prepare_options_init(struct imufreq_prepare_options *o)
 	o->still_accel_tol_mps2 = 0.5;
 	o->deploy_accel_mps2 = 3 * G0;
 	o->sat_margin = 0;
-	o->liftoff_s = o->burnout_s = o->apogee_s = MISSING;
-	o->azimuth_deg = MISSING;
+	o->liftoff_s = o->burnout_s = o->apogee_s = IMUFREQ_MISSING;
+	o->azimuth_deg = IMUFREQ_MISSING;
 	o->declination_deg = 0;
 }
 
@@ -79,7 +78,7 @@ static double spacing(const void *ctx, size_t i)
 {
 	const double *t = ctx;
 	double s = t[i] - t[i - 1];
-	return isfinite(s) && s > 0 ? s : MISSING;
+	return isfinite(s) && s > 0 ? s : IMUFREQ_MISSING;
 }
 
 /* Median of the positive finite spacings of t (the log's nominal step); median.h. */
@@ -180,7 +179,7 @@ static int resample_channel(const double *t, const double *y, size_t a, size_t b
 		}
 	if (k < 2) {
 		for (size_t j = 0; j < m; j++)
-			out[j] = MISSING;
+			out[j] = IMUFREQ_MISSING;
 		return IMUFREQ_OK;
 	}
 	gsl_interp *ip = gsl_interp_alloc(gsl_interp_linear, k);
@@ -199,17 +198,17 @@ static int resample_channel(const double *t, const double *y, size_t a, size_t b
 	for (size_t j = 0; j < m; j++) {
 		double x = tu[j];
 		if (x < wx[0] || x > wx[k - 1]) {
-			out[j] = MISSING;
+			out[j] = IMUFREQ_MISSING;
 			continue;
 		}
 		size_t idx = gsl_interp_accel_find(acc, wx, k, x);
 		if (idx + 1 < k && wx[idx + 1] - wx[idx] > gap) {
-			out[j] = MISSING;
+			out[j] = IMUFREQ_MISSING;
 			continue;
 		}
 		double v;
 		if (gsl_interp_eval_e(ip, wx, wy, x, acc, &v))
-			v = MISSING;
+			v = IMUFREQ_MISSING;
 		out[j] = v;
 	}
 	gsl_interp_free(ip);
@@ -383,7 +382,7 @@ static double clip_level(const struct imufreq_prepared *p, const double *ax, siz
 		if (isfinite(ax[i]) && fabs(ax[i]) > m)
 			m = fabs(ax[i]);
 	if (m < 5 * 9.80665)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	size_t run = 0;
 	for (size_t i = a; i < b; i++) {
 		if (isfinite(ax[i]) && fabs(ax[i]) >= m * (1 - margin)) {
@@ -393,7 +392,7 @@ static double clip_level(const struct imufreq_prepared *p, const double *ax, siz
 			run = 0;
 		}
 	}
-	return MISSING;
+	return IMUFREQ_MISSING;
 }
 
 /* |f| at row i, or NaN. Uses the high-range axial channel where the low one is clipped. */
@@ -470,7 +469,7 @@ static void find_pad(struct imufreq_prepared *p, const struct imufreq_prepare_op
 	                      imufreq_series_data(u, IMUFREQ_CH_AY),
 	                      imufreq_series_data(u, IMUFREQ_CH_AZ)};
 	p->has_pad = 0;
-	p->pad_t0_s = p->pad_t1_s = MISSING;
+	p->pad_t0_s = p->pad_t1_s = IMUFREQ_MISSING;
 	size_t lift = row_at(p, t_lift);
 	size_t seg = imufreq_prepare_segment_of(p, lift);
 	size_t s0 = p->segments[seg].start;
@@ -559,7 +558,7 @@ static double mean_over(const struct imufreq_prepared *p, enum imufreq_channel c
 {
 	const double *y = imufreq_series_data(p->uniform, ch);
 	if (!y)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	size_t a = row_at(p, t0), b = row_at(p, t1);
 	double s = 0;
 	size_t n = 0;
@@ -568,7 +567,7 @@ static double mean_over(const struct imufreq_prepared *p, enum imufreq_channel c
 			s += y[i];
 			n++;
 		}
-	return n ? s / (double)n : MISSING;
+	return n ? s / (double)n : IMUFREQ_MISSING;
 }
 
 /*
@@ -579,7 +578,7 @@ static double ussa76_alt_from_p(double pa)
 {
 	double z;
 	if (!(pa > 0) || imufreq_atmosphere_altitude_e(pa, &z) != IMUFREQ_OK)
-		return MISSING;
+		return IMUFREQ_MISSING;
 	return z;
 }
 
@@ -588,13 +587,13 @@ double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i)
 	const double *pr = imufreq_series_data(p->uniform, IMUFREQ_CH_PRESSURE);
 	if (pr && isfinite(p->ground_pressure_pa)) {
 		if (!isfinite(pr[i]))
-			return MISSING;
+			return IMUFREQ_MISSING;
 		return ussa76_alt_from_p(pr[i]) - p->ground_pressure_alt_m;
 	}
 	const double *ba = imufreq_series_data(p->uniform, IMUFREQ_CH_BARO_ALT);
 	if (ba && isfinite(p->ground_alt_m))
 		return ba[i] - p->ground_alt_m;
-	return MISSING;
+	return IMUFREQ_MISSING;
 }
 
 
@@ -604,13 +603,13 @@ static void detect_apogee(struct imufreq_prepared *p, double t_from)
 	const double *tu = imufreq_series_time(p->uniform);
 	size_t n = imufreq_series_rows(p->uniform);
 	if (!isfinite(p->ground_pressure_pa) && !isfinite(p->ground_alt_m)) {
-		set_event(&p->events[IMUFREQ_EV_APOGEE], MISSING,
+		set_event(&p->events[IMUFREQ_EV_APOGEE], IMUFREQ_MISSING,
 		          "no pressure or baro altitude in the log: taken from the estimator");
 		return;
 	}
 	size_t w = (size_t)(0.25 * p->rate_hz);
 	size_t a = row_at(p, t_from);
-	double best = -HUGE_VAL, tbest = MISSING;
+	double best = -HUGE_VAL, tbest = IMUFREQ_MISSING;
 	/*
 	 * Running mean over [i-w, i+w] of finite altitudes. A row's altitude (a pow() from
 	 * pressure) is kept in a ring of the window's rows between entering and leaving it,
@@ -653,7 +652,7 @@ static void detect_apogee(struct imufreq_prepared *p, double t_from)
 		          "maximum of the barometric altitude (0.5 s mean) after burnout, %.1f m "
 		          "above the pad", best);
 	else
-		set_event(&p->events[IMUFREQ_EV_APOGEE], MISSING,
+		set_event(&p->events[IMUFREQ_EV_APOGEE], IMUFREQ_MISSING,
 		          "not found: no valid barometric altitude after burnout");
 }
 
@@ -678,7 +677,7 @@ static void detect_deploy(struct imufreq_prepared *p, const struct imufreq_prepa
 			last = tu[i];
 	}
 	for (int k = found; k < 2; k++)
-		set_event(&p->events[IMUFREQ_EV_DEPLOY1 + k], MISSING,
+		set_event(&p->events[IMUFREQ_EV_DEPLOY1 + k], IMUFREQ_MISSING,
 		          "not found: no shock above %.3g m/s^2 after apogee", o->deploy_accel_mps2);
 }
 
@@ -702,7 +701,7 @@ static void initial_attitude(struct imufreq_prepared *p, const struct imufreq_pr
 	}
 	p->elevation_rad = atan2(fx, hypot(fy, fz));
 	p->roll_rad = (hypot(fy, fz) > 1e-9) ? atan2(-fy, -fz) : 0.0;
-	double mx = MISSING, my = MISSING, mz = MISSING;
+	double mx = IMUFREQ_MISSING, my = IMUFREQ_MISSING, mz = IMUFREQ_MISSING;
 	if (p->has_pad && imufreq_series_has(p->uniform, IMUFREQ_CH_MX) &&
 	    imufreq_series_has(p->uniform, IMUFREQ_CH_MY) && imufreq_series_has(p->uniform, IMUFREQ_CH_MZ)) {
 		mx = mean_over(p, IMUFREQ_CH_MX, p->pad_t0_s, p->pad_t1_s);
@@ -730,10 +729,10 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 {
 	memset(out, 0, sizeof *out);
 	for (int k = 0; k < IMUFREQ_EV_COUNT; k++)
-		set_event(&out->events[k], MISSING, "not searched");
-	out->ground_alt_m = out->ground_pressure_pa = out->ground_pressure_alt_m = MISSING;
-	out->pad_t0_s = out->pad_t1_s = MISSING;
-	out->accel_high_offset_mps2 = MISSING;
+		set_event(&out->events[k], IMUFREQ_MISSING, "not searched");
+	out->ground_alt_m = out->ground_pressure_pa = out->ground_pressure_alt_m = IMUFREQ_MISSING;
+	out->pad_t0_s = out->pad_t1_s = IMUFREQ_MISSING;
+	out->accel_high_offset_mps2 = IMUFREQ_MISSING;
 	out->azimuth_source = "assumed";
 	const char *src = imufreq_series_source(log);
 	static const enum imufreq_channel need[] = {IMUFREQ_CH_AX, IMUFREQ_CH_AY, IMUFREQ_CH_AZ,
@@ -771,7 +770,7 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	struct imufreq_flight_events ev;
 	struct imufreq_error e2 = {0};
 	int have_guess = imufreq_events_guess(log, NULL, &ev, &e2) == IMUFREQ_OK;
-	double t_lift = MISSING;
+	double t_lift = IMUFREQ_MISSING;
 	if (isfinite(o->liftoff_s)) {
 		t_lift = o->liftoff_s;
 		set_event(&out->events[IMUFREQ_EV_LIFTOFF], t_lift, "given");
@@ -804,7 +803,7 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 		          "(not still: bias and attitude less certain)", o->still_min_s,
 		          out->pad_t0_s, out->pad_t1_s);
 	else
-		set_event(&out->events[IMUFREQ_EV_PAD], MISSING,
+		set_event(&out->events[IMUFREQ_EV_PAD], IMUFREQ_MISSING,
 		          "no still segment of %.3g s before lift-off: gyro bias 0, elevation "
 		          "assumed 90 deg", o->still_min_s);
 	if (out->has_pad) {
@@ -825,14 +824,14 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	}
 	out->ground_pressure_alt_m = ussa76_alt_from_p(out->ground_pressure_pa);
 	if (imufreq_series_has(out->uniform, IMUFREQ_CH_PRESSURE) && !isfinite(out->ground_pressure_alt_m))
-		out->ground_pressure_pa = MISSING; /* unusable: the vertical aid falls back */
+		out->ground_pressure_pa = IMUFREQ_MISSING; /* unusable: the vertical aid falls back */
 	initial_attitude(out, o);
 	if (isfinite(o->burnout_s))
 		set_event(&out->events[IMUFREQ_EV_BURNOUT], o->burnout_s, "given");
 	else if (have_guess && ev.burnout.found && ev.burnout.t_s > t_lift)
 		set_event(&out->events[IMUFREQ_EV_BURNOUT], ev.burnout.t_s, "%.150s", ev.burnout.method);
 	else
-		set_event(&out->events[IMUFREQ_EV_BURNOUT], MISSING, "not found: %.140s",
+		set_event(&out->events[IMUFREQ_EV_BURNOUT], IMUFREQ_MISSING, "not found: %.140s",
 		          have_guess ? ev.burnout.method : e2.msg);
 	double t_bo = out->events[IMUFREQ_EV_BURNOUT].t_s;
 	if (isfinite(o->apogee_s))
@@ -843,7 +842,7 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 		detect_deploy(out, o, out->events[IMUFREQ_EV_APOGEE].t_s);
 	else
 		for (int k = IMUFREQ_EV_DEPLOY1; k <= IMUFREQ_EV_DEPLOY2; k++)
-			set_event(&out->events[k], MISSING, "not searched: no apogee");
+			set_event(&out->events[k], IMUFREQ_MISSING, "not searched: no apogee");
 	return IMUFREQ_OK;
 fail:
 	imufreq_prepare_release(out);

@@ -31,7 +31,6 @@
 #include "imufreq/log.h"
 #include "log_internal.h"
 
-#define MISSING ((double)NAN)
 #define G0 9.80665
 #define CHUNK ((size_t)1 << 20)
 #define LINE_LIMIT ((size_t)64 << 20) /* longest line or quoted record accepted */
@@ -724,7 +723,7 @@ static double detect_wrap(const struct reader *r, double prev, double cur)
 static void row_begin(struct reader *r)
 {
 	for (int c = 0; c < LOG_ROLE_COUNT; c++)
-		r->v[c] = MISSING;
+		r->v[c] = IMUFREQ_MISSING;
 }
 
 /* x must be finite (the fast path only produces finite values). */
@@ -735,7 +734,7 @@ static inline void store_finite(struct reader *r, const struct col *c, double x)
 
 static inline void store(struct reader *r, const struct col *c, double x)
 {
-	r->v[c->role] = isfinite(x) ? x * c->scale + c->offset : MISSING;
+	r->v[c->role] = isfinite(x) ? x * c->scale + c->offset : IMUFREQ_MISSING;
 }
 
 static int store_state_text(struct reader *r, const struct col *c, const char *text,
@@ -769,7 +768,7 @@ static int slow_field(struct reader *r, const struct col *c, const char *text, s
 	while (n && (text[n - 1] == ' ' || text[n - 1] == '\t'))
 		n--;
 	if (!n) {
-		store(r, c, MISSING);
+		store(r, c, IMUFREQ_MISSING);
 		return IMUFREQ_OK;
 	}
 	char tmp[NUM_TEXT_MAX];
@@ -1021,7 +1020,7 @@ static int guess_accel_unit(struct reader *r)
 		if (isfinite(m))
 			mag[n++] = m;
 	}
-	double med = n ? gsl_stats_median(mag, 1, n) : MISSING;
+	double med = n ? gsl_stats_median(mag, 1, n) : IMUFREQ_MISSING;
 	free(mag);
 	if (!(med > 0.5 && med < 2.0))
 		return IMUFREQ_OK;

@@ -9,7 +9,6 @@
 
 #include "imufreq/logstats.h"
 
-#define MISSING ((double)NAN)
 #define WARN_PER_KIND 20
 #define MEDIAN_SAMPLE ((size_t)1 << 20) /* intervals the median is taken over, at most */ /* time warnings attached per kind; the rest are summarised */
 
@@ -75,9 +74,9 @@ int imufreq_log_time_stats(const struct imufreq_series *s, double gap_factor,
 	const double *t = imufreq_series_time(s);
 	st->rows = n;
 	st->gap_factor = gap_factor;
-	st->median_dt_s = st->rate_hz = st->jitter_s = st->min_dt_s = st->max_dt_s = MISSING;
-	st->t_first_s = st->t_last_s = st->duration_s = MISSING;
-	st->gaps_first_s = st->gaps_last_s = st->gap_typical_s = MISSING;
+	st->median_dt_s = st->rate_hz = st->jitter_s = st->min_dt_s = st->max_dt_s = IMUFREQ_MISSING;
+	st->t_first_s = st->t_last_s = st->duration_s = IMUFREQ_MISSING;
+	st->gaps_first_s = st->gaps_last_s = st->gap_typical_s = IMUFREQ_MISSING;
 	if (n == 0)
 		return IMUFREQ_OK;
 	st->t_first_s = t[0];
@@ -101,10 +100,10 @@ int imufreq_log_time_stats(const struct imufreq_series *s, double gap_factor,
 		if (dt > 0 && isfinite(dt))
 			d[m++] = dt;
 	}
-	double med = m ? gsl_stats_median(d, 1, m) : MISSING;
+	double med = m ? gsl_stats_median(d, 1, m) : IMUFREQ_MISSING;
 	free(d);
 	st->median_dt_s = med;
-	st->rate_hz = m ? 1.0 / med : MISSING;
+	st->rate_hz = m ? 1.0 / med : IMUFREQ_MISSING;
 	double ss = 0, mn = INFINITY, mx = -INFINITY;
 	size_t nreg = 0;
 	int rc = IMUFREQ_OK;
@@ -147,15 +146,15 @@ int imufreq_log_time_stats(const struct imufreq_series *s, double gap_factor,
 		st->gaps_first_s = st->gaps[0].t0_s;
 		const struct imufreq_time_event *last = &st->gaps[st->n_gaps_listed - 1];
 		st->gaps_last_s = st->n_gaps == st->n_gaps_listed ? last->t0_s + last->dt_s :
-		                  MISSING;
+		                  IMUFREQ_MISSING;
 		/* The last gap's end, also when not all gaps are listed. */
 		for (size_t i = n - 1; i > 0 && isnan(st->gaps_last_s); i--)
 			if (t[i] - t[i - 1] > gap_factor * med)
 				st->gaps_last_s = t[i];
 	}
-	st->min_dt_s = m ? mn : MISSING;
-	st->max_dt_s = m ? mx : MISSING;
-	st->jitter_s = nreg ? sqrt(ss / (double)nreg) : MISSING;
+	st->min_dt_s = m ? mn : IMUFREQ_MISSING;
+	st->max_dt_s = m ? mx : IMUFREQ_MISSING;
+	st->jitter_s = nreg ? sqrt(ss / (double)nreg) : IMUFREQ_MISSING;
 	return IMUFREQ_OK;
 }
 
@@ -190,7 +189,7 @@ static int check_channel(struct imufreq_series *s, int ch, int min_run)
 	const double *x = imufreq_series_data(s, ch);
 	struct imufreq_channel_info *inf = imufreq_series_info_mut(s, ch);
 	inf->n_missing = inf->n_saturated = inf->n_saturation_runs = 0;
-	inf->saturation_value = MISSING;
+	inf->saturation_value = IMUFREQ_MISSING;
 	double mn = INFINITY, mx = -INFINITY;
 	for (size_t i = 0; i < n; i++) {
 		if (isnan(x[i])) {

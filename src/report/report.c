@@ -18,87 +18,10 @@
 #include "imufreq/estimate.h"
 #include "imufreq/prepare.h"
 #include "imufreq/report.h"
+#include "jsonw.h"
 
 #define RAD2DEG (180.0 / M_PI)
 
-int imufreq_report_add_number(cJSON *obj, const char *key, double v, const char *reason)
-{
-	if (isfinite(v))
-		return cJSON_AddNumberToObject(obj, key, v) ? IMUFREQ_OK : IMUFREQ_ENOMEM;
-	if (!cJSON_AddNullToObject(obj, key))
-		return IMUFREQ_ENOMEM;
-	char rk[128];
-	snprintf(rk, sizeof rk, "%s_reason", key);
-	return cJSON_AddStringToObject(obj, rk, reason ? reason : "not defined") ? IMUFREQ_OK :
-	                                                                         IMUFREQ_ENOMEM;
-}
-
-int imufreq_report_add_scaled(cJSON *obj, const char *key, double v, double scale,
-                              const char *reason)
-{
-	return imufreq_report_add_number(obj, key, isfinite(v) ? v * scale : v, reason);
-}
-
-int imufreq_report_add_string(cJSON *obj, const char *key, const char *s, const char *reason)
-{
-	if (s)
-		return cJSON_AddStringToObject(obj, key, s) ? IMUFREQ_OK : IMUFREQ_ENOMEM;
-	return imufreq_report_add_number(obj, key, (double)NAN, reason);
-}
-
-int imufreq_report_add_bool(cJSON *obj, const char *key, int b)
-{
-	return cJSON_AddBoolToObject(obj, key, b ? 1 : 0) ? IMUFREQ_OK : IMUFREQ_ENOMEM;
-}
-
-int imufreq_report_add_count(cJSON *obj, const char *key, size_t n)
-{
-	return cJSON_AddNumberToObject(obj, key, (double)n) ? IMUFREQ_OK : IMUFREQ_ENOMEM;
-}
-
-cJSON *imufreq_report_add_object(cJSON *obj, const char *key)
-{
-	return cJSON_AddObjectToObject(obj, key);
-}
-
-cJSON *imufreq_report_add_array(cJSON *obj, const char *key)
-{
-	return cJSON_AddArrayToObject(obj, key);
-}
-
-cJSON *imufreq_report_append_object(cJSON *arr)
-{
-	cJSON *o = cJSON_CreateObject();
-	if (o && !cJSON_AddItemToArray(arr, o)) {
-		cJSON_Delete(o);
-		return NULL;
-	}
-	return o;
-}
-
-int imufreq_report_append_string(cJSON *arr, const char *s)
-{
-	cJSON *o = cJSON_CreateString(s);
-	if (!o)
-		return IMUFREQ_ENOMEM;
-	if (!cJSON_AddItemToArray(arr, o)) {
-		cJSON_Delete(o);
-		return IMUFREQ_ENOMEM;
-	}
-	return IMUFREQ_OK;
-}
-
-int imufreq_report_append_number(cJSON *arr, double v)
-{
-	cJSON *o = isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
-	if (!o)
-		return IMUFREQ_ENOMEM;
-	if (!cJSON_AddItemToArray(arr, o)) {
-		cJSON_Delete(o);
-		return IMUFREQ_ENOMEM;
-	}
-	return IMUFREQ_OK;
-}
 
 int imufreq_report_print(FILE *fp, const cJSON *root, struct imufreq_error *err)
 {

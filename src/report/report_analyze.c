@@ -13,6 +13,7 @@
 
 #include "imufreq/analyze.h"
 #include "imufreq/report.h"
+#include "jsonw.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
 
@@ -373,6 +374,22 @@ int imufreq_report_analyze(cJSON *root, const char *input_path, const struct imu
 	return IMUFREQ_OK;
 nomem:
 	return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory building the report");
+}
+
+int imufreq_report_analyze_json(char **text, const char *input_path,
+                                const struct imufreq_series *log,
+                                const struct imufreq_analyze_options *o,
+                                const struct imufreq_analysis *a, struct imufreq_error *err)
+{
+	*text = NULL;
+	cJSON *root = cJSON_CreateObject();
+	if (!root)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	int rc = imufreq_report_analyze(root, input_path, log, o, a, err);
+	if (!rc)
+		rc = json_text(root, text, err);
+	cJSON_Delete(root);
+	return rc;
 }
 
 int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a)
