@@ -74,7 +74,7 @@ cli_sources += files('cli/cmd_aero.c')
 cli_sources += files('cli/cmd_simulate.c')
 
 # -- analyze
-cli_sources += files('cli/cmd_analyze.c')
+cli_sources += files('cli/cmd_analyze.c', 'cli/analyzeopts.c')
 
 # -- compare
 cli_sources += files('cli/cmd_compare.c')

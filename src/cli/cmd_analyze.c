@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +18,7 @@
 #include <gsl/gsl_math.h>
 
 #include "cli/cli.h"
+#include "cli/analyzeopts.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
 #include "imufreq/analyze.h"
@@ -81,30 +83,18 @@ enum {
 	OPT_ANGLES,
 	OPT_PLOT,
 	OPT_TIMING,
-	OPT_SIGNAL,
-	OPT_WINDOW,
-	OPT_TRIM_WINDOW,
-	OPT_HOP,
 	OPT_WINDOW_FN,
 	OPT_ZERO_PAD,
-	OPT_BAND,
-	OPT_MIN_PFR,
-	OPT_JUMP_COST,
 	OPT_FIT_WINDOW,
 	OPT_ROLL_THRESHOLD,
 	OPT_RES_TOL,
 	OPT_RAIL,
-	OPT_END,
-	OPT_LIFTOFF,
-	OPT_BURNOUT,
-	OPT_APOGEE,
 	OPT_RATE,
 	OPT_AZIMUTH,
 	OPT_DECLINATION,
 	OPT_MIN_AIRSPEED,
 	OPT_PEAK_MARGIN,
 	OPT_WIND,
-	OPT_LAUNCH_ALT,
 	OPT_NO_BARO,
 	OPT_IMU_POSITION,
 	OPT_CG,
@@ -114,29 +104,192 @@ enum {
 	OPT_DETREND,
 };
 
+/* What the command line says: the files and the pipeline's options. */
+struct opts {
+	const char *log, *out, *csv, *angles, *plot, *rocket;
+	int quiet, timing;
+	struct imufreq_log_options lo;
+	struct imufreq_analyze_options ao;
+};
+
+/* analyze's own options that are one number each: name, lower bound, where it goes. */
+static const struct number_opt {
+	int opt;
+	const char *name;
+	double lo;
+	size_t offset; /* in struct imufreq_analyze_options */
+} number_opts[] = {
+	{OPT_MIN_CYCLES, "--min-cycles", 0, offsetof(struct imufreq_analyze_options, min_cycles)},
+	{OPT_IMU_POSITION, "--imu-position", -HUGE_VAL,
+	 offsetof(struct imufreq_analyze_options, est.imu_x_m)},
+	{OPT_CG, "--cg", -HUGE_VAL, offsetof(struct imufreq_analyze_options, est.cg_x_m)},
+	{OPT_FIT_WINDOW, "--fit-window", 1e-3,
+	 offsetof(struct imufreq_analyze_options, fit_window_s)},
+	{OPT_ROLL_THRESHOLD, "--roll-threshold", 0,
+	 offsetof(struct imufreq_analyze_options, roll_threshold_rad_s)},
+	{OPT_RES_TOL, "--resonance-tol", 1e-9,
+	 offsetof(struct imufreq_analyze_options, resonance_tol)},
+	{OPT_RAIL, "--rail-length", 0, offsetof(struct imufreq_analyze_options, rail_length_m)},
+	{OPT_RATE, "--rate", 1e-3, offsetof(struct imufreq_analyze_options, prep.rate_hz)},
+	{OPT_AZIMUTH, "--azimuth", -HUGE_VAL,
+	 offsetof(struct imufreq_analyze_options, prep.azimuth_deg)},
+	{OPT_DECLINATION, "--declination", -HUGE_VAL,
+	 offsetof(struct imufreq_analyze_options, prep.declination_deg)},
+	{OPT_MIN_AIRSPEED, "--min-airspeed", 0,
+	 offsetof(struct imufreq_analyze_options, est.min_airspeed_mps)},
+	{OPT_PEAK_MARGIN, "--peak-margin", 0,
+	 offsetof(struct imufreq_analyze_options, est.peak_margin_s)},
+};
+
 static int num(const char *opt, const char *arg, double lo, double *out)
 {
-	double v;
-	if (cli_parse_double(arg, &v) || !(v >= lo))
-		return cli_usage_error("analyze", "%s: '%s' is not a number >= %g", opt, arg, lo);
-	*out = v;
-	return 0;
+	return cli_opt_number("analyze", opt, arg, lo, out);
 }
 
 static int pair(const char *opt, const char *arg, double *a, double *b)
 {
-	const char *c = strchr(arg, ':');
-	if (!c)
-		return cli_usage_error("analyze", "%s: '%s' is not A:B", opt, arg);
-	char left[64];
-	size_t n = (size_t)(c - arg);
-	if (n >= sizeof left)
-		return cli_usage_error("analyze", "%s: '%s' is too long", opt, arg);
-	memcpy(left, arg, n);
-	left[n] = '\0';
-	if (cli_parse_double(left, a) || cli_parse_double(c + 1, b))
-		return cli_usage_error("analyze", "%s: '%s' is not two numbers A:B", opt, arg);
+	return cli_opt_pair("analyze", opt, arg, a, b);
+}
+
+/* One of number_opts: 1 applied, 0 not one of them, -1 usage error (printed). */
+static int number_option(struct imufreq_analyze_options *o, int c, const char *arg)
+{
+	for (size_t k = 0; k < sizeof number_opts / sizeof number_opts[0]; k++)
+		if (number_opts[k].opt == c)
+			return num(number_opts[k].name, arg, number_opts[k].lo,
+			           (double *)(void *)((char *)o + number_opts[k].offset)) ? -1 : 1;
 	return 0;
+}
+
+static int parse_detrend(const char *arg, int *out)
+{
+	if (strcmp(arg, "auto") == 0)
+		*out = -1;
+	else if (strcmp(arg, "mean") == 0)
+		*out = IMUFREQ_DETREND_MEAN;
+	else if (strcmp(arg, "linear") == 0)
+		*out = IMUFREQ_DETREND_LINEAR;
+	else if (strcmp(arg, "none") == 0)
+		*out = IMUFREQ_DETREND_NONE;
+	else
+		return cli_usage_error("analyze", "--detrend: '%s' is not auto, mean, linear or none",
+		                       arg);
+	return 0;
+}
+
+/* analyze's own options that are not one number: 0, or CLI_EXIT_USAGE (printed). */
+static int own_option(struct opts *o, int c, const char *arg)
+{
+	struct imufreq_analyze_options *ao = &o->ao;
+	switch (c) {
+	case 'o': o->out = arg; return 0;
+	case 'q': o->quiet = 1; return 0;
+	case OPT_CSV: o->csv = arg; return 0;
+	case OPT_ANGLES: o->angles = arg; return 0;
+	case OPT_PLOT: o->plot = arg; return 0;
+	case OPT_TIMING: o->timing = 1; return 0;
+	case OPT_ROCKET: o->rocket = arg; return 0;
+	case OPT_NO_BARO: ao->est.use_baro = 0; return 0;
+	case OPT_NO_AERO_ZERO: ao->est.aero_zero = 0; return 0;
+	case OPT_DETREND: return parse_detrend(arg, &ao->detrend);
+	case OPT_WINDOW_FN: {
+		int w = imufreq_window_from_name(arg);
+		if (w < 0)
+			return cli_usage_error("analyze", "--window-fn: unknown window '%s'", arg);
+		ao->window = w;
+		return 0;
+	}
+	case OPT_ZERO_PAD: {
+		long n;
+		if (cli_parse_long(arg, &n) || n < 1 || n > 64)
+			return cli_usage_error("analyze", "--zero-pad: '%s' is not 1 to 64", arg);
+		ao->zero_pad = (unsigned)n;
+		return 0;
+	}
+	case OPT_WIND:
+		if (pair("--wind", arg, &ao->est.wind_speed_mps, &ao->est.wind_from_deg))
+			return CLI_EXIT_USAGE;
+		if (!(ao->est.wind_speed_mps >= 0))
+			return cli_usage_error("analyze", "--wind: negative speed '%s'", arg);
+		return 0;
+	default:
+		return cli_usage_error("analyze", "unknown option");
+	}
+}
+
+/* What the options imply for each other, checked after all are read. */
+static int check_options(struct opts *o)
+{
+	if (o->plot && strcmp(o->plot, "-") != 0) {
+		/* Refuse a bad extension before the analysis, not after it. */
+		enum imufreq_plot_format fmt;
+		struct imufreq_error perr = {0};
+		if (imufreq_plot_format_from_path(o->plot, &fmt, &perr))
+			return cli_usage_error("analyze", "--plot: %s", perr.msg);
+	}
+	cli_analyzeopts_finish(&o->ao, &o->lo);
+	o->ao.est.keep_navigation = o->angles != NULL; /* velocity and aoa_total columns */
+	o->ao.est.keep_position = o->angles != NULL;   /* the alt_m column */
+	o->ao.keep_angles = o->angles != NULL || o->plot != NULL; /* columns, figure */
+	if (isfinite(o->ao.est.imu_x_m) && !isfinite(o->ao.est.cg_x_m) && !o->rocket)
+		return cli_usage_error("analyze", "--imu-position needs --cg or --rocket");
+	if (isfinite(o->ao.est.cg_x_m) && !isfinite(o->ao.est.imu_x_m))
+		return cli_usage_error("analyze", "--cg is used only with --imu-position");
+	return CLI_EXIT_OK;
+}
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+	static const struct option longopts[] = {
+		{"output", required_argument, NULL, 'o'},
+		{"quiet", no_argument, NULL, 'q'},
+		{"csv", required_argument, NULL, OPT_CSV},
+		{"angles", required_argument, NULL, OPT_ANGLES},
+		{"plot", required_argument, NULL, OPT_PLOT},
+		{"timing", no_argument, NULL, OPT_TIMING},
+		{"window-fn", required_argument, NULL, OPT_WINDOW_FN},
+		{"zero-pad", required_argument, NULL, OPT_ZERO_PAD},
+		{"fit-window", required_argument, NULL, OPT_FIT_WINDOW},
+		{"roll-threshold", required_argument, NULL, OPT_ROLL_THRESHOLD},
+		{"resonance-tol", required_argument, NULL, OPT_RES_TOL},
+		{"rail-length", required_argument, NULL, OPT_RAIL},
+		{"rate", required_argument, NULL, OPT_RATE},
+		{"azimuth", required_argument, NULL, OPT_AZIMUTH},
+		{"declination", required_argument, NULL, OPT_DECLINATION},
+		{"min-airspeed", required_argument, NULL, OPT_MIN_AIRSPEED},
+		{"peak-margin", required_argument, NULL, OPT_PEAK_MARGIN},
+		{"wind", required_argument, NULL, OPT_WIND},
+		{"no-baro", no_argument, NULL, OPT_NO_BARO},
+		{"imu-position", required_argument, NULL, OPT_IMU_POSITION},
+		{"cg", required_argument, NULL, OPT_CG},
+		{"rocket", required_argument, NULL, OPT_ROCKET},
+		{"no-aero-zero", no_argument, NULL, OPT_NO_AERO_ZERO},
+		{"min-cycles", required_argument, NULL, OPT_MIN_CYCLES},
+		{"detrend", required_argument, NULL, OPT_DETREND},
+		CLI_ANALYZEOPTS_LONG_OPTIONS,
+		CLI_LOGOPTS_LONG_OPTIONS,
+		{NULL, 0, NULL, 0},
+	};
+	memset(o, 0, sizeof *o);
+	imufreq_log_options_init(&o->lo);
+	imufreq_analyze_options_init(&o->ao);
+	int c;
+	while ((c = getopt_long(argc, argv, "o:q", longopts, NULL)) != -1) {
+		int h = cli_logopts_handle(&o->lo, c, optarg, "analyze");
+		if (!h)
+			h = cli_analyzeopts_handle(&o->ao, c, optarg, "analyze");
+		if (!h)
+			h = number_option(&o->ao, c, optarg);
+		if (h < 0)
+			return CLI_EXIT_USAGE;
+		if (!h && own_option(o, c, optarg))
+			return CLI_EXIT_USAGE;
+	}
+	if (optind + 1 != argc)
+		return cli_usage_error("analyze", optind >= argc ? "no log file given" :
+		                       "exactly one log file is analysed");
+	o->log = argv[optind];
+	return check_options(o);
 }
 
 /* The estimator's series over its integrated span, degrees for angles. */
@@ -194,297 +347,130 @@ static int write_csv(FILE *fp, const struct imufreq_analysis *a)
 	return ferror(fp) ? -1 : 0;
 }
 
-int cmd_analyze(int argc, char **argv)
+static double cpu_since(const struct timespec *t0)
 {
-	static const struct option longopts[] = {
-		{"output", required_argument, NULL, 'o'},
-		{"quiet", no_argument, NULL, 'q'},
-		{"csv", required_argument, NULL, OPT_CSV},
-		{"angles", required_argument, NULL, OPT_ANGLES},
-		{"plot", required_argument, NULL, OPT_PLOT},
-		{"timing", no_argument, NULL, OPT_TIMING},
-		{"signal", required_argument, NULL, OPT_SIGNAL},
-		{"window", required_argument, NULL, OPT_WINDOW},
-		{"trim-window", required_argument, NULL, OPT_TRIM_WINDOW},
-		{"hop", required_argument, NULL, OPT_HOP},
-		{"window-fn", required_argument, NULL, OPT_WINDOW_FN},
-		{"zero-pad", required_argument, NULL, OPT_ZERO_PAD},
-		{"band", required_argument, NULL, OPT_BAND},
-		{"min-pfr", required_argument, NULL, OPT_MIN_PFR},
-		{"jump-cost", required_argument, NULL, OPT_JUMP_COST},
-		{"fit-window", required_argument, NULL, OPT_FIT_WINDOW},
-		{"roll-threshold", required_argument, NULL, OPT_ROLL_THRESHOLD},
-		{"resonance-tol", required_argument, NULL, OPT_RES_TOL},
-		{"rail-length", required_argument, NULL, OPT_RAIL},
-		{"end", required_argument, NULL, OPT_END},
-		{"liftoff", required_argument, NULL, OPT_LIFTOFF},
-		{"burnout", required_argument, NULL, OPT_BURNOUT},
-		{"apogee", required_argument, NULL, OPT_APOGEE},
-		{"rate", required_argument, NULL, OPT_RATE},
-		{"azimuth", required_argument, NULL, OPT_AZIMUTH},
-		{"declination", required_argument, NULL, OPT_DECLINATION},
-		{"min-airspeed", required_argument, NULL, OPT_MIN_AIRSPEED},
-		{"peak-margin", required_argument, NULL, OPT_PEAK_MARGIN},
-		{"wind", required_argument, NULL, OPT_WIND},
-		{"launch-alt", required_argument, NULL, OPT_LAUNCH_ALT},
-		{"no-baro", no_argument, NULL, OPT_NO_BARO},
-		{"imu-position", required_argument, NULL, OPT_IMU_POSITION},
-		{"cg", required_argument, NULL, OPT_CG},
-		{"rocket", required_argument, NULL, OPT_ROCKET},
-		{"no-aero-zero", no_argument, NULL, OPT_NO_AERO_ZERO},
-		{"min-cycles", required_argument, NULL, OPT_MIN_CYCLES},
-		{"detrend", required_argument, NULL, OPT_DETREND},
-		CLI_LOGOPTS_LONG_OPTIONS,
-		{NULL, 0, NULL, 0},
-	};
-	struct imufreq_log_options lo;
-	imufreq_log_options_init(&lo);
-	struct imufreq_analyze_options o;
-	imufreq_analyze_options_init(&o);
-	const char *out_path = NULL, *csv_path = NULL, *angles_path = NULL, *plot_path = NULL;
-	const char *rocket_path = NULL;
-	int quiet = 0, timing = 0, c;
-	while ((c = getopt_long(argc, argv, "o:q", longopts, NULL)) != -1) {
-		int h = cli_logopts_handle(&lo, c, optarg, "analyze");
-		if (h < 0)
-			return CLI_EXIT_USAGE;
-		if (h > 0)
-			continue;
-		switch (c) {
-		case 'o': out_path = optarg; break;
-		case 'q': quiet = 1; break;
-		case OPT_CSV: csv_path = optarg; break;
-		case OPT_ANGLES: angles_path = optarg; break;
-		case OPT_PLOT: plot_path = optarg; break;
-		case OPT_TIMING: timing = 1; break;
-		case OPT_SIGNAL: {
-			int s = imufreq_signal_from_name(optarg);
-			if (s < 0)
-				return cli_usage_error("analyze", "--signal: unknown signal '%s'", optarg);
-			o.signal = (enum imufreq_signal)s;
-			break;
-		}
-		case OPT_WINDOW_FN: {
-			int w = imufreq_window_from_name(optarg);
-			if (w < 0)
-				return cli_usage_error("analyze", "--window-fn: unknown window '%s'", optarg);
-			o.window = w;
-			break;
-		}
-		case OPT_ZERO_PAD: {
-			long n;
-			if (cli_parse_long(optarg, &n) || n < 1 || n > 64)
-				return cli_usage_error("analyze", "--zero-pad: '%s' is not 1 to 64", optarg);
-			o.zero_pad = (unsigned)n;
-			break;
-		}
-		case OPT_BAND:
-			if (pair("--band", optarg, &o.band_lo_hz, &o.band_hi_hz))
-				return CLI_EXIT_USAGE;
-			if (!(o.band_lo_hz >= 0 && o.band_hi_hz > o.band_lo_hz))
-				return cli_usage_error("analyze", "--band: need 0 <= LO < HI, got '%s'", optarg);
-			break;
-		case OPT_WIND:
-			if (pair("--wind", optarg, &o.est.wind_speed_mps, &o.est.wind_from_deg))
-				return CLI_EXIT_USAGE;
-			if (!(o.est.wind_speed_mps >= 0))
-				return cli_usage_error("analyze", "--wind: negative speed '%s'", optarg);
-			break;
-		case OPT_NO_BARO: o.est.use_baro = 0; break;
-		case OPT_ROCKET: rocket_path = optarg; break;
-		case OPT_NO_AERO_ZERO: o.est.aero_zero = 0; break;
-		case OPT_MIN_CYCLES:
-			if (num("--min-cycles", optarg, 0, &o.min_cycles)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_DETREND:
-			if (strcmp(optarg, "auto") == 0)
-				o.detrend = -1;
-			else if (strcmp(optarg, "mean") == 0)
-				o.detrend = IMUFREQ_DETREND_MEAN;
-			else if (strcmp(optarg, "linear") == 0)
-				o.detrend = IMUFREQ_DETREND_LINEAR;
-			else if (strcmp(optarg, "none") == 0)
-				o.detrend = IMUFREQ_DETREND_NONE;
-			else
-				return cli_usage_error("analyze", "--detrend: '%s' is not auto, mean, "
-				                       "linear or none", optarg);
-			break;
-		case OPT_IMU_POSITION:
-			if (num("--imu-position", optarg, -HUGE_VAL, &o.est.imu_x_m)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_CG:
-			if (num("--cg", optarg, -HUGE_VAL, &o.est.cg_x_m)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_WINDOW:
-			if (num("--window", optarg, 1e-6, &o.window_s)) return CLI_EXIT_USAGE;
-			o.window_auto = 0;
-			break;
-		case OPT_TRIM_WINDOW:
-			if (num("--trim-window", optarg, 0, &o.trim_window_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_HOP:
-			if (num("--hop", optarg, 1e-6, &o.hop_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_MIN_PFR:
-			if (num("--min-pfr", optarg, -HUGE_VAL, &o.min_pfr_db)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_JUMP_COST:
-			if (num("--jump-cost", optarg, 0, &o.jump_cost_db_per_hz)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_FIT_WINDOW:
-			if (num("--fit-window", optarg, 1e-3, &o.fit_window_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_ROLL_THRESHOLD:
-			if (num("--roll-threshold", optarg, 0, &o.roll_threshold_rad_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_RES_TOL:
-			if (num("--resonance-tol", optarg, 1e-9, &o.resonance_tol)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_RAIL:
-			if (num("--rail-length", optarg, 0, &o.rail_length_m)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_END:
-			if (num("--end", optarg, -HUGE_VAL, &o.t_end_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_LIFTOFF:
-			if (num("--liftoff", optarg, -HUGE_VAL, &o.prep.liftoff_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_BURNOUT:
-			if (num("--burnout", optarg, -HUGE_VAL, &o.prep.burnout_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_APOGEE:
-			if (num("--apogee", optarg, -HUGE_VAL, &o.prep.apogee_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_RATE:
-			if (num("--rate", optarg, 1e-3, &o.prep.rate_hz)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_AZIMUTH:
-			if (num("--azimuth", optarg, -HUGE_VAL, &o.prep.azimuth_deg)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_DECLINATION:
-			if (num("--declination", optarg, -HUGE_VAL, &o.prep.declination_deg)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_MIN_AIRSPEED:
-			if (num("--min-airspeed", optarg, 0, &o.est.min_airspeed_mps)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_PEAK_MARGIN:
-			if (num("--peak-margin", optarg, 0, &o.est.peak_margin_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_LAUNCH_ALT:
-			if (num("--launch-alt", optarg, -HUGE_VAL, &o.est.launch_alt_m)) return CLI_EXIT_USAGE;
-			break;
-		default:
-			return cli_usage_error("analyze", "unknown option");
-		}
-	}
-	if (optind + 1 != argc)
-		return cli_usage_error("analyze", optind >= argc ? "no log file given" :
-		                       "exactly one log file is analysed");
-	const char *path = argv[optind];
-	if (plot_path && strcmp(plot_path, "-") != 0) {
-		/* Refuse a bad extension before the analysis, not after it. */
-		enum imufreq_plot_format fmt;
-		struct imufreq_error perr = {0};
-		if (imufreq_plot_format_from_path(plot_path, &fmt, &perr))
-			return cli_usage_error("analyze", "--plot: %s", perr.msg);
-	}
-	o.prep.gap_factor = lo.gap_factor;
-	o.est.keep_navigation = angles_path != NULL; /* velocity and aoa_total columns */
-	o.est.keep_position = angles_path != NULL;   /* the alt_m column */
-	o.keep_angles = angles_path != NULL || plot_path != NULL; /* columns, figure */
-	if (isfinite(o.est.imu_x_m) && !isfinite(o.est.cg_x_m) && !rocket_path)
-		return cli_usage_error("analyze", "--imu-position needs --cg or --rocket");
-	if (isfinite(o.est.cg_x_m) && !isfinite(o.est.imu_x_m))
-		return cli_usage_error("analyze", "--cg is used only with --imu-position");
+	struct timespec t1;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t1);
+	return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
+}
 
-	struct imufreq_error err = {0};
-	struct imufreq_rocket *rocket = NULL;
-	if (rocket_path) {
-		if (imufreq_rocket_load(&rocket, rocket_path, &err))
-			return cli_fail(&err);
-		o.est.rocket = rocket;
-	}
-	struct imufreq_series *log = NULL;
-	struct timespec ts0, ts1;
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts0);
-	int rc = imufreq_log_read(path, &lo, &log, &err);
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts1);
-	double t_read = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
-	if (rc) {
-		imufreq_rocket_free(rocket);
-		return cli_fail(&err);
-	}
-	/*
-	 * From here on, freed memory stays with the process for the next stage: glibc gives
-	 * every array of 128 kB and more back to the kernel when it is freed, and the next
-	 * stage's array is then fresh pages again, which on the VMs we measured cost 1.3 to
-	 * 1.6 ms of CPU per MB to fault in (40 times a write to mapped memory). The stages'
-	 * temporaries (the event detector's, the aerodynamic-zero fit's, the disturbance
-	 * detector's, the spectral signal, the report's tree) take up the pages the earlier
-	 * ones left: 0.1 to 0.3 s of system time less on the one-hour benchmark log
-	 * (bench/analyze.sh). Set after the log is read, so that the growing arrays of a log
-	 * read from a pipe are still moved by mremap, not copied (peak RSS on the benchmark
-	 * read from stdin: 544 MB either way, 586 MB with the setting made before the read).
-	 */
+/*
+ * From here on, freed memory stays with the process for the next stage: glibc gives
+ * every array of 128 kB and more back to the kernel when it is freed, and the next
+ * stage's array is then fresh pages again, which on the VMs we measured cost 1.3 to
+ * 1.6 ms of CPU per MB to fault in (40 times a write to mapped memory). The stages'
+ * temporaries (the event detector's, the aerodynamic-zero fit's, the disturbance
+ * detector's, the spectral signal, the report's tree) take up the pages the earlier
+ * ones left: 0.1 to 0.3 s of system time less on the one-hour benchmark log
+ * (bench/analyze.sh). Set after the log is read, so that the growing arrays of a log
+ * read from a pipe are still moved by mremap, not copied (peak RSS on the benchmark
+ * read from stdin: 544 MB either way, 586 MB with the setting made before the read).
+ */
+static void keep_freed_memory(void)
+{
 #if defined(__GLIBC__) && defined(M_MMAP_THRESHOLD) && defined(M_TRIM_THRESHOLD)
 	mallopt(M_MMAP_THRESHOLD, 1 << 30);
 	mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
+}
+
+/* The JSON report (imufreq_report_analyze_json) through cli_output. */
+static int write_report(const struct opts *o, const struct imufreq_series *log,
+                        const struct imufreq_analysis *a, struct imufreq_error *err)
+{
+	char *text = NULL;
+	struct imufreq_outfile *of = NULL;
+	int rc = imufreq_report_analyze_json(&text, o->log, log, &o->ao, a, err);
+	if (!rc)
+		rc = cli_output_open(&of, o->out, err);
+	if (!rc) {
+		FILE *fp = imufreq_outfile_stream(of);
+		size_t len = strlen(text);
+		if (fwrite(text, 1, len, fp) != len)
+			rc = imufreq_error_set(err, IMUFREQ_EIO, "writing the report: %s",
+			                       strerror(errno));
+		if (rc)
+			cli_output_abort(of);
+		else
+			rc = cli_output_commit(of, err);
+	}
+	free(text);
+	return rc;
+}
+
+/* Every output asked for, in order; the first failure stops them (exit status). */
+static int write_outputs(const struct opts *o, const struct imufreq_series *log,
+                         const struct imufreq_analysis *a)
+{
+	struct imufreq_error err = {0};
+	if (o->out && write_report(o, log, a, &err))
+		return cli_fail(&err);
+	if (o->csv && write_table(o->csv, write_csv, a, &err))
+		return cli_fail(&err);
+	if (o->angles && write_table(o->angles, write_angles, a, &err))
+		return cli_fail(&err);
+	if (o->plot) {
+		int status = CLI_EXIT_OK;
+		if (imufreq_plot_analysis(a, &o->ao, o->plot, &err))
+			status = cli_fail(&err);
+		/* fontconfig's process-wide caches, so that leak checkers see a clean exit */
+		imufreq_plot_release_caches();
+		if (status)
+			return status;
+	}
+	if (!o->quiet) {
+		FILE *fp = o->out && strcmp(o->out, "-") == 0 ? stderr : stdout;
+		imufreq_report_analyze_summary(fp, a);
+	}
+	return CLI_EXIT_OK;
+}
+
+static void print_timing(double t_read, const struct imufreq_analysis *a, double t_out)
+{
+	fprintf(stderr, "timing: %-18s %.3f s\n", "read", t_read);
+	static const char *names[] = {"prepare", "estimate", "stft", "peaks+track",
+	                              "disturbances+fits", "total (library)"};
+	for (int k = 0; k < 6; k++)
+		fprintf(stderr, "timing: %-18s %.3f s\n", names[k], a->stage_s[k]);
+	/* report: the JSON (with the input's SHA-256), tables, plot and summary */
+	fprintf(stderr, "timing: %-18s %.3f s\n", "report+outputs", t_out);
+}
+
+int cmd_analyze(int argc, char **argv)
+{
+	struct opts o;
+	int rc = parse(argc, argv, &o);
+	if (rc)
+		return rc;
+	struct imufreq_error err = {0};
+	struct imufreq_rocket *rocket = NULL;
+	if (o.rocket) {
+		if (imufreq_rocket_load(&rocket, o.rocket, &err))
+			return cli_fail(&err);
+		o.ao.est.rocket = rocket;
+	}
+	struct imufreq_series *log = NULL;
+	struct timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	rc = imufreq_log_read(o.log, &o.lo, &log, &err);
+	double t_read = cpu_since(&ts);
+	if (rc) {
+		imufreq_rocket_free(rocket);
+		return cli_fail(&err);
+	}
+	keep_freed_memory();
 	struct imufreq_analysis a;
-	rc = imufreq_analyze_run(log, &o, &a, &err);
+	rc = imufreq_analyze_run(log, &o.ao, &a, &err);
 	if (rc) {
 		imufreq_series_free(log);
 		imufreq_rocket_free(rocket);
 		return cli_fail(&err);
 	}
-	int status = CLI_EXIT_OK;
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts0);
-	if (out_path) {
-		char *text = NULL;
-		struct imufreq_outfile *of = NULL;
-		rc = imufreq_report_analyze_json(&text, path, log, &o, &a, &err);
-		if (!rc)
-			rc = cli_output_open(&of, out_path, &err);
-		if (!rc) {
-			FILE *fp = imufreq_outfile_stream(of);
-			size_t len = strlen(text);
-			if (fwrite(text, 1, len, fp) != len)
-				rc = imufreq_error_set(&err, IMUFREQ_EIO, "writing the report: %s",
-				                       strerror(errno));
-			if (rc)
-				cli_output_abort(of);
-			else
-				rc = cli_output_commit(of, &err);
-		}
-		free(text);
-		if (rc)
-			status = cli_fail(&err);
-	}
-	if (status == CLI_EXIT_OK && csv_path && write_table(csv_path, write_csv, &a, &err))
-		status = cli_fail(&err);
-	if (status == CLI_EXIT_OK && angles_path && write_table(angles_path, write_angles, &a, &err))
-		status = cli_fail(&err);
-	if (status == CLI_EXIT_OK && plot_path) {
-		if (imufreq_plot_analysis(&a, &o, plot_path, &err))
-			status = cli_fail(&err);
-		/* fontconfig's process-wide caches, so that leak checkers see a clean exit */
-		imufreq_plot_release_caches();
-	}
-	if (status == CLI_EXIT_OK && !quiet) {
-		FILE *fp = out_path && strcmp(out_path, "-") == 0 ? stderr : stdout;
-		imufreq_report_analyze_summary(fp, &a);
-	}
-	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts1);
-	double t_out = (double)(ts1.tv_sec - ts0.tv_sec) + 1e-9 * (double)(ts1.tv_nsec - ts0.tv_nsec);
-	if (timing) {
-		fprintf(stderr, "timing: %-18s %.3f s\n", "read", t_read);
-		static const char *names[] = {"prepare", "estimate", "stft", "peaks+track",
-		                              "disturbances+fits", "total (library)"};
-		for (int k = 0; k < 6; k++)
-			fprintf(stderr, "timing: %-18s %.3f s\n", names[k], a.stage_s[k]);
-		/* report: the JSON (with the input's SHA-256), tables, plot and summary */
-		fprintf(stderr, "timing: %-18s %.3f s\n", "report+outputs", t_out);
-	}
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	int status = write_outputs(&o, log, &a);
+	double t_out = cpu_since(&ts);
+	if (o.timing)
+		print_timing(t_read, &a, t_out);
 	imufreq_analyze_release(&a);
 	imufreq_series_free(log);
 	imufreq_rocket_free(rocket);

@@ -12,6 +12,7 @@
 
 #include <gsl/gsl_math.h>
 
+#include "cli/analyzeopts.h"
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
@@ -92,18 +93,6 @@ enum {
 	OPT_MIN_CYCLES,
 	OPT_MIN_SNR,
 	OPT_KEEP_TRANSIENTS,
-	OPT_SIGNAL,
-	OPT_WINDOW,
-	OPT_TRIM_WINDOW,
-	OPT_HOP,
-	OPT_BAND,
-	OPT_MIN_PFR,
-	OPT_JUMP_COST,
-	OPT_LIFTOFF,
-	OPT_BURNOUT,
-	OPT_APOGEE,
-	OPT_END,
-	OPT_LAUNCH_ALT,
 };
 
 struct opts {
@@ -119,11 +108,74 @@ struct opts {
 
 static int num(const char *opt, const char *arg, double lo, double *out)
 {
-	double v;
-	if (cli_parse_double(arg, &v) || !(v >= lo))
-		return cli_usage_error("compare", "%s: '%s' is not a number >= %g", opt, arg, lo);
-	*out = v;
-	return 0;
+	return cli_opt_number("compare", opt, arg, lo, out);
+}
+
+static void opts_init(struct opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->traj = "measured";
+	o->offset_s = NAN;
+	o->site_alt_m = NAN;
+	o->quantity = -1;
+	o->agree = 0.03;
+	o->min_cycles = 2;
+	o->min_snr_db = 10;
+	imufreq_resonance_params_init(&o->res);
+	imufreq_log_options_init(&o->lo);
+	imufreq_analyze_options_init(&o->ao);
+	o->ao.est.keep_position = 1; /* the measured trajectory's height */
+	o->ao.keep_angles = 1;       /* and airspeed */
+	o->ao.est.launch_alt_m = NAN; /* the rocket file's unless given */
+}
+
+/* compare's options that are one number each: 0, or CLI_EXIT_USAGE (printed). */
+static int number_option(struct opts *o, int c, const char *arg)
+{
+	switch (c) {
+	case OPT_OFFSET: return num("--offset", arg, -HUGE_VAL, &o->offset_s);
+	case OPT_SITE_ALT: return num("--site-alt", arg, -HUGE_VAL, &o->site_alt_m);
+	case OPT_RES_BAND:
+		if (num("--resonance-band", arg, 1e-9, &o->res.band) || !(o->res.band < 1))
+			return cli_usage_error("compare", "--resonance-band: '%s' is not in (0, 1)",
+			                       arg);
+		return 0;
+	case OPT_AGREE: return num("--agree", arg, 1e-9, &o->agree);
+	case OPT_MIN_CYCLES: return num("--min-cycles", arg, 0, &o->min_cycles);
+	case OPT_MIN_SNR: return num("--min-snr", arg, -HUGE_VAL, &o->min_snr_db);
+	case OPT_DWELL: return num("--dwell", arg, 0, &o->res.dwell_s);
+	default: return cli_usage_error("compare", "unknown option");
+	}
+}
+
+/* compare's own options: 0, or CLI_EXIT_USAGE (printed). */
+static int own_option(struct opts *o, int c, const char *arg)
+{
+	switch (c) {
+	case OPT_ROCKET: o->rocket = arg; return 0;
+	case OPT_TRAJECTORY: o->traj = arg; return 0;
+	case OPT_SIM_LOG: o->sim_log = arg; return 0;
+	case 'o': o->out = arg; return 0;
+	case OPT_CSV: o->csv = arg; return 0;
+	case 'q': o->quiet = 1; return 0;
+	case OPT_KEEP_TRANSIENTS: o->keep_transients = 1; return 0;
+	case OPT_PLOT: {
+		enum imufreq_plot_format fmt;
+		struct imufreq_error err = {0};
+		if (imufreq_plot_format_from_path(arg, &fmt, &err))
+			return cli_usage_error("compare", "--plot: %s", err.msg);
+		o->plot = arg;
+		return 0;
+	}
+	case OPT_QUANTITY:
+		if (strcmp(arg, "auto") == 0)
+			o->quantity = -1;
+		else if ((o->quantity = imufreq_compare_quantity_from_name(arg)) < 0)
+			return cli_usage_error("compare", "--quantity: unknown quantity '%s'", arg);
+		return 0;
+	default:
+		return number_option(o, c, arg);
+	}
 }
 
 static int parse(int argc, char **argv, struct opts *o)
@@ -145,145 +197,20 @@ static int parse(int argc, char **argv, struct opts *o)
 		{"min-cycles", required_argument, NULL, OPT_MIN_CYCLES},
 		{"min-snr", required_argument, NULL, OPT_MIN_SNR},
 		{"keep-transients", no_argument, NULL, OPT_KEEP_TRANSIENTS},
-		{"signal", required_argument, NULL, OPT_SIGNAL},
-		{"window", required_argument, NULL, OPT_WINDOW},
-		{"trim-window", required_argument, NULL, OPT_TRIM_WINDOW},
-		{"hop", required_argument, NULL, OPT_HOP},
-		{"band", required_argument, NULL, OPT_BAND},
-		{"min-pfr", required_argument, NULL, OPT_MIN_PFR},
-		{"jump-cost", required_argument, NULL, OPT_JUMP_COST},
-		{"liftoff", required_argument, NULL, OPT_LIFTOFF},
-		{"burnout", required_argument, NULL, OPT_BURNOUT},
-		{"apogee", required_argument, NULL, OPT_APOGEE},
-		{"end", required_argument, NULL, OPT_END},
-		{"launch-alt", required_argument, NULL, OPT_LAUNCH_ALT},
+		CLI_ANALYZEOPTS_LONG_OPTIONS,
 		CLI_LOGOPTS_LONG_OPTIONS,
 		{NULL, 0, NULL, 0},
 	};
-	memset(o, 0, sizeof *o);
-	o->traj = "measured";
-	o->offset_s = NAN;
-	o->site_alt_m = NAN;
-	o->quantity = -1;
-	o->agree = 0.03;
-	o->min_cycles = 2;
-	o->min_snr_db = 10;
-	imufreq_resonance_params_init(&o->res);
-	imufreq_log_options_init(&o->lo);
-	imufreq_analyze_options_init(&o->ao);
-	o->ao.est.keep_position = 1; /* the measured trajectory's height */
-	o->ao.keep_angles = 1;       /* and airspeed */
-	o->ao.est.launch_alt_m = NAN; /* the rocket file's unless given */
+	opts_init(o);
 	int c;
 	while ((c = getopt_long(argc, argv, "o:q", longopts, NULL)) != -1) {
 		int h = cli_logopts_handle(&o->lo, c, optarg, "compare");
+		if (!h)
+			h = cli_analyzeopts_handle(&o->ao, c, optarg, "compare");
 		if (h < 0)
 			return CLI_EXIT_USAGE;
-		if (h > 0)
-			continue;
-		switch (c) {
-		case OPT_ROCKET: o->rocket = optarg; break;
-		case OPT_TRAJECTORY: o->traj = optarg; break;
-		case OPT_SIM_LOG: o->sim_log = optarg; break;
-		case 'o': o->out = optarg; break;
-		case OPT_PLOT: {
-			enum imufreq_plot_format fmt;
-			struct imufreq_error err = {0};
-			if (imufreq_plot_format_from_path(optarg, &fmt, &err))
-				return cli_usage_error("compare", "--plot: %s", err.msg);
-			o->plot = optarg;
-			break;
-		}
-		case OPT_CSV: o->csv = optarg; break;
-		case 'q': o->quiet = 1; break;
-		case OPT_OFFSET:
-			if (num("--offset", optarg, -HUGE_VAL, &o->offset_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_SITE_ALT:
-			if (num("--site-alt", optarg, -HUGE_VAL, &o->site_alt_m)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_QUANTITY:
-			if (strcmp(optarg, "auto") == 0) {
-				o->quantity = -1;
-			} else if ((o->quantity = imufreq_compare_quantity_from_name(optarg)) < 0) {
-				return cli_usage_error("compare", "--quantity: unknown quantity '%s'", optarg);
-			}
-			break;
-		case OPT_RES_BAND:
-			if (num("--resonance-band", optarg, 1e-9, &o->res.band) || !(o->res.band < 1))
-				return cli_usage_error("compare", "--resonance-band: '%s' is not in (0, 1)",
-				                       optarg);
-			break;
-		case OPT_AGREE:
-			if (num("--agree", optarg, 1e-9, &o->agree)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_KEEP_TRANSIENTS: o->keep_transients = 1; break;
-		case OPT_MIN_CYCLES:
-			if (num("--min-cycles", optarg, 0, &o->min_cycles)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_MIN_SNR:
-			if (num("--min-snr", optarg, -HUGE_VAL, &o->min_snr_db)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_DWELL:
-			if (num("--dwell", optarg, 0, &o->res.dwell_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_SIGNAL: {
-			int s = imufreq_signal_from_name(optarg);
-			if (s < 0)
-				return cli_usage_error("compare", "--signal: unknown signal '%s'", optarg);
-			o->ao.signal = (enum imufreq_signal)s;
-			break;
-		}
-		case OPT_WINDOW:
-			if (num("--window", optarg, 1e-6, &o->ao.window_s)) return CLI_EXIT_USAGE;
-			o->ao.window_auto = 0; /* as given, never changed */
-			break;
-		case OPT_TRIM_WINDOW:
-			if (num("--trim-window", optarg, 0, &o->ao.trim_window_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_HOP:
-			if (num("--hop", optarg, 1e-6, &o->ao.hop_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_BAND: {
-			const char *colon = strchr(optarg, ':');
-			char left[64];
-			size_t n = colon ? (size_t)(colon - optarg) : 0;
-			if (!colon || n >= sizeof left)
-				return cli_usage_error("compare", "--band: '%s' is not LO:HI", optarg);
-			memcpy(left, optarg, n);
-			left[n] = '\0';
-			if (cli_parse_double(left, &o->ao.band_lo_hz) ||
-			    cli_parse_double(colon + 1, &o->ao.band_hi_hz) ||
-			    !(o->ao.band_lo_hz >= 0 && o->ao.band_hi_hz > o->ao.band_lo_hz))
-				return cli_usage_error("compare", "--band: need 0 <= LO < HI, got '%s'",
-				                       optarg);
-			break;
-		}
-		case OPT_MIN_PFR:
-			if (num("--min-pfr", optarg, -HUGE_VAL, &o->ao.min_pfr_db)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_JUMP_COST:
-			if (num("--jump-cost", optarg, 0, &o->ao.jump_cost_db_per_hz)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_LIFTOFF:
-			if (num("--liftoff", optarg, -HUGE_VAL, &o->ao.prep.liftoff_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_BURNOUT:
-			if (num("--burnout", optarg, -HUGE_VAL, &o->ao.prep.burnout_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_APOGEE:
-			if (num("--apogee", optarg, -HUGE_VAL, &o->ao.prep.apogee_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_END:
-			if (num("--end", optarg, -HUGE_VAL, &o->ao.t_end_s)) return CLI_EXIT_USAGE;
-			break;
-		case OPT_LAUNCH_ALT:
-			if (num("--launch-alt", optarg, -HUGE_VAL, &o->ao.est.launch_alt_m))
-				return CLI_EXIT_USAGE;
-			break;
-		default:
-			return cli_usage_error("compare", "unknown option");
-		}
+		if (!h && own_option(o, c, optarg))
+			return CLI_EXIT_USAGE;
 	}
 	if (optind + 1 != argc)
 		return cli_usage_error("compare", optind >= argc ? "no log file given" :
@@ -291,7 +218,7 @@ static int parse(int argc, char **argv, struct opts *o)
 	if (!o->rocket)
 		return cli_usage_error("compare", "--rocket is required");
 	o->log = argv[optind];
-	o->ao.prep.gap_factor = o->lo.gap_factor;
+	cli_analyzeopts_finish(&o->ao, &o->lo);
 	return CLI_EXIT_OK;
 }
 
