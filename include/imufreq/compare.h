@@ -5,9 +5,10 @@
  * Everything here works on plain arrays on one time base, "time since lift-off" (s):
  * the caller aligns the log and the trajectory with imufreq_compare_align(), resamples
  * theory onto the measured frames with imufreq_compare_resample(), then asks for
- * per-frame differences, per-phase statistics and the roll-resonance verdict. The CLI
- * (`imufreq compare`) glues these to the analyze and theory modules and writes the
- * report (schema in imufreq-report(5), "compare report").
+ * per-frame differences, per-phase statistics and the roll-resonance verdict.
+ * imufreq_compare_run() glues these to the analyze and theory modules as `imufreq
+ * compare` does; imufreq_compare_json() gives its report (schema in imufreq-report(5),
+ * "compare report").
  *
  * Frequencies may be in any one unit per call (Hz or rad/s), as long as the measured
  * value, its sigma and the theory value share it.
@@ -19,7 +20,9 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include "imufreq/analyze.h"
 #include "imufreq/error.h"
+#include "imufreq/log.h"
 
 /* ---- time alignment ---- */
 
@@ -260,15 +263,124 @@ struct imufreq_compare_more {
 /* Version of the compare report schema (its `schema` key). */
 #define IMUFREQ_REPORT_COMPARE_SCHEMA "imufreq-compare-report/2"
 
-struct cJSON;
-/* Build the report as a cJSON tree (*out owned by the caller, cJSON_Delete). */
-IMUFREQ_API int imufreq_compare_to_json(const struct imufreq_compare_report *r, struct cJSON **out,
-                            struct imufreq_error *err);
 /*
- * The same, printed (formatted, stable key order; an undefined number is null with a
- * sibling "<key>_reason", as in every imufreq report) to f. EIO on failure.
+ * The report as JSON text (formatted, stable key order; an undefined number is null with a
+ * sibling "<key>_reason", as in every imufreq report) with a final newline into *text
+ * (malloc'd; free it with free()). EINVAL without frames, ENOMEM.
  */
+IMUFREQ_API int imufreq_compare_json(const struct imufreq_compare_report *r, char **text,
+                                     struct imufreq_error *err);
+/* The same text written to f. EIO on failure. */
 IMUFREQ_API int imufreq_compare_write_json(FILE *f, const struct imufreq_compare_report *r,
                                struct imufreq_error *err);
+
+/* ---- the whole comparison: `imufreq compare` as one call ---- */
+
+struct imufreq_rocket;
+struct imufreq_trajectory;
+struct imufreq_theory_point;
+struct imufreq_plot;
+
+/* Everything imufreq_compare_run can be told (imufreq(1), compare). */
+struct imufreq_compare_options {
+	const char *log_path;      /* the log, read with log_opts unless log is given; its
+	                              name in the report and messages */
+	const struct imufreq_series *log;      /* a decoded log (borrowed), or NULL */
+	struct imufreq_log_options log_opts;
+	const char *rocket_path;   /* the rocket file, loaded unless rocket is given; its
+	                              name in the report */
+	const struct imufreq_rocket *rocket;   /* a loaded rocket (borrowed), or NULL */
+	const char *trajectory;    /* "measured" (default: estimated from the log: the
+	                              estimator's airspeed and height, USSA76, gyro roll
+	                              rate), "point-mass" (3-DOF from the rocket file) or a
+	                              trajectory file (imufreq, OpenRocket or RocketPy CSV) */
+	double offset_s;           /* shift of the trajectory after aligning lift-offs;
+	                              NaN (default) = none */
+	double site_alt_m;         /* launch site altitude for a trajectory given above
+	                              ground; NaN (default) = the rocket file's */
+	const char *sim_log_path;  /* the simulation's own IMU log (its measured frequency
+	                              is compared too), or NULL */
+	const struct imufreq_series *sim_log;  /* the same decoded (borrowed), or NULL */
+	int quantity;              /* enum imufreq_compare_quantity for every frame, or -1
+	                              (default): per frame from the measured line's label */
+	double agree;              /* tolerance of frac_within (default 0.03) */
+	double min_cycles;         /* frames with fewer periods in the window are left out
+	                              (default 2) */
+	double min_snr_db;         /* lines less than this above the floor are not
+	                              compared (default 10) */
+	int keep_transients;       /* 1: frames whose window holds a disturbance count too */
+	struct imufreq_resonance_params res;
+	struct imufreq_analyze_options analyze; /* the analysis of the log(s); init sets
+	                              est.launch_alt_m NaN (= the rocket file's); the run
+	                              always keeps the positions and angles (the measured
+	                              trajectory's height and airspeed) */
+};
+IMUFREQ_API void imufreq_compare_options_init(struct imufreq_compare_options *o);
+
+/*
+ * The result of imufreq_compare_run: the report (imufreq_compare_json) and what the
+ * figure, the overlay CSV and a summary need. Everything is owned by the struct
+ * (imufreq_comparison_free) or borrowed from the options' log, sim_log and rocket.
+ */
+struct imufreq_comparison {
+	struct imufreq_compare_report report;  /* its strings and results point in here */
+	struct imufreq_analyze_options analyze; /* as the log was analysed (launch
+	                                           altitude resolved) */
+	const struct imufreq_series *log;      /* the analysed log */
+	struct imufreq_analysis analysis;
+	int have_sim;                          /* 1: sim_analysis holds the sim log's */
+	struct imufreq_analysis sim_analysis;
+	const struct imufreq_rocket *rocket;
+	struct imufreq_trajectory *trajectory; /* with the log's roll rate when it had none */
+	struct imufreq_theory_point *theory;   /* theory at each trajectory point */
+	struct imufreq_compare_result freq;    /* the primary comparison (report.freq) */
+	struct imufreq_compare_result more[2]; /* precession, omega_n (report.more) */
+	struct imufreq_resonance_result res_pcrit, res_pitch;
+	size_t n_frames;                       /* the analysis's frames */
+	double *t_s;                           /* per frame: time since lift-off */
+	double *mach;                          /* theory's Mach number at the frame */
+	double *p_crit_rad_s;                  /* theory's p_crit at the frame */
+	double *snr_db;                        /* the compared line's SNR (NaN: none) */
+	double *sim_freq_hz;                   /* the sim log's measured frequency, or NULL */
+	size_t n_transient;                    /* frames whose window holds a disturbance */
+	size_t n_few_cycles;                   /* frames left out for too few periods */
+	size_t n_roll_line;                    /* frames whose line sits at the roll rate */
+	/* Storage of the report's strings and owned inputs (not for callers). */
+	struct imufreq_compare_more more_info[2];
+	char compared[640], excluded_reason[256];
+	char *log_name, *rocket_name, *trajectory_name;
+	struct imufreq_series *own_log, *own_sim_log;
+	struct imufreq_rocket *own_rocket;
+};
+
+/*
+ * The pipeline of `imufreq compare`: read and analyse the log (imufreq_analyze_run), the
+ * trajectory (measured, point-mass or a file) aligned on lift-off, theory along it
+ * (imufreq_theory_along), per frame the measured line and the theory quantity it
+ * corresponds to, frames whose window holds a disturbance or too few periods left out,
+ * omega_n from the two modes of a rolling rocket, the comparisons per phase, the roll
+ * rate against p_crit and against the measured pitch frequency, and the sim log's
+ * measured frequency. *out (imufreq_comparison_free) on success, NULL on failure.
+ */
+IMUFREQ_API int imufreq_compare_run(const struct imufreq_compare_options *o,
+                                    struct imufreq_comparison **out,
+                                    struct imufreq_error *err);
+IMUFREQ_API void imufreq_comparison_free(struct imufreq_comparison *c); /* accepts NULL */
+
+/*
+ * The overlay CSV of a comparison (imufreq_compare_write_csv) with the columns snr_db,
+ * mach, roll_hz, p_crit_hz and, with a sim log, sim_measured_hz.
+ */
+IMUFREQ_API int imufreq_compare_write_overlay_csv(FILE *f, const struct imufreq_comparison *c,
+                                                  struct imufreq_error *err);
+
+/*
+ * The compare figure (imufreq/plot.h, imufreq_plot_flight): the analysis's panels with
+ * the compared line of each frame, theory, Mach, p_crit and the sim log's frequency.
+ * *fig is freed with imufreq_plot_free.
+ */
+IMUFREQ_API int imufreq_compare_plot(struct imufreq_plot **fig,
+                                     const struct imufreq_comparison *c,
+                                     struct imufreq_error *err);
 
 #endif

@@ -14,9 +14,8 @@
 #include <cjson/cJSON.h>
 
 #include "imufreq/compare.h"
-#include "imufreq/report.h"
-#include "jsonw.h"
 #include "imufreq/theory.h"
+#include "jsonw.h"
 
 int imufreq_compare_align(double log_liftoff_s, double traj_liftoff_s, double user_offset_s,
                           struct imufreq_compare_alignment *a, struct imufreq_error *err)
@@ -728,8 +727,9 @@ static int add_obj(cJSON *parent, const char *key, cJSON *child)
 	return 0;
 }
 
-int imufreq_compare_to_json(const struct imufreq_compare_report *r, struct cJSON **out,
-                            struct imufreq_error *err)
+/* The report as a cJSON tree (*out owned by the caller, cJSON_Delete). */
+static int report_tree(const struct imufreq_compare_report *r, cJSON **out,
+                       struct imufreq_error *err)
 {
 	*out = NULL;
 	if (!r->freq)
@@ -846,19 +846,28 @@ fail:
 	return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 }
 
+int imufreq_compare_json(const struct imufreq_compare_report *r, char **text,
+                         struct imufreq_error *err)
+{
+	*text = NULL;
+	cJSON *root;
+	int rc = report_tree(r, &root, err);
+	if (rc)
+		return rc;
+	rc = json_text(root, text, err);
+	cJSON_Delete(root);
+	return rc;
+}
+
 int imufreq_compare_write_json(FILE *f, const struct imufreq_compare_report *r,
                                struct imufreq_error *err)
 {
-	cJSON *root;
-	int rc = imufreq_compare_to_json(r, &root, err);
+	char *text;
+	int rc = imufreq_compare_json(r, &text, err);
 	if (rc)
 		return rc;
-	char *text = cJSON_Print(root);
-	cJSON_Delete(root);
-	if (!text)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	int bad = fputs(text, f) == EOF || fputc('\n', f) == EOF;
-	cJSON_free(text);
+	int bad = fputs(text, f) == EOF;
+	free(text);
 	if (bad)
 		return imufreq_error_set(err, IMUFREQ_EIO, "compare: writing the report failed: %s",
 		                         strerror(errno ? errno : EIO));

@@ -3,6 +3,9 @@
 stage_compare = static_library('stage_compare',
   files(
     'compare.c',
+    'compare_pick.c',
+    'compare_report.c',
+    'compare_run.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
   dependencies: lib_deps,
