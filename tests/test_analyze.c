@@ -7,14 +7,17 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/analyze.h"
+#include "imufreq/log.h"
 #include "imufreq/report.h"
 #include "cmplx.h" /* CMPLX for clang (the fuzzing build compiles the tests too) */
+#include "lib_vs_cli.h"
 #include "tap.h"
 
 #include "synth_flight.h"
@@ -235,6 +238,67 @@ static void test_trim_removal(void)
 	free(im);
 }
 
+/*
+ * The analysis through the library alone (imufreq_log_read, imufreq_analyze_run,
+ * imufreq_report_analyze_json) against what `imufreq analyze` writes for the same sample
+ * and options: the same bytes.
+ */
+static void lib_vs_cli_case(const char *dir, const char *file, const char *signal)
+{
+	const char *src = getenv("IMUFREQ_SRC");
+	char log[300];
+	snprintf(log, sizeof log, "%s%s%s", file, signal ? " --signal " : "", signal ? signal : "");
+	char lp[1024], cj[1200], args[3000];
+	snprintf(lp, sizeof lp, "%s/samples/%s", src, file);
+	snprintf(cj, sizeof cj, "%s/cli.json", dir);
+	snprintf(args, sizeof args, "analyze '%s'%s%s -q -o '%s'", lp, signal ? " --signal " : "",
+	         signal ? signal : "", cj);
+	tap_ok(lvc_run(args) == 0, "%s: imufreq analyze runs", log);
+	struct imufreq_log_options lo;
+	imufreq_log_options_init(&lo);
+	struct imufreq_analyze_options o;
+	imufreq_analyze_options_init(&o);
+	o.prep.gap_factor = lo.gap_factor; /* as the CLI does (--gap-factor) */
+	if (signal)
+		o.signal = (enum imufreq_signal)imufreq_signal_from_name(signal);
+	struct imufreq_series *series = NULL;
+	struct imufreq_analysis a;
+	struct imufreq_error err = {0};
+	char *text = NULL, *cli = lvc_read_file(cj);
+	int rc = imufreq_log_read(lp, &lo, &series, &err);
+	if (!rc)
+		rc = imufreq_analyze_run(series, &o, &a, &err);
+	tap_ok(rc == 0, "%s: imufreq_analyze_run (%s)", log, err.msg);
+	if (!rc && imufreq_report_analyze_json(&text, lp, series, &o, &a, &err) == 0 && cli) {
+		long d = lvc_first_diff(text, cli);
+		tap_ok(d < 0, "%s: the library's JSON report is the CLI's (first difference at byte "
+		       "%ld of %zu)", log, d, strlen(cli));
+	} else {
+		tap_ok(0, "%s: JSON report from the library and the CLI (%s)", log, err.msg);
+	}
+	if (!rc)
+		imufreq_analyze_release(&a);
+	remove(cj);
+	free(text);
+	free(cli);
+	imufreq_series_free(series);
+}
+
+static void test_lib_vs_cli(void)
+{
+	if (!getenv("IMUFREQ") || !getenv("IMUFREQ_SRC")) {
+		tap_diag("IMUFREQ or IMUFREQ_SRC not set: library vs CLI not checked");
+		return;
+	}
+	char dir[] = "/tmp/test_analyze.XXXXXX";
+	if (!tap_ok(mkdtemp(dir) != NULL, "temporary folder"))
+		return;
+	lib_vs_cli_case(dir, "paper-flight.csv", NULL);
+	lib_vs_cli_case(dir, "paper-flight.csv", "gz");
+	lib_vs_cli_case(dir, "paper-flight-spin.csv", NULL);
+	rmdir(dir);
+}
+
 int main(void)
 {
 	gsl_set_error_handler_off();
@@ -242,5 +306,6 @@ int main(void)
 	test_trim_removal();
 	test_beta();
 	test_rolling();
+	test_lib_vs_cli();
 	return tap_done();
 }

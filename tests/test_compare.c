@@ -12,9 +12,13 @@
 
 #include <cjson/cJSON.h>
 
+#include <unistd.h>
+
 #include "imufreq/compare.h"
+#include "imufreq/log.h"
 #include "imufreq/rocket.h"
 #include "imufreq/theory.h"
+#include "lib_vs_cli.h"
 #include "tap.h"
 
 #define N 2001
@@ -403,6 +407,95 @@ static void test_jackpot_rocket(void)
 	imufreq_rocket_free(rk);
 }
 
+/*
+ * One comparison through the library alone (imufreq_compare_run on the sample log,
+ * decoded by the test when decoded is 1) against what `imufreq compare` writes for the
+ * same inputs: the JSON report and the overlay CSV must be the same bytes.
+ */
+static void lib_vs_cli_case(const char *dir, const char *name, const char *log,
+                            const char *traj, const char *signal, int decoded)
+{
+	const char *src = getenv("IMUFREQ_SRC");
+	char lp[1024], rp[1024], tp[1024], cj[1200], cc[1200], args[6000];
+	snprintf(lp, sizeof lp, "%s/samples/%s", src, log);
+	snprintf(rp, sizeof rp, "%s/samples/paper-rocket.json", src);
+	snprintf(tp, sizeof tp, "%s/samples/%s", src, traj);
+	snprintf(cj, sizeof cj, "%s/%s.cli.json", dir, name);
+	snprintf(cc, sizeof cc, "%s/%s.cli.csv", dir, name);
+	snprintf(args, sizeof args, "compare '%s' --rocket '%s' --trajectory '%s'%s%s -q "
+	         "-o '%s' --csv '%s'", lp, rp, traj[0] ? tp : "measured",
+	         signal ? " --signal " : "", signal ? signal : "", cj, cc);
+	tap_ok(lvc_run(args) == 0, "%s: imufreq compare runs", name);
+
+	struct imufreq_compare_options o;
+	imufreq_compare_options_init(&o);
+	o.log_path = lp;
+	o.rocket_path = rp;
+	o.trajectory = traj[0] ? tp : "measured";
+	if (signal)
+		o.analyze.signal = (enum imufreq_signal)imufreq_signal_from_name(signal);
+	struct imufreq_series *series = NULL;
+	struct imufreq_error err = {0};
+	if (decoded) {
+		tap_ok(imufreq_log_read(lp, &o.log_opts, &series, &err) == 0, "%s: log read (%s)",
+		       name, err.msg);
+		o.log = series;
+	}
+	struct imufreq_comparison *c = NULL;
+	int rc = imufreq_compare_run(&o, &c, &err);
+	tap_ok(rc == 0 && c, "%s: imufreq_compare_run (%s)", name, err.msg);
+	char *text = NULL, *cli = lvc_read_file(cj), *cli_csv = lvc_read_file(cc), *csv = NULL;
+	if (!rc && imufreq_compare_json(&c->report, &text, &err) == 0 && cli) {
+		long d = lvc_first_diff(text, cli);
+		tap_ok(d < 0, "%s: the library's JSON report is the CLI's (first difference at "
+		       "byte %ld of %zu)", name, d, strlen(cli));
+	} else {
+		tap_ok(0, "%s: JSON report from the library and the CLI (%s)", name, err.msg);
+	}
+	char lc[1200];
+	snprintf(lc, sizeof lc, "%s/%s.lib.csv", dir, name);
+	FILE *f = fopen(lc, "w");
+	if (!rc && f && imufreq_compare_write_overlay_csv(f, c, &err) == 0 && !fclose(f))
+		csv = lvc_read_file(lc);
+	else if (f)
+		fclose(f);
+	tap_ok(csv && cli_csv && strcmp(csv, cli_csv) == 0,
+	       "%s: the library's overlay CSV is the CLI's", name);
+	remove(cj);
+	remove(cc);
+	remove(lc);
+	free(text);
+	free(cli);
+	free(csv);
+	free(cli_csv);
+	imufreq_comparison_free(c);
+	imufreq_series_free(series);
+}
+
+static void test_lib_vs_cli(void)
+{
+	if (!getenv("IMUFREQ") || !getenv("IMUFREQ_SRC")) {
+		tap_diag("IMUFREQ or IMUFREQ_SRC not set: library vs CLI not checked");
+		return;
+	}
+	char dir[] = "/tmp/test_compare.XXXXXX";
+	if (!tap_ok(mkdtemp(dir) != NULL, "temporary folder"))
+		return;
+	lib_vs_cli_case(dir, "paper-truth", "paper-flight.csv", "paper-flight-truth.csv",
+	                "gz", 0);
+	lib_vs_cli_case(dir, "paper-measured", "paper-flight.csv", "", NULL, 1);
+	lib_vs_cli_case(dir, "spin-truth", "paper-flight-spin.csv",
+	                "paper-flight-spin-truth.csv", NULL, 0);
+	rmdir(dir);
+
+	struct imufreq_compare_options o;
+	imufreq_compare_options_init(&o);
+	struct imufreq_comparison *c = (struct imufreq_comparison *)&o;
+	struct imufreq_error err = {0};
+	tap_ok(imufreq_compare_run(&o, &c, &err) == IMUFREQ_EINVAL && !c,
+	       "no log and no rocket: EINVAL (%s)", err.msg);
+}
+
 int main(void)
 {
 	gsl_set_error_handler_off();
@@ -411,5 +504,6 @@ int main(void)
 	test_frames();
 	test_resonance();
 	test_jackpot_rocket();
+	test_lib_vs_cli();
 	return tap_done();
 }
