@@ -315,18 +315,23 @@ static int cmp_dist(const void *a, const void *b)
 
 /*
  * Whether acc[j] (t[j]) above thr is the rising edge of a forcing of its own: more than
- * twice the largest acc over the 0.5 s before it (the edge itself, the last 0.05 s, left
- * out). A response's peaks decay, so none of them is.
+ * FORCING_RATIO times the largest acc over the FORCING_LOOKBACK_S before it (the edge
+ * itself, the last FORCING_EDGE_S, left out). A response's peaks decay, so none of them
+ * is.
  */
+#define FORCING_LOOKBACK_S 0.5
+#define FORCING_EDGE_S 0.05
+#define FORCING_RATIO 2
+
 static int fresh_forcing(const double *acc, const double *t, size_t j, double thr)
 {
 	if (!(acc[j] > thr))
 		return 0;
 	double before = 0;
-	for (size_t k = j; k-- > 0 && t[j] - t[k] <= 0.5;)
-		if (t[j] - t[k] >= 0.05 && acc[k] > before)
+	for (size_t k = j; k-- > 0 && t[j] - t[k] <= FORCING_LOOKBACK_S;)
+		if (t[j] - t[k] >= FORCING_EDGE_S && acc[k] > before)
 			before = acc[k];
-	return acc[j] > 2 * before;
+	return acc[j] > FORCING_RATIO * before;
 }
 
 /*
@@ -337,10 +342,16 @@ static int fresh_forcing(const double *acc, const double *t, size_t j, double th
  * (median.h; a full sort of an hour at 1 kHz, twice, once took most of the disturbance
  * stage). *thr is NaN with 16 values or fewer; returns IMUFREQ_ENOMEM or OK.
  */
+#define ROBUST_MIN_VALUES 16
+/* The median absolute deviation of a normal distribution is this fraction of sigma. */
+#define MAD_TO_SIGMA 1.4826
+/* The threshold is at least this many times the median. */
+#define ROBUST_MIN_MEDIANS 3
+
 static int robust_threshold(const double *v, size_t m, size_t ns, double sigma, double *thr)
 {
 	*thr = IMUFREQ_MISSING;
-	if (ns <= 16)
+	if (ns <= ROBUST_MIN_VALUES)
 		return IMUFREQ_OK;
 	struct dev_ctx dc = {v, IMUFREQ_MISSING};
 	double med = IMUFREQ_MISSING, mad = IMUFREQ_MISSING;
@@ -349,7 +360,7 @@ static int robust_threshold(const double *v, size_t m, size_t ns, double sigma, 
 	dc.center = med;
 	if (imufreq_median_of(finite_dev, &dc, 0, m, &mad, NULL))
 		return IMUFREQ_ENOMEM;
-	*thr = fmax(med + sigma * 1.4826 * mad, 3 * med);
+	*thr = fmax(med + sigma * MAD_TO_SIGMA * mad, ROBUST_MIN_MEDIANS * med);
 	return IMUFREQ_OK;
 }
 
@@ -381,13 +392,18 @@ static void wsum_add(struct wsum *s, double y, double z, int sign)
  * (rail_sep_s of rail exit and burnout); its extent runs to the last peak within
  * rail_sep_s that reaches half the strongest there (a pulse's end steps back).
  */
+/* The span of the means whose difference is the step (averages out motor vibration). */
+#define LATERAL_MEAN_S 0.05
+/* An impulse's end: the last peak that reaches this fraction of the strongest. */
+#define LATERAL_END_FRACTION 0.5
+
 static int lateral_impulses(const struct imufreq_prepared *p, size_t a, size_t b,
                             double impulse_sigma, double min_separation_s, double rail_sep_s,
                             struct imufreq_disturbance **d, size_t *n, size_t *cap)
 {
 	const double *fy = imufreq_series_data(p->uniform, IMUFREQ_CH_AY);
 	const double *fz = imufreq_series_data(p->uniform, IMUFREQ_CH_AZ);
-	size_t w = (size_t)lround(0.05 * p->rate_hz), m = b - a;
+	size_t w = (size_t)lround(LATERAL_MEAN_S * p->rate_hz), m = b - a;
 	if (!fy || !fz || w < 1 || m < 4 * w + 16)
 		return IMUFREQ_OK;
 	double *step = malloc(m * sizeof *step);
@@ -445,7 +461,8 @@ static int lateral_impulses(const struct imufreq_prepared *p, size_t a, size_t b
 			if (step[k] > step[jb])
 				jb = k;
 		for (size_t k = j + 1; k + 1 < m && t[k] - t[j] <= rail_sep_s; k++)
-			if (step[k] >= step[k - 1] && step[k] > step[k + 1] && step[k] >= 0.5 * step[jb])
+			if (step[k] >= step[k - 1] && step[k] > step[k + 1] &&
+			    step[k] >= LATERAL_END_FRACTION * step[jb])
 				jl = k;
 		if (*n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
 			break;
@@ -462,6 +479,218 @@ out:
 	return rc;
 }
 
+/*
+ * Rail exit from the rates: the first time the transverse rate |q + i r| exceeds
+ * RAIL_EXIT_PAD_RMS_FACTOR times its rms on the pad (and RAIL_EXIT_MIN_RATE_RAD_S), while
+ * the rocket can still be on a rail (within IMUFREQ_PAD_CLEAR_M of the pad): the rail's
+ * release is the first lateral kick; the pad's own noise must not look like one.
+ */
+#define RAIL_EXIT_PAD_RMS_FACTOR 8
+#define RAIL_EXIT_MIN_RATE_RAD_S 0.05
+
+static double rail_exit_from_rates(const struct imufreq_prepared *p,
+                                   const struct imufreq_estimate *e, size_t a, size_t b,
+                                   char *how, size_t how_len)
+{
+	const double *t = imufreq_series_time(p->uniform);
+	double s2 = 0, t_rail = IMUFREQ_MISSING;
+	size_t m = 0;
+	if (p->has_pad) {
+		size_t pa = imufreq_prepare_row_at(p, p->pad_t0_s);
+		size_t pb = imufreq_prepare_row_at(p, p->pad_t1_s);
+		for (size_t i = pa; i <= pb && i < e->rows; i++)
+			if (isfinite(e->q[i]) && isfinite(e->r[i])) {
+				s2 += e->q[i] * e->q[i] + e->r[i] * e->r[i];
+				m++;
+			}
+	}
+	double thr = fmax(RAIL_EXIT_MIN_RATE_RAD_S,
+	                  m ? RAIL_EXIT_PAD_RMS_FACTOR * sqrt(s2 / (double)m) :
+	                  RAIL_EXIT_MIN_RATE_RAD_S);
+	/* Only while the rocket can still be on a rail: a later excursion is a gust or
+	 * the growing oscillation, which the impulse search judges. */
+	const double t_clear = isfinite(e->t_pad_clear_s) ? e->t_pad_clear_s : HUGE_VAL;
+	for (size_t i = a; i < b && t[i] <= t_clear; i++)
+		if (hypot(e->q[i], e->r[i]) > thr) {
+			t_rail = t[i];
+			break;
+		}
+	snprintf(how, how_len, "transverse rate |q + i r| first exceeds %.3g rad/s (%gx "
+	         "pad rms) within %g m of the pad; give --rail-length for a distance", thr,
+	         (double)RAIL_EXIT_PAD_RMS_FACTOR, IMUFREQ_PAD_CLEAR_M);
+	return t_rail;
+}
+
+/* Rail exit over rows [a, b) (imufreq_analyze_disturbances says how); NaN when none. */
+static double rail_exit(const struct imufreq_prepared *p, const struct imufreq_estimate *e,
+                        size_t a, size_t b, double rail_length_m, char *how, size_t how_len)
+{
+	const double *t = imufreq_series_time(p->uniform);
+	double t_rail = IMUFREQ_MISSING;
+	if (!(rail_length_m > 0))
+		return rail_exit_from_rates(p, e, a, b, how, how_len);
+	if (e->pos_ned) {
+		for (size_t i = a; i < b; i++) {
+			const double *x = e->pos_ned + 3 * i;
+			if (sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) >= rail_length_m) {
+				t_rail = t[i];
+				break;
+			}
+		}
+	} else if (e->t_rail_exit_s >= t[a] && e->t_rail_exit_s <= t[b - 1]) {
+		t_rail = e->t_rail_exit_s;
+	}
+	snprintf(how, how_len, "estimated distance from the pad reaches the %.3g m rail",
+	         rail_length_m);
+	return t_rail;
+}
+
+/*
+ * The transverse angular acceleration |d(q + i r)/dt| over rows [a, b) into acc (b - a
+ * values), a central difference over ANGULAR_ACC_SPAN_S; returns how many are finite.
+ */
+#define ANGULAR_ACC_SPAN_S 0.02
+
+static size_t angular_acceleration(const struct imufreq_prepared *p,
+                                   const struct imufreq_estimate *e, size_t a, size_t b,
+                                   double *acc)
+{
+	const double *t = imufreq_series_time(p->uniform);
+	size_t half = (size_t)(0.5 * ANGULAR_ACC_SPAN_S * p->rate_hz);
+	if (half < 1)
+		half = 1;
+	size_t ns = 0;
+	for (size_t j = 0; j < b - a; j++) {
+		size_t i = a + j;
+		size_t lo = i >= a + half ? i - half : a, hi = i + half < b ? i + half : b - 1;
+		double dq = e->q[hi] - e->q[lo], dr = e->r[hi] - e->r[lo];
+		double dt = t[hi] - t[lo];
+		acc[j] = dt > 0 ? sqrt(dq * dq + dr * dr) / dt : IMUFREQ_MISSING; /* rates: no overflow */
+		if (isfinite(acc[j]))
+			ns++;
+	}
+	return ns;
+}
+
+/* A local maximum above thr: acc[j] >= acc[j - 1] and > acc[j + 1]. */
+static int peak_above(const double *acc, size_t j, double thr)
+{
+	return acc[j] > thr && acc[j] >= acc[j - 1] && acc[j] > acc[j + 1];
+}
+
+/* A rise of more than this over the peak above the threshold before it is a step. */
+#define IMPULSE_STEP_RISE 1.1
+
+/* One impulse's cluster of peaks (impulse_cluster). */
+struct cluster {
+	size_t wend, jb, j0, jl;
+	int cut;   /* ended by a new forcing of its own */
+};
+
+/*
+ * The cluster of peaks that starts at the peak j of acc (m values, times t): the largest
+ * peak within min_separation_s wins (jb). Its extent: a rectangular pulse peaks at its
+ * onset and again at its end (the moment steps on and off; in between and after it, the
+ * response's peaks decay), and the strongest of the two is either, so the frames a pulse
+ * forces reach from the first peak above the threshold (j0) to the last one that rises
+ * by more than IMPULSE_STEP_RISE over the one before it (jl; a step, not the ripple of
+ * noise on a decaying response), each within sep_s (a forcing's few tenths of a second)
+ * of the strongest.
+ */
+static void impulse_cluster(const double *acc, const double *t, size_t m, size_t j,
+                            double thr, double min_separation_s, double sep_s,
+                            struct cluster *c)
+{
+	double tj = t[j];
+	size_t wend = j, jl = j, jb = j;
+	double best = acc[j], prev = acc[j];
+	c->cut = 0;
+	while (wend + 1 < m && t[wend + 1] - tj < min_separation_s) {
+		/* A new forcing past this pulse's extent ends the cluster (and is not held to
+		 * the separation): a pulse of its own, not a peak of the decaying response. */
+		if (t[wend + 1] - t[jb] > sep_s && fresh_forcing(acc, t, wend + 1, thr)) {
+			c->cut = 1;
+			break;
+		}
+		wend++;
+		if (acc[wend] > best) {
+			best = acc[wend];
+			jb = wend;
+		}
+		if (t[wend] - t[jb] <= sep_s && wend + 1 < m && peak_above(acc, wend, thr)) {
+			if (acc[wend] > IMPULSE_STEP_RISE * prev)
+				jl = wend;
+			prev = acc[wend];
+		}
+	}
+	/* The onset: the first peak above the threshold at most sep_s before the strongest
+	 * (a cluster opened by the decay of an earlier response can start long before). */
+	size_t j0 = j;
+	while (j0 < jb && (t[jb] - t[j0] > sep_s || !peak_above(acc, j0, thr)))
+		j0++;
+	if (jl < j0)
+		jl = j0;
+	c->wend = wend;
+	c->jb = jb;
+	c->j0 = j0;
+	c->jl = jl;
+}
+
+/*
+ * Impulses from the transverse angular acceleration over rows [a, b) (see
+ * imufreq_analyze_disturbances), after rail exit and burnout in d[0..*n).
+ */
+static int angular_impulses(const struct imufreq_prepared *p, const struct imufreq_estimate *e,
+                            size_t a, size_t b, double impulse_sigma, double min_separation_s,
+                            double rail_burnout_sep_s, struct imufreq_disturbance **d,
+                            size_t *n, size_t *cap)
+{
+	size_t m = b - a;
+	double *acc = malloc(m * sizeof *acc);
+	if (!acc)
+		return IMUFREQ_ENOMEM;
+	imufreq_mem_hint_huge(acc, m * sizeof *acc);
+	size_t ns = angular_acceleration(p, e, a, b, acc);
+	const double *t = imufreq_series_time(p->uniform) + a;
+	double thr;
+	int rc = robust_threshold(acc, m, ns, impulse_sigma, &thr);
+	if (rc || ns <= ROBUST_MIN_VALUES)
+		goto out;
+	char how[128];
+	snprintf(how, sizeof how, "transverse angular acceleration peak above %.3g rad/s^2 "
+	         "(median + %.3g robust sigma)", thr, impulse_sigma);
+	double last = -HUGE_VAL;
+	for (size_t j = 1; j + 1 < m && !rc; j++) {
+		if (!(acc[j] > thr) || !(acc[j] >= acc[j - 1]) || !(acc[j] > acc[j + 1]))
+			continue;
+		/* Impulses at least min_separation_s apart; from rail exit and burnout (listed
+		 * before the impulses) only rail_burnout_sep_s: an impulse in boost is a
+		 * forcing that must be flagged even when it is close to them. */
+		int near = t[j] - last < min_separation_s;
+		for (size_t k = 0; k < *n && !near; k++)
+			near = fabs((*d)[k].t_s - t[j]) < rail_burnout_sep_s;
+		if (near)
+			continue;
+		struct cluster c;
+		impulse_cluster(acc, t, m, j, thr, min_separation_s, rail_burnout_sep_s, &c);
+		if (*n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
+			break; /* the report says the list is capped */
+		rc = push_dist(d, n, cap, IMUFREQ_DIST_IMPULSE, t[c.jb], how);
+		if (!rc) {
+			(*d)[*n - 1].t0_s = t[c.j0];
+			(*d)[*n - 1].t1_s = fmax(t[c.jl], t[c.jb]);
+		}
+		last = c.cut ? -HUGE_VAL : t[c.jb];
+		j = c.wend;
+	}
+out:
+	free(acc);
+	return rc;
+}
+
+/* The transients of rail exit and burnout themselves last a few tenths of a second. */
+#define RAIL_BURNOUT_SEP_MAX_S 0.5
+
 int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
                                  const struct imufreq_estimate *e, double t_from, double t_to,
                                  double rail_length_m, double impulse_sigma,
@@ -471,7 +700,6 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 {
 	*out = NULL;
 	*n_out = 0;
-	const double *t = imufreq_series_time(p->uniform);
 	size_t a = imufreq_prepare_row_at(p, t_from), b = imufreq_prepare_row_at(p, t_to) + 1;
 	if (a < e->i0)
 		a = e->i0;
@@ -482,152 +710,17 @@ int imufreq_analyze_disturbances(const struct imufreq_prepared *p,
 	struct imufreq_disturbance *d = NULL;
 	size_t n = 0, cap = 0;
 	char how[128];
-	double t_rail = IMUFREQ_MISSING;
-	/* Rail exit. */
-	if (rail_length_m > 0 && e->pos_ned) {
-		for (size_t i = a; i < b; i++) {
-			const double *x = e->pos_ned + 3 * i;
-			if (sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) >= rail_length_m) {
-				t_rail = t[i];
-				break;
-			}
-		}
-		snprintf(how, sizeof how, "estimated distance from the pad reaches the %.3g m rail",
-		         rail_length_m);
-	} else if (rail_length_m > 0) {
-		if (e->t_rail_exit_s >= t[a] && e->t_rail_exit_s <= t[b - 1])
-			t_rail = e->t_rail_exit_s;
-		snprintf(how, sizeof how, "estimated distance from the pad reaches the %.3g m rail",
-		         rail_length_m);
-	} else {
-		double s2 = 0;
-		size_t m = 0;
-		if (p->has_pad) {
-			size_t pa = imufreq_prepare_row_at(p, p->pad_t0_s);
-			size_t pb = imufreq_prepare_row_at(p, p->pad_t1_s);
-			for (size_t i = pa; i <= pb && i < e->rows; i++)
-				if (isfinite(e->q[i]) && isfinite(e->r[i])) {
-					s2 += e->q[i] * e->q[i] + e->r[i] * e->r[i];
-					m++;
-				}
-		}
-		double thr = fmax(0.05, m ? 8 * sqrt(s2 / (double)m) : 0.05);
-		/* Only while the rocket can still be on a rail: a later excursion is a gust or
-		 * the growing oscillation, which the impulse search below judges. */
-		const double t_clear = isfinite(e->t_pad_clear_s) ? e->t_pad_clear_s : HUGE_VAL;
-		for (size_t i = a; i < b && t[i] <= t_clear; i++)
-			if (hypot(e->q[i], e->r[i]) > thr) {
-				t_rail = t[i];
-				break;
-			}
-		snprintf(how, sizeof how, "transverse rate |q + i r| first exceeds %.3g rad/s (8x "
-		         "pad rms) within %g m of the pad; give --rail-length for a distance", thr,
-		         IMUFREQ_PAD_CLEAR_M);
-	}
+	double t_rail = rail_exit(p, e, a, b, rail_length_m, how, sizeof how);
 	int rc = IMUFREQ_OK;
 	if (isfinite(t_rail))
 		rc = push_dist(&d, &n, &cap, IMUFREQ_DIST_RAIL_EXIT, t_rail, how);
 	double t_bo = p->events[IMUFREQ_EV_BURNOUT].t_s;
 	if (!rc && isfinite(t_bo) && t_bo >= t_from && t_bo <= t_to)
 		rc = push_dist(&d, &n, &cap, IMUFREQ_DIST_BURNOUT, t_bo, "burnout event");
-	/* Impulses: transverse angular acceleration, smoothed over 0.02 s. */
-	size_t m = b - a;
-	double *acc = malloc(m * sizeof *acc);
-	if (rc || !acc) {
-		free(acc);
-		free(d);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	}
-	imufreq_mem_hint_huge(acc, m * sizeof *acc);
-	/* The transients of rail exit and burnout themselves last a few tenths of a second. */
-	const double rail_burnout_sep_s = fmin(min_separation_s, 0.5);
-	size_t half = (size_t)(0.01 * p->rate_hz);
-	if (half < 1)
-		half = 1;
-	size_t ns = 0;
-	for (size_t j = 0; j < m; j++) {
-		size_t i = a + j;
-		size_t lo = i >= a + half ? i - half : a, hi = i + half < b ? i + half : b - 1;
-		double dq = e->q[hi] - e->q[lo], dr = e->r[hi] - e->r[lo];
-		double dt = t[hi] - t[lo];
-		acc[j] = dt > 0 ? sqrt(dq * dq + dr * dr) / dt : IMUFREQ_MISSING; /* rates: no overflow */
-		if (isfinite(acc[j]))
-			ns++;
-	}
-	double thr;
-	rc = robust_threshold(acc, m, ns, impulse_sigma, &thr);
-	if (!rc && ns > 16) {
-		snprintf(how, sizeof how, "transverse angular acceleration peak above %.3g rad/s^2 "
-		         "(median + %.3g robust sigma)", thr, impulse_sigma);
-		double last = -HUGE_VAL;
-		for (size_t j = 1; j + 1 < m && !rc; j++) {
-			if (!(acc[j] > thr) || !(acc[j] >= acc[j - 1]) || !(acc[j] > acc[j + 1]))
-				continue;
-			double tj = t[a + j];
-			/* Impulses at least min_separation_s apart; from rail exit and burnout
-			 * (listed before the impulses) only rail_burnout_sep_s: an impulse in boost
-			 * is a forcing that must be flagged even when it is close to them. */
-			int near = tj - last < min_separation_s;
-			for (size_t k = 0; k < n && !near; k++)
-				near = fabs(d[k].t_s - tj) < rail_burnout_sep_s;
-			if (near)
-				continue;
-			/* The largest peak within the separation window wins. Its extent: a
-			 * rectangular pulse peaks at its onset and again at its end (the moment
-			 * steps on and off; in between and after it, the response's peaks
-			 * decay), and the strongest of the two is either, so the frames a pulse
-			 * forces reach from the first peak above the threshold to the last one
-			 * that rises by more than 10 % over the one before it (a step, not the
-			 * ripple of noise on a decaying response), each within rail_burnout_sep_s
-			 * (a forcing's few tenths of a second) of the strongest. */
-			size_t wend = j, jl = j;
-			double best = acc[j], prev = acc[j];
-			size_t jb = j;
-			int cut = 0;
-			while (wend + 1 < m && t[a + wend + 1] - tj < min_separation_s) {
-				/* A new forcing past this pulse's extent ends the cluster (and is
-				 * not held to the separation): a pulse of its own, not a peak of
-				 * the decaying response. */
-				if (t[a + wend + 1] - t[a + jb] > rail_burnout_sep_s &&
-				    fresh_forcing(acc, t + a, wend + 1, thr)) {
-					cut = 1;
-					break;
-				}
-				wend++;
-				if (acc[wend] > best) {
-					best = acc[wend];
-					jb = wend;
-				}
-				if (t[a + wend] - t[a + jb] <= rail_burnout_sep_s && wend + 1 < m &&
-				    acc[wend] > thr && acc[wend] >= acc[wend - 1] &&
-				    acc[wend] > acc[wend + 1]) {
-					if (acc[wend] > 1.1 * prev)
-						jl = wend;
-					prev = acc[wend];
-				}
-			}
-			if (n >= IMUFREQ_ANALYZE_MAX_DISTURBANCES)
-				break; /* the report says the list is capped */
-			/* The onset: the first peak above the threshold at most
-			 * rail_burnout_sep_s before the strongest (a cluster opened by the decay
-			 * of an earlier response can start long before). */
-			size_t j0 = j;
-			while (j0 < jb && (t[a + jb] - t[a + j0] > rail_burnout_sep_s ||
-			                   !(acc[j0] > thr && acc[j0] >= acc[j0 - 1] &&
-			                     acc[j0] > acc[j0 + 1])))
-				j0++;
-			if (jl < j0)
-				jl = j0;
-			rc = push_dist(&d, &n, &cap, IMUFREQ_DIST_IMPULSE, t[a + jb], how);
-			if (!rc) {
-				d[n - 1].t0_s = t[a + j0];
-				d[n - 1].t1_s = fmax(t[a + jl], t[a + jb]);
-			}
-			last = cut ? -HUGE_VAL : t[a + jb];
-			j = wend;
-		}
-	}
-	free(acc);
+	const double rail_burnout_sep_s = fmin(min_separation_s, RAIL_BURNOUT_SEP_MAX_S);
+	if (!rc)
+		rc = angular_impulses(p, e, a, b, impulse_sigma, min_separation_s, rail_burnout_sep_s,
+		                      &d, &n, &cap);
 	if (!rc)
 		rc = lateral_impulses(p, a, b, impulse_sigma, min_separation_s, rail_burnout_sep_s,
 		                      &d, &n, &cap);
