@@ -16,6 +16,7 @@
 #include "imufreq/compare.h"
 #include "imufreq/theory.h"
 #include "jsonw.h"
+#include "median.h"
 
 int imufreq_compare_align(double log_liftoff_s, double traj_liftoff_s, double user_offset_s,
                           struct imufreq_compare_alignment *a, struct imufreq_error *err)
@@ -158,38 +159,42 @@ static int counted(const struct imufreq_compare_frame *f, int which)
 	return (int)f->phase == which;
 }
 
-static int cmp_double(const void *a, const void *b)
+/* rel (or |rel| when abs) of the frames counted in `which`, NaN for the others. */
+struct rel_ctx {
+	const struct imufreq_compare_frame *fr;
+	int which, abs;
+};
+
+static double counted_rel(const void *ctx, size_t i)
 {
-	double x = *(const double *)a, y = *(const double *)b;
-	return (x > y) - (x < y);
+	const struct rel_ctx *c = ctx;
+	if (!counted(&c->fr[i], c->which))
+		return NAN;
+	return c->abs ? fabs(c->fr[i].rel) : c->fr[i].rel;
 }
 
-static double median_sorted(const double *v, size_t n)
-{
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-/* Medians of rel and |rel|, and the fraction within agree_rel; scratch holds n values. */
-static void robust(struct imufreq_compare_stats *s, const struct imufreq_compare_frame *fr,
-                   size_t n, int which, double agree_rel, double *scratch)
+/* Medians of rel and |rel| (median.h), and the fraction within agree_rel. ENOMEM. */
+static int robust(struct imufreq_compare_stats *s, const struct imufreq_compare_frame *fr,
+                  size_t n, int which, double agree_rel)
 {
 	size_t k = 0, within = 0;
 	for (size_t i = 0; i < n; i++)
 		if (counted(&fr[i], which)) {
-			scratch[k++] = fr[i].rel;
+			k++;
 			within += fabs(fr[i].rel) <= agree_rel;
 		}
 	s->agree_rel = agree_rel;
 	s->median_rel = s->median_abs_rel = s->frac_within = NAN;
 	if (k == 0)
-		return;
-	qsort(scratch, k, sizeof *scratch, cmp_double);
-	s->median_rel = median_sorted(scratch, k);
-	for (size_t i = 0; i < k; i++)
-		scratch[i] = fabs(scratch[i]);
-	qsort(scratch, k, sizeof *scratch, cmp_double);
-	s->median_abs_rel = median_sorted(scratch, k);
+		return IMUFREQ_OK;
+	struct rel_ctx c = {fr, which, 0};
+	if (imufreq_median_of(counted_rel, &c, 0, n, &s->median_rel, NULL))
+		return IMUFREQ_ENOMEM;
+	c.abs = 1;
+	if (imufreq_median_of(counted_rel, &c, 0, n, &s->median_abs_rel, NULL))
+		return IMUFREQ_ENOMEM;
 	s->frac_within = (double)within / (double)k;
+	return IMUFREQ_OK;
 }
 
 static void finish(struct imufreq_compare_stats *s, const struct acc *a,
@@ -273,11 +278,6 @@ int imufreq_compare_frames(const double *t, const double *measured, const double
 		}
 		f->counted = isfinite(f->diff) && isfinite(f->rel) && (!use || use[i]);
 	}
-	double *scratch = malloc((n ? n : 1) * sizeof *scratch);
-	if (!scratch) {
-		imufreq_compare_result_release(out);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	}
 	for (int which = -1; which < IMUFREQ_COMPARE_PHASE_COUNT; which++) {
 		struct acc a;
 		memset(&a, 0, sizeof a);
@@ -286,9 +286,11 @@ int imufreq_compare_frames(const double *t, const double *measured, const double
 				acc_add(&a, &out->frames[i]);
 		struct imufreq_compare_stats *st = which < 0 ? &out->all : &out->phase[which];
 		finish(st, &a, out->frames, n, which);
-		robust(st, out->frames, n, which, agree_rel, scratch);
+		if (robust(st, out->frames, n, which, agree_rel)) {
+			imufreq_compare_result_release(out);
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+		}
 	}
-	free(scratch);
 	return IMUFREQ_OK;
 }
 
@@ -368,115 +370,70 @@ static void note_crossing(struct builder *b, double tc, int dir)
 	}
 }
 
-int imufreq_compare_resonance(const double *t, const double *p, const double *ref, size_t n,
-                              const struct imufreq_resonance_params *par,
-                              struct imufreq_resonance_result *out, struct imufreq_error *err)
+/*
+ * One segment between the valid samples (ta, da) and (tb, db), d = |p|/ref - 1 linear
+ * between them: the set where |d| <= band is one sub-interval (d is linear), so intervals
+ * are unions of touching sub-intervals; a crossing is a sign change of d, placed by
+ * interpolation. *best and the result's closest point follow a crossing. -1 on ENOMEM.
+ */
+static int resonance_segment(struct builder *b, double ta, double tb, double da, double db,
+                             double band, double *best)
 {
-	memset(out, 0, sizeof *out);
-	out->first_cross_t = out->closest_t = out->verdict_t = NAN;
-	out->closest_dev = NAN;
-	struct imufreq_resonance_params def;
-	if (!par) {
-		imufreq_resonance_params_init(&def);
-		par = &def;
+	struct imufreq_resonance_result *out = b->r;
+	/* Sub-interval s in [0, 1] with -band <= da + s (db - da) <= band. */
+	double s0 = 0, s1 = 1;
+	if (db != da) {
+		double u = (-band - da) / (db - da), v = (band - da) / (db - da);
+		double lo = u < v ? u : v, hi = u < v ? v : u;
+		s0 = lo > 0 ? lo : 0;
+		s1 = hi < 1 ? hi : 1;
+	} else if (fabs(da) > band) {
+		s0 = 1;
+		s1 = 0;
 	}
-	double band = par->band;
-	if (!(band > 0 && band < 1) || !(par->dwell_s >= 0) || !isfinite(par->dwell_s))
-		return imufreq_error_set(err, IMUFREQ_EINVAL,
-		                         "resonance: band %g must be in (0, 1), dwell %g >= 0", band,
-		                         par->dwell_s);
-	for (size_t i = 1; i < n; i++)
-		if (!(t[i] > t[i - 1]))
-			return imufreq_error_set(err, IMUFREQ_EINVAL,
-			                         "resonance: time[%zu] = %.9g does not increase", i, t[i]);
-	struct builder b;
-	memset(&b, 0, sizeof b);
-	b.r = out;
-	/*
-	 * d(t) = |p|/ref - 1, linear between consecutive valid samples. On each segment the
-	 * set where |d| <= band is one sub-interval (d is linear), so intervals are unions of
-	 * touching sub-intervals; a crossing is a sign change of d, placed by interpolation.
-	 */
-	double best = INFINITY;
-	size_t prev = SIZE_MAX; /* last valid sample */
-	double dprev = 0;
-	for (size_t i = 0; i < n; i++) {
-		int valid = isfinite(t[i]) && isfinite(p[i]) && isfinite(ref[i]) && ref[i] > 0;
-		if (!valid) {
-			if (push_interval(&b))
-				goto oom;
-			prev = SIZE_MAX;
-			continue;
+	if (fabs(da) <= band)
+		s0 = 0;
+	if (!(s0 <= s1))
+		return push_interval(b);
+	double t0 = s0 == 0 ? ta : ta + s0 * (tb - ta);
+	double t1 = s1 == 1 ? tb : ta + s1 * (tb - ta);
+	/* A sub-interval continues the open one only when it starts where that ended. */
+	if (b->open && !(s0 == 0 && b->cur.t_end == ta) && push_interval(b))
+		return -1;
+	if (fabs(da) <= band)
+		extend(b, t0, t1, ta, fabs(da));
+	if (fabs(db) <= band)
+		extend(b, t0, t1, tb, fabs(db));
+	if ((da < 0) != (db < 0)) {
+		double tc = ta + (0 - da) / (db - da) * (tb - ta);
+		int dir = db >= 0 ? +1 : -1;
+		extend(b, t0, t1, tc, 0.0);
+		note_crossing(b, tc, dir);
+		if (out->n_crossings == 0) {
+			out->first_cross_t = tc;
+			out->first_cross_dir = dir;
 		}
-		double d = fabs(p[i]) / ref[i] - 1.0;
-		if (fabs(d) < best) {
-			best = fabs(d);
-			out->closest_t = t[i];
-		}
-		if (prev == SIZE_MAX) {
-			/* First sample of a valid run: it may open an interval by itself. */
-			if (fabs(d) <= band)
-				extend(&b, t[i], t[i], t[i], fabs(d));
-			prev = i;
-			dprev = d;
-			continue;
-		}
-		double ta = t[prev], tb = t[i], da = dprev, db = d;
-		/* Sub-interval s in [0, 1] with -band <= da + s (db - da) <= band. */
-		double s0 = 0, s1 = 1;
-		if (db != da) {
-			double u = (-band - da) / (db - da), v = (band - da) / (db - da);
-			double lo = u < v ? u : v, hi = u < v ? v : u;
-			s0 = lo > 0 ? lo : 0;
-			s1 = hi < 1 ? hi : 1;
-		} else if (fabs(da) > band) {
-			s0 = 1;
-			s1 = 0;
-		}
-		if (fabs(da) <= band)
-			s0 = 0;
-		if (s0 <= s1) {
-			double t0 = s0 == 0 ? ta : ta + s0 * (tb - ta);
-			double t1 = s1 == 1 ? tb : ta + s1 * (tb - ta);
-			/* A sub-interval continues the open one only when it starts where that ended. */
-			if (b.open && !(s0 == 0 && b.cur.t_end == ta) && push_interval(&b))
-				goto oom;
-			if (fabs(da) <= band)
-				extend(&b, t0, t1, ta, fabs(da));
-			if (fabs(db) <= band)
-				extend(&b, t0, t1, tb, fabs(db));
-			if ((da < 0) != (db < 0)) {
-				double tc = ta + (0 - da) / (db - da) * (tb - ta);
-				int dir = db >= 0 ? +1 : -1;
-				extend(&b, t0, t1, tc, 0.0);
-				note_crossing(&b, tc, dir);
-				if (out->n_crossings == 0) {
-					out->first_cross_t = tc;
-					out->first_cross_dir = dir;
-				}
-				out->n_crossings++;
-				best = 0;
-				out->closest_t = tc;
-			}
-			if (!b.open) /* rounding: the band was only touched */
-				extend(&b, t0, t1, t0, band);
-			if (s1 < 1 && push_interval(&b))
-				goto oom;
-		} else if (push_interval(&b)) {
-			goto oom;
-		}
-		prev = i;
-		dprev = d;
+		out->n_crossings++;
+		*best = 0;
+		out->closest_t = tc;
 	}
-	if (push_interval(&b))
-		goto oom;
-	out->closest_dev = isfinite(best) ? best : (double)NAN;
+	if (!b->open) /* rounding: the band was only touched */
+		extend(b, t0, t1, t0, band);
+	if (s1 < 1 && push_interval(b))
+		return -1;
+	return 0;
+}
+
+/* Totals over the intervals and the verdict: dwelling outranks passing, passing a brief
+ * approach. */
+static void resonance_verdict(struct imufreq_resonance_result *out,
+                              const struct imufreq_resonance_params *par)
+{
 	for (size_t k = 0; k < out->n_intervals; k++) {
 		out->total_near_s += out->intervals[k].duration;
 		if (out->intervals[k].duration > out->longest_s)
 			out->longest_s = out->intervals[k].duration;
 	}
-	/* The verdict: dwelling outranks passing, passing outranks a brief approach. */
 	if (out->n_intervals == 0) {
 		out->verdict = IMUFREQ_RESONANCE_NO_APPROACH;
 		snprintf(out->verdict_text, sizeof out->verdict_text, "no approach");
@@ -501,6 +458,62 @@ int imufreq_compare_resonance(const double *t, const double *p, const double *re
 		         "came within %.0f %% of resonance at t=%.2f s", 100.0 * out->closest_dev,
 		         out->closest_t);
 	}
+}
+
+int imufreq_compare_resonance(const double *t, const double *p, const double *ref, size_t n,
+                              const struct imufreq_resonance_params *par,
+                              struct imufreq_resonance_result *out, struct imufreq_error *err)
+{
+	memset(out, 0, sizeof *out);
+	out->first_cross_t = out->closest_t = out->verdict_t = NAN;
+	out->closest_dev = NAN;
+	struct imufreq_resonance_params def;
+	if (!par) {
+		imufreq_resonance_params_init(&def);
+		par = &def;
+	}
+	double band = par->band;
+	if (!(band > 0 && band < 1) || !(par->dwell_s >= 0) || !isfinite(par->dwell_s))
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "resonance: band %g must be in (0, 1), dwell %g >= 0", band,
+		                         par->dwell_s);
+	for (size_t i = 1; i < n; i++)
+		if (!(t[i] > t[i - 1]))
+			return imufreq_error_set(err, IMUFREQ_EINVAL,
+			                         "resonance: time[%zu] = %.9g does not increase", i, t[i]);
+	struct builder b;
+	memset(&b, 0, sizeof b);
+	b.r = out;
+	double best = INFINITY;
+	size_t prev = SIZE_MAX; /* last valid sample */
+	double dprev = 0;
+	for (size_t i = 0; i < n; i++) {
+		int valid = isfinite(t[i]) && isfinite(p[i]) && isfinite(ref[i]) && ref[i] > 0;
+		if (!valid) {
+			if (push_interval(&b))
+				goto oom;
+			prev = SIZE_MAX;
+			continue;
+		}
+		double d = fabs(p[i]) / ref[i] - 1.0;
+		if (fabs(d) < best) {
+			best = fabs(d);
+			out->closest_t = t[i];
+		}
+		if (prev == SIZE_MAX) {
+			/* First sample of a valid run: it may open an interval by itself. */
+			if (fabs(d) <= band)
+				extend(&b, t[i], t[i], t[i], fabs(d));
+		} else if (resonance_segment(&b, t[prev], t[i], dprev, d, band, &best)) {
+			goto oom;
+		}
+		prev = i;
+		dprev = d;
+	}
+	if (push_interval(&b))
+		goto oom;
+	out->closest_dev = isfinite(best) ? best : (double)NAN;
+	resonance_verdict(out, par);
 	return IMUFREQ_OK;
 oom:
 	imufreq_resonance_result_release(out);
