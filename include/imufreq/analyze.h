@@ -18,6 +18,7 @@
 #include "imufreq/visibility.h"
 
 #include <stddef.h>
+#include <stdio.h>
 #include "imufreq/dampfit.h"
 #include "imufreq/error.h"
 #include "imufreq/estimate.h"
@@ -375,5 +376,23 @@ IMUFREQ_API int imufreq_analyze_run(const struct imufreq_series *log,
                         const struct imufreq_analyze_options *o,
                         struct imufreq_analysis *out, struct imufreq_error *err);
 IMUFREQ_API void imufreq_analyze_release(struct imufreq_analysis *a);
+
+/*
+ * The frequency track as CSV (`imufreq analyze --csv`): one row per frame and mode,
+ * `t_s,t_from_liftoff_s,mode,freq_hz,omega_rad_s,amplitude,snr_db,crlb_sigma_hz,low_snr,
+ * p_rad_s,omega_n_rad_s`, empty fields where a frame has no line. EIO ("cannot write:
+ * <the failed write's error>") on a write error.
+ */
+IMUFREQ_API int imufreq_analyze_write_track_csv(FILE *fp, const struct imufreq_analysis *a,
+                                                struct imufreq_error *err);
+/*
+ * The estimator's series over its integrated span as CSV (`imufreq analyze --angles`),
+ * angles in degrees: `time_s,alpha_deg,beta_deg,aoa_total_deg,airspeed_mps,
+ * roll_angle_deg,p_rad_s,q_rad_s,r_rad_s,vel_n_mps,vel_e_mps,vel_d_mps,alt_m,baro_alt_m`
+ * (the navigation and position columns need est.keep_navigation and keep_position). EIO
+ * as above.
+ */
+IMUFREQ_API int imufreq_analyze_write_angles_csv(FILE *fp, const struct imufreq_analysis *a,
+                                                 struct imufreq_error *err);
 
 #endif

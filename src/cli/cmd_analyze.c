@@ -15,8 +15,6 @@
 #include <malloc.h>
 #endif
 
-#include <gsl/gsl_math.h>
-
 #include "cli/cli.h"
 #include "cli/analyzeopts.h"
 #include "cli/commands.h"
@@ -292,59 +290,21 @@ static int parse(int argc, char **argv, struct opts *o)
 	return check_options(o);
 }
 
-/* The estimator's series over its integrated span, degrees for angles. */
-static int write_angles(FILE *fp, const struct imufreq_analysis *a)
-{
-	const struct imufreq_estimate *e = &a->est;
-	const double *t = imufreq_series_time(a->prep.uniform);
-	const double r2d = 180.0 / M_PI;
-	fputs("time_s,alpha_deg,beta_deg,aoa_total_deg,airspeed_mps,roll_angle_deg,p_rad_s,"
-	      "q_rad_s,r_rad_s,vel_n_mps,vel_e_mps,vel_d_mps,alt_m,baro_alt_m\n", fp);
-	for (size_t i = e->i0; i < e->i1; i++) {
-		const double *v = e->vel_ned + 3 * i;
-		fprintf(fp, "%.6f,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n",
-		        t[i], e->alpha[i] * r2d, e->beta[i] * r2d, e->aoa_total[i] * r2d,
-		        e->airspeed[i], e->phi[i] * r2d, e->p[i], e->q[i], e->r[i], v[0], v[1], v[2],
-		        -e->pos_ned[3 * i + 2], e->baro_alt ? e->baro_alt[i] : (double)NAN);
-	}
-	return ferror(fp) ? -1 : 0;
-}
-
-static int write_table(const char *path, int (*fn)(FILE *, const struct imufreq_analysis *),
+/* A table of the analysis (imufreq/analyze.h writers) through cli_output. */
+static int write_table(const char *path,
+                       int (*fn)(FILE *, const struct imufreq_analysis *,
+                                 struct imufreq_error *),
                        const struct imufreq_analysis *a, struct imufreq_error *err)
 {
 	struct imufreq_outfile *of = NULL;
 	int rc = cli_output_open(&of, path, err);
 	if (rc)
 		return rc;
-	errno = 0;
-	if (fn(imufreq_outfile_stream(of), a)) {
-		int e = errno; /* the failed write's: say "No space left on device", not just "error" */
+	if (fn(imufreq_outfile_stream(of), a, err)) {
 		cli_output_abort(of);
-		return imufreq_error_set(err, IMUFREQ_EIO, "%s: cannot write: %s", path,
-		                         e ? strerror(e) : "write error");
+		return imufreq_error_prefix(err, "%s: ", path);
 	}
 	return cli_output_commit(of, err);
-}
-
-static int write_csv(FILE *fp, const struct imufreq_analysis *a)
-{
-	double tl = a->prep.events[IMUFREQ_EV_LIFTOFF].t_s;
-	fputs("t_s,t_from_liftoff_s,mode,freq_hz,omega_rad_s,amplitude,snr_db,crlb_sigma_hz,"
-	      "low_snr,p_rad_s,omega_n_rad_s\n", fp);
-	for (size_t f = 0; f < a->n_frames; f++)
-		for (size_t m = 0; m < a->n_modes; m++) {
-			const struct imufreq_analysis_point *tp = &a->track[m][f];
-			const char *mode = !a->complex_signal ? "single" : m == 0 ? "positive" : "negative";
-			if (tp->valid)
-				fprintf(fp, "%.6f,%.6f,%s,%.9g,%.9g,%.9g,%.4g,%.6g,%d,%.9g,%.9g\n", tp->t_s,
-				        tp->t_s - tl, mode, tp->freq_hz, 2 * M_PI * tp->freq_hz, tp->amplitude,
-				        tp->snr_db, tp->crlb_hz, tp->low_snr, a->p_frame[f], a->omega_n[f]);
-			else
-				fprintf(fp, "%.6f,%.6f,%s,,,,,,,%.9g,\n", tp->t_s, tp->t_s - tl, mode,
-				        a->p_frame[f]);
-		}
-	return ferror(fp) ? -1 : 0;
 }
 
 static double cpu_since(const struct timespec *t0)
@@ -405,9 +365,9 @@ static int write_outputs(const struct opts *o, const struct imufreq_series *log,
 	struct imufreq_error err = {0};
 	if (o->out && write_report(o, log, a, &err))
 		return cli_fail(&err);
-	if (o->csv && write_table(o->csv, write_csv, a, &err))
+	if (o->csv && write_table(o->csv, imufreq_analyze_write_track_csv, a, &err))
 		return cli_fail(&err);
-	if (o->angles && write_table(o->angles, write_angles, a, &err))
+	if (o->angles && write_table(o->angles, imufreq_analyze_write_angles_csv, a, &err))
 		return cli_fail(&err);
 	if (o->plot) {
 		int status = CLI_EXIT_OK;
