@@ -179,7 +179,7 @@ static void test_frames(void)
 	struct imufreq_compare_report rep;
 	memset(&rep, 0, sizeof rep);
 	imufreq_resonance_params_init(&rep.res_params);
-	imufreq_compare_resonance(rt, rp, rr, 3, &rep.res_params, &res, &err);
+	imufreq_resonance_find(rt, rp, rr, 3, &rep.res_params, &res, &err);
 	rep.log = "flight.csv";
 	rep.rocket = "rocket.json";
 	rep.trajectory = "measured";
@@ -248,7 +248,7 @@ static void test_resonance(void)
 		p[i] = -(1 + 8 * t[i]) * 2 * M_PI; /* negative spin: magnitude counts */
 		ref[i] = (13 - t[i]) * 2 * M_PI;
 	}
-	int rc = imufreq_compare_resonance(t, p, ref, 400, &par, &r, &err);
+	int rc = imufreq_resonance_find(t, p, ref, 400, &par, &r, &err);
 	tap_ok(rc == 0 && r.verdict == IMUFREQ_RESONANCE_PASSED, "rising: verdict %s (%s)",
 	       imufreq_resonance_verdict_name(r.verdict), r.verdict_text);
 	tap_close(r.first_cross_t, 4.0 / 3.0, 0, 2e-4, "rising: crossing time");
@@ -271,7 +271,7 @@ static void test_resonance(void)
 		p[i] = 20 - 8 * t[i];
 		ref[i] = 13;
 	}
-	imufreq_compare_resonance(t, p, ref, 30, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, 30, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_PASSED && r.first_cross_dir == -1,
 	       "falling: passed, falling (%s)", r.verdict_text);
 	tap_close(r.first_cross_t, 0.875, 0, 1e-9, "falling: crossing (linear data, exact)");
@@ -279,7 +279,7 @@ static void test_resonance(void)
 
 	/* Jumping across the band between two samples still finds the crossing. */
 	double tj[3] = {0, 1, 2}, pj[3] = {5, 20, 25}, rj[3] = {10, 10, 10};
-	imufreq_compare_resonance(tj, pj, rj, 3, &par, &r, &err);
+	imufreq_resonance_find(tj, pj, rj, 3, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_PASSED && r.n_intervals == 1,
 	       "band jumped in one step: passed (%s)", r.verdict_text);
 	tap_close(r.first_cross_t, 1.0 / 3.0, 0, 1e-12, "jump: crossing interpolated");
@@ -293,7 +293,7 @@ static void test_resonance(void)
 		ref[i] = 40 + t[i];
 		p[i] = ref[i] * (1 + 0.05 * sin(3 * t[i]));
 	}
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_DWELT && r.n_intervals == 1,
 	       "dwelling: verdict %s", r.verdict_text);
 	tap_close(r.longest_s, 10.0, 0, 1e-9, "dwelling: the whole 10 s");
@@ -305,7 +305,7 @@ static void test_resonance(void)
 
 	/* A NaN in the middle splits the dwelling interval in two. */
 	p[1000] = NAN;
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.n_intervals == 2, "NaN splits the interval (got %zu)", r.n_intervals);
 	tap_close(r.total_near_s, 10.0 - 0.01, 0, 1e-9, "NaN: the two intervals sum to 9.99 s");
 	imufreq_resonance_result_release(&r);
@@ -315,7 +315,7 @@ static void test_resonance(void)
 		p[i] = 12 - 0.3 * (t[i] - 5) * (t[i] - 5);
 		ref[i] = 13;
 	}
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_DWELT && r.n_crossings == 0,
 	       "2 s in the band without crossing is dwelling by default: %s", r.verdict_text);
 	tap_close(r.closest_t, 5.0, 0, 1e-9, "approach: closest at 5 s");
@@ -324,13 +324,13 @@ static void test_resonance(void)
 	tap_ok(r.n_intervals == 1, "approach: one interval");
 	imufreq_resonance_result_release(&r);
 	par.dwell_s = 3.0;
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_APPROACHED, "approach with dwell 3 s: %s",
 	       r.verdict_text);
 	tap_close(r.longest_s, 2.0, 0, 1e-6, "approach: 2 s inside the band");
 	imufreq_resonance_result_release(&r);
 	par.dwell_s = 1.5;
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_DWELT, "same with dwell 1.5 s: %s", r.verdict_text);
 	imufreq_resonance_result_release(&r);
 	imufreq_resonance_params_init(&par);
@@ -338,18 +338,18 @@ static void test_resonance(void)
 	/* Far away: no approach. */
 	for (int i = 0; i < N; i++)
 		p[i] = 2;
-	imufreq_compare_resonance(t, p, ref, N, &par, &r, &err);
+	imufreq_resonance_find(t, p, ref, N, &par, &r, &err);
 	tap_ok(r.verdict == IMUFREQ_RESONANCE_NO_APPROACH && r.n_intervals == 0 &&
 	       strcmp(r.verdict_text, "no approach") == 0, "no approach: %s", r.verdict_text);
 	tap_close(r.closest_dev, 11.0 / 13.0, 1e-12, 0, "no approach: closest deviation");
 	imufreq_resonance_result_release(&r);
 
 	par.band = 1.5;
-	tap_ok(imufreq_compare_resonance(t, p, ref, N, &par, &r, &err) == IMUFREQ_EINVAL,
+	tap_ok(imufreq_resonance_find(t, p, ref, N, &par, &r, &err) == IMUFREQ_EINVAL,
 	       "band outside (0, 1) rejected: %s", err.msg);
 	imufreq_resonance_params_init(&par);
 	double tb[3] = {0, 1, 1};
-	tap_ok(imufreq_compare_resonance(tb, p, ref, 3, &par, &r, &err) == IMUFREQ_EINVAL,
+	tap_ok(imufreq_resonance_find(tb, p, ref, 3, &par, &r, &err) == IMUFREQ_EINVAL,
 	       "non-increasing time rejected: %s", err.msg);
 	tap_ok(strcmp(imufreq_compare_quantity_name(IMUFREQ_Q_OMEGA_1_BODY), "omega_1_body") == 0,
 	       "quantity names");

@@ -123,56 +123,7 @@ IMUFREQ_API int imufreq_compare_frames(const double *t, const double *measured, 
                            struct imufreq_compare_result *out, struct imufreq_error *err);
 IMUFREQ_API void imufreq_compare_result_release(struct imufreq_compare_result *r); /* accepts NULL */
 
-/* ---- roll resonance ---- */
-
-struct imufreq_resonance_params {
-	double band;      /* "near": | |p|/ref - 1 | <= band (default 0.10) */
-	double dwell_s;   /* an interval at least this long is dwelling (default 0.5 s) */
-};
-IMUFREQ_API void imufreq_resonance_params_init(struct imufreq_resonance_params *p);
-
-struct imufreq_resonance_interval {
-	double t_start, t_end, duration;  /* edges interpolated at the band limits, s */
-	double t_closest, min_dev;        /* where | |p|/ref - 1 | is smallest, and its value */
-	int crossing;                     /* +1 |p| rose through ref, -1 fell, 0 none,
-	                                     2 crossed more than once (first is t_cross) */
-	double t_cross;                   /* first crossing (interpolated), NaN when none */
-};
-
-enum imufreq_resonance_verdict {
-	IMUFREQ_RESONANCE_NO_APPROACH = 0, /* never within the band */
-	IMUFREQ_RESONANCE_APPROACHED,      /* within the band, briefly, without crossing */
-	IMUFREQ_RESONANCE_PASSED,          /* crossed, never dwelling */
-	IMUFREQ_RESONANCE_DWELT            /* within the band for >= dwell_s (lock-in risk) */
-};
-
-struct imufreq_resonance_result {
-	size_t n_intervals;
-	struct imufreq_resonance_interval *intervals;  /* owned */
-	size_t n_crossings;
-	double first_cross_t;            /* NaN when none */
-	int first_cross_dir;             /* +1 rising, -1 falling, 0 none */
-	double closest_t, closest_dev;   /* whole flight: where |p|/ref is closest to 1 */
-	double longest_s;                /* longest interval */
-	double total_near_s;             /* sum of the intervals */
-	enum imufreq_resonance_verdict verdict;
-	double verdict_t;                /* the time the verdict names (crossing, dwell start) */
-	char verdict_text[128];          /* "no approach", "passed through resonance at
-	                                    t=3.42 s", "dwelt near resonance for 1.20 s
-	                                    (lock-in risk)", "came within 6 % of resonance at
-	                                    t=2.10 s" */
-};
-
-/*
- * Compare the roll rate magnitude |p[i]| with a reference ref[i] (p_crit from theory, or
- * the measured pitch frequency, in the same unit) at times t[i] (strictly increasing),
- * i < n. NaN in p or ref breaks intervals. Fills *out (release with _release).
- */
-IMUFREQ_API int imufreq_compare_resonance(const double *t, const double *p, const double *ref, size_t n,
-                              const struct imufreq_resonance_params *par,
-                              struct imufreq_resonance_result *out, struct imufreq_error *err);
-IMUFREQ_API void imufreq_resonance_result_release(struct imufreq_resonance_result *r); /* accepts NULL */
-IMUFREQ_API const char *imufreq_resonance_verdict_name(enum imufreq_resonance_verdict v);
+/* ---- roll resonance: imufreq_resonance_find (imufreq/analyze.h) ---- */
 
 /* ---- like with like ---- */
 

@@ -408,10 +408,10 @@ static int compare_all(const struct imufreq_compare_options *o, struct imufreq_c
 	}
 	if (rc)
 		return rc;
-	if ((rc = imufreq_compare_resonance(c->t_s, a->p_frame, c->p_crit_rad_s, f->nf, &o->res,
+	if ((rc = imufreq_resonance_find(c->t_s, a->p_frame, c->p_crit_rad_s, f->nf, &o->res,
 	                                    &c->res_pcrit, err)))
 		return rc;
-	return imufreq_compare_resonance(c->t_s, a->p_frame, f->wp_f, f->nf, &o->res,
+	return imufreq_resonance_find(c->t_s, a->p_frame, f->wp_f, f->nf, &o->res,
 	                                 &c->res_pitch, err);
 }
 
