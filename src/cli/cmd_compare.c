@@ -91,15 +91,11 @@ enum {
 	OPT_KEEP_TRANSIENTS,
 };
 
+/* What the command line says: the output files, and the library's options. */
 struct opts {
-	const char *log, *rocket, *traj, *sim_log, *out, *plot, *csv;
-	double offset_s, site_alt_m, agree, min_cycles, min_snr_db;
-	int keep_transients;
-	int quantity; /* -1 = auto */
-	struct imufreq_resonance_params res;
+	const char *out, *plot, *csv;
 	int quiet;
-	struct imufreq_log_options lo;
-	struct imufreq_analyze_options ao;
+	struct imufreq_compare_options co;
 };
 
 static int num(const char *opt, const char *arg, double lo, double *out)
@@ -107,39 +103,21 @@ static int num(const char *opt, const char *arg, double lo, double *out)
 	return cli_opt_number("compare", opt, arg, lo, out);
 }
 
-static void opts_init(struct opts *o)
-{
-	memset(o, 0, sizeof *o);
-	o->traj = "measured";
-	o->offset_s = NAN;
-	o->site_alt_m = NAN;
-	o->quantity = -1;
-	o->agree = 0.03;
-	o->min_cycles = 2;
-	o->min_snr_db = 10;
-	imufreq_resonance_params_init(&o->res);
-	imufreq_log_options_init(&o->lo);
-	imufreq_analyze_options_init(&o->ao);
-	o->ao.est.keep_position = 1; /* the measured trajectory's height */
-	o->ao.keep_angles = 1;       /* and airspeed */
-	o->ao.est.launch_alt_m = NAN; /* the rocket file's unless given */
-}
-
 /* compare's options that are one number each: 0, or CLI_EXIT_USAGE (printed). */
 static int number_option(struct opts *o, int c, const char *arg)
 {
 	switch (c) {
-	case OPT_OFFSET: return num("--offset", arg, -HUGE_VAL, &o->offset_s);
-	case OPT_SITE_ALT: return num("--site-alt", arg, -HUGE_VAL, &o->site_alt_m);
+	case OPT_OFFSET: return num("--offset", arg, -HUGE_VAL, &o->co.offset_s);
+	case OPT_SITE_ALT: return num("--site-alt", arg, -HUGE_VAL, &o->co.site_alt_m);
 	case OPT_RES_BAND:
-		if (num("--resonance-band", arg, 1e-9, &o->res.band) || !(o->res.band < 1))
+		if (num("--resonance-band", arg, 1e-9, &o->co.res.band) || !(o->co.res.band < 1))
 			return cli_usage_error("compare", "--resonance-band: '%s' is not in (0, 1)",
 			                       arg);
 		return 0;
-	case OPT_AGREE: return num("--agree", arg, 1e-9, &o->agree);
-	case OPT_MIN_CYCLES: return num("--min-cycles", arg, 0, &o->min_cycles);
-	case OPT_MIN_SNR: return num("--min-snr", arg, -HUGE_VAL, &o->min_snr_db);
-	case OPT_DWELL: return num("--dwell", arg, 0, &o->res.dwell_s);
+	case OPT_AGREE: return num("--agree", arg, 1e-9, &o->co.agree);
+	case OPT_MIN_CYCLES: return num("--min-cycles", arg, 0, &o->co.min_cycles);
+	case OPT_MIN_SNR: return num("--min-snr", arg, -HUGE_VAL, &o->co.min_snr_db);
+	case OPT_DWELL: return num("--dwell", arg, 0, &o->co.res.dwell_s);
 	default: return cli_usage_error("compare", "unknown option");
 	}
 }
@@ -148,13 +126,13 @@ static int number_option(struct opts *o, int c, const char *arg)
 static int own_option(struct opts *o, int c, const char *arg)
 {
 	switch (c) {
-	case OPT_ROCKET: o->rocket = arg; return 0;
-	case OPT_TRAJECTORY: o->traj = arg; return 0;
-	case OPT_SIM_LOG: o->sim_log = arg; return 0;
+	case OPT_ROCKET: o->co.rocket_path = arg; return 0;
+	case OPT_TRAJECTORY: o->co.trajectory = arg; return 0;
+	case OPT_SIM_LOG: o->co.sim_log_path = arg; return 0;
 	case 'o': o->out = arg; return 0;
 	case OPT_CSV: o->csv = arg; return 0;
 	case 'q': o->quiet = 1; return 0;
-	case OPT_KEEP_TRANSIENTS: o->keep_transients = 1; return 0;
+	case OPT_KEEP_TRANSIENTS: o->co.keep_transients = 1; return 0;
 	case OPT_PLOT: {
 		enum imufreq_plot_format fmt;
 		struct imufreq_error err = {0};
@@ -165,8 +143,8 @@ static int own_option(struct opts *o, int c, const char *arg)
 	}
 	case OPT_QUANTITY:
 		if (strcmp(arg, "auto") == 0)
-			o->quantity = -1;
-		else if ((o->quantity = imufreq_compare_quantity_from_name(arg)) < 0)
+			o->co.quantity = -1;
+		else if ((o->co.quantity = imufreq_compare_quantity_from_name(arg)) < 0)
 			return cli_usage_error("compare", "--quantity: unknown quantity '%s'", arg);
 		return 0;
 	default:
@@ -197,12 +175,13 @@ static int parse(int argc, char **argv, struct opts *o)
 		CLI_LOGOPTS_LONG_OPTIONS,
 		{NULL, 0, NULL, 0},
 	};
-	opts_init(o);
+	memset(o, 0, sizeof *o);
+	imufreq_compare_options_init(&o->co);
 	int c;
 	while ((c = getopt_long(argc, argv, "o:q", longopts, NULL)) != -1) {
-		int h = cli_logopts_handle(&o->lo, c, optarg, "compare");
+		int h = cli_logopts_handle(&o->co.log_opts, c, optarg, "compare");
 		if (!h)
-			h = cli_analyzeopts_handle(&o->ao, c, optarg, "compare");
+			h = cli_analyzeopts_handle(&o->co.analyze, c, optarg, "compare");
 		if (h < 0)
 			return CLI_EXIT_USAGE;
 		if (!h && own_option(o, c, optarg))
@@ -211,31 +190,11 @@ static int parse(int argc, char **argv, struct opts *o)
 	if (optind + 1 != argc)
 		return cli_usage_error("compare", optind >= argc ? "no log file given" :
 		                       "exactly one log file is compared");
-	if (!o->rocket)
+	if (!o->co.rocket_path)
 		return cli_usage_error("compare", "--rocket is required");
-	o->log = argv[optind];
-	cli_analyzeopts_finish(&o->ao, &o->lo);
+	o->co.log_path = argv[optind];
+	cli_analyzeopts_finish(&o->co.analyze, &o->co.log_opts);
 	return CLI_EXIT_OK;
-}
-
-/* The library's options from the command line's. */
-static void to_compare_options(const struct opts *o, struct imufreq_compare_options *co)
-{
-	imufreq_compare_options_init(co);
-	co->log_path = o->log;
-	co->log_opts = o->lo;
-	co->rocket_path = o->rocket;
-	co->trajectory = o->traj;
-	co->offset_s = o->offset_s;
-	co->site_alt_m = o->site_alt_m;
-	co->sim_log_path = o->sim_log;
-	co->quantity = o->quantity;
-	co->agree = o->agree;
-	co->min_cycles = o->min_cycles;
-	co->min_snr_db = o->min_snr_db;
-	co->keep_transients = o->keep_transients;
-	co->res = o->res;
-	co->analyze = o->ao;
 }
 
 static const char *traj_source_name(int s)
@@ -269,7 +228,8 @@ static void print_stats(FILE *fp, const char *name, const struct imufreq_compare
 static void print_summary(FILE *fp, const struct opts *o, const struct imufreq_comparison *c)
 {
 	const struct imufreq_compare_report *rep = &c->report;
-	fprintf(fp, "compare: %s against %s (%s trajectory, %zu points)\n", o->log, o->traj,
+	fprintf(fp, "compare: %s against %s (%s trajectory, %zu points)\n", o->co.log_path,
+	        o->co.trajectory,
 	        traj_source_name(c->trajectory->source), c->trajectory->n);
 	fprintf(fp, "  measured %s (%s frame) vs theory %s%s: %s\n", rep->signal, rep->frame,
 	        imufreq_compare_quantity_name(rep->quantity),
@@ -374,11 +334,9 @@ int cmd_compare(int argc, char **argv)
 	int rc = parse(argc, argv, &o);
 	if (rc)
 		return rc;
-	struct imufreq_compare_options co;
-	to_compare_options(&o, &co);
 	struct imufreq_error err = {0};
 	struct imufreq_comparison *c = NULL;
-	rc = imufreq_compare_run(&co, &c, &err);
+	rc = imufreq_compare_run(&o.co, &c, &err);
 	if (!rc)
 		rc = write_outputs(&o, c, &err);
 	if (!rc && !o.quiet)
