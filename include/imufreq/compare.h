@@ -109,12 +109,16 @@ struct imufreq_compare_result {
 	struct imufreq_compare_stats phase[IMUFREQ_COMPARE_PHASE_COUNT];
 };
 
+/* The default tolerance of frac_within: 3 %, what the track is held to. */
+#define IMUFREQ_COMPARE_AGREE_DEFAULT 0.03
+
 /*
  * Compare measured[i] (sigma[i] its 1-sigma, may be NULL) with theory[i] at t[i], i < n.
  * Phases come from burnout_s (finite) and end_s (NaN = none). use (may be NULL = all)
  * leaves frames with use[i] == 0 out of the statistics (their differences are still
  * given), e.g. frames whose window holds a disturbance's forced response. agree_rel is
- * the tolerance of frac_within (NaN = 0.03). Fills *out (release with _result_release).
+ * the tolerance of frac_within (NaN = IMUFREQ_COMPARE_AGREE_DEFAULT). Fills *out (release
+ * with _result_release).
  * A NaN measured or theory value only excludes that frame.
  */
 IMUFREQ_API int imufreq_compare_frames(const double *t, const double *measured, const double *sigma,
@@ -254,7 +258,8 @@ struct imufreq_compare_options {
 	const struct imufreq_series *sim_log;  /* the same decoded (borrowed), or NULL */
 	int quantity;              /* enum imufreq_compare_quantity for every frame, or -1
 	                              (default): per frame from the measured line's label */
-	double agree;              /* tolerance of frac_within (default 0.03) */
+	double agree;              /* tolerance of frac_within (default
+	                              IMUFREQ_COMPARE_AGREE_DEFAULT) */
 	double min_cycles;         /* frames with fewer periods in the window are left out
 	                              (default 2) */
 	double min_snr_db;         /* lines less than this above the floor are not

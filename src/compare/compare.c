@@ -247,7 +247,7 @@ int imufreq_compare_frames(const double *t, const double *measured, const double
 {
 	memset(out, 0, sizeof *out);
 	if (isnan(agree_rel))
-		agree_rel = 0.03;
+		agree_rel = IMUFREQ_COMPARE_AGREE_DEFAULT;
 	if (!(agree_rel > 0) || !isfinite(agree_rel))
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "compare: tolerance %g must be > 0",
 		                         agree_rel);

@@ -35,7 +35,7 @@ void imufreq_compare_options_init(struct imufreq_compare_options *o)
 	o->offset_s = NAN;
 	o->site_alt_m = NAN;
 	o->quantity = -1;
-	o->agree = 0.03;
+	o->agree = IMUFREQ_COMPARE_AGREE_DEFAULT;
 	o->min_cycles = 2;
 	o->min_snr_db = 10;
 	imufreq_resonance_params_init(&o->res);
