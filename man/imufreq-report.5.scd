@@ -137,8 +137,9 @@ number, added keys do not. Top-level keys, in order:
 *roll*
 	Per frame *p_rad_s* (mean roll rate over the frame) and *pitch_omega_rad_s* (the
 	frequency compared with it; null when not measured), *resonance_tolerance*,
-	*resonance* (intervals: *t0_s*, *t1_s*, *duration_s*, *closest_ratio_error*,
-	*p_rad_s* and *omega_rad_s* at the closest frame), *resonance_total_s*.
+	*resonance* (intervals: *t0_s*, *t1_s*, *duration_s* with the edges interpolated
+	between frames, *closest_ratio_error*, *p_rad_s* and *omega_rad_s* at the frame
+	nearest the closest point), *resonance_total_s*.
 
 *rolling_modes* (complex signal only)
 	Per frame *omega_n_rad_s* = sqrt(-w1 w2) and *gyro_p_rad_s* = w1 + w2 (= p Ix/Iy in

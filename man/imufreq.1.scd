@@ -808,7 +808,9 @@ integrator failure, 2 for a bad option.
 		labelled nutation, precession or roll_line (default 1).
 
 	*--resonance-tol* _F_
-		Roll resonance where | |p|/omega - 1 | <= _F_ (default 0.1).
+		Roll resonance where | |p|/omega - 1 | <= _F_, 0 < _F_ < 1 (default 0.1), the
+		same rule as compare's *--resonance-band*: linear between frames, the edges
+		interpolated.
 
 	*--rail-length* _M_
 		Rail exit where the estimated distance from the pad reaches _M_ metres

@@ -239,6 +239,44 @@ static void test_trim_removal(void)
 }
 
 /*
+ * Roll resonance by the shared rule (imufreq_resonance_find): omega = 12.5 rad/s and p =
+ * 2.5 t over frames every 0.1 s, so | |p|/omega - 1 | = |0.2 t - 1| is within 0.1 for
+ * t in [4.5, 5.5], crossing at 5 s: one interval of 1 s (the frame-counting rule gave
+ * 1.1 s, one hop more). Later p = 30 (ratio error 1.4) except 12.5 over 7.5..8.5 s: the
+ * band is entered 1.3/1.4 of the way from 7.4 to 7.5 s and left 0.1/1.4 of the way from
+ * 8.5 to 8.6 s, and a frame without omega at 8.0 s ends the first part at 7.9 s and starts
+ * the second at 8.1 s.
+ */
+static void test_resonance_rule(void)
+{
+	enum { NF = 101 };
+	double t[NF], p[NF], w[NF];
+	for (int i = 0; i < NF; i++) {
+		t[i] = 0.1 * i;
+		w[i] = 12.5;
+		p[i] = t[i] < 7 ? 2.5 * t[i] : t[i] >= 7.5 - 1e-9 && t[i] <= 8.5 + 1e-9 ? 12.5 : 30;
+	}
+	w[80] = NAN;
+	struct imufreq_resonance *r = NULL;
+	size_t n = 0;
+	struct imufreq_error err = {0};
+	int rc = imufreq_analyze_resonance(t, p, w, NF, 0.1, 0.1, &r, &n, &err);
+	tap_ok(rc == 0 && n == 3, "resonance: three intervals (%zu; %s)", n, err.msg);
+	if (n == 3) {
+		tap_close(r[0].t0_s, 4.5, 0, 1e-9, "resonance: band entered at 4.5 s");
+		tap_close(r[0].t1_s, 5.5, 0, 1e-9, "resonance: band left at 5.5 s");
+		tap_close(r[0].duration_s, 1.0, 0, 1e-9, "resonance: 1 s, no extra hop");
+		tap_close(r[0].min_ratio_err, 0, 0, 1e-12, "resonance: crossing, ratio error 0");
+		tap_close(r[0].p_rad_s, 12.5, 0, 1e-9, "resonance: p at the frame of the crossing");
+		tap_close(r[1].t0_s, 7.4 + 0.1 * 1.3 / 1.4, 0, 1e-9, "resonance: entry interpolated");
+		tap_close(r[1].t1_s, 7.9, 0, 1e-9, "resonance: the gap ends the interval");
+		tap_close(r[2].t0_s, 8.1, 0, 1e-9, "resonance: and starts the next");
+		tap_close(r[2].t1_s, 8.5 + 0.1 * 0.1 / 1.4, 0, 1e-9, "resonance: exit interpolated");
+	}
+	free(r);
+}
+
+/*
  * The analysis through the library alone (imufreq_log_read, imufreq_analyze_run,
  * imufreq_report_analyze_json) against what `imufreq analyze` writes for the same sample
  * and options: the same bytes.
@@ -306,6 +344,7 @@ int main(void)
 	test_trim_removal();
 	test_beta();
 	test_rolling();
+	test_resonance_rule();
 	test_lib_vs_cli();
 	return tap_done();
 }

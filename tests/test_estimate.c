@@ -508,10 +508,11 @@ static void test_resonance(void)
 	int rc = imufreq_analyze_resonance(t, p, om, N, 0.105, 0.1, &r, &n, &err);
 	tap_ok(rc == 0 && n == 1, "one resonance interval (%zu)", n);
 	if (n == 1) {
-		/* |p| = 9 at i = 40 (t = 4.0) to |p| = 11 at i = 60 (t = 6.0). */
-		tap_close(r[0].t0_s, 4.0, 0, 1e-9, "resonance starts where |p| = 0.9 omega");
-		tap_close(r[0].t1_s, 6.0, 0, 1e-9, "resonance ends where |p| = 1.1 omega");
-		tap_close(r[0].duration_s, 2.1, 0, 1e-9, "duration counts one hop per frame");
+		/* |p| = 5 + t is linear between frames: 8.95 at t = 3.95, 11.05 at t = 6.05
+		 * (the band edges, interpolated; imufreq_resonance_find). */
+		tap_close(r[0].t0_s, 3.95, 0, 1e-9, "resonance starts where |p| = 0.895 omega");
+		tap_close(r[0].t1_s, 6.05, 0, 1e-9, "resonance ends where |p| = 1.105 omega");
+		tap_close(r[0].duration_s, 2.1, 0, 1e-9, "duration is t1 - t0");
 		tap_close(r[0].min_ratio_err, 0, 0, 1e-9, "closest approach");
 	}
 	free(r);

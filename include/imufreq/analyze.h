@@ -174,17 +174,21 @@ IMUFREQ_API const char *imufreq_resonance_verdict_name(enum imufreq_resonance_ve
 
 /* A time interval where the roll rate came within tol of the pitch frequency. */
 struct imufreq_resonance {
-	double t0_s, t1_s, duration_s;
-	double min_ratio_err;   /* min over the interval of | |p| / omega - 1 | */
-	double p_rad_s, omega_rad_s; /* at that closest frame */
+	double t0_s, t1_s, duration_s;  /* edges interpolated at the band limits */
+	double min_ratio_err;   /* min over the interval of | |p| / omega - 1 | (0 where |p|
+	                           crosses omega) */
+	double p_rad_s, omega_rad_s; /* at the frame nearest the closest point */
 };
 
 /*
- * Roll resonance from n frames: frame times t, mean roll rate over each frame p (rad/s,
- * either sign), measured pitch frequency omega (rad/s, > 0; NaN where not measured).
- * An interval is a run of consecutive frames with | |p| - omega | <= tol omega; a frame
- * without omega ends a run. Its duration is from the first to the last frame time plus
- * one hop (hop_s), so one frame lasts one hop. *out is malloc'd (free()), *n_out its length.
+ * Roll resonance from n frames: frame times t (increasing), mean roll rate over each
+ * frame p (rad/s, either sign), measured pitch frequency omega (rad/s, > 0; NaN where not
+ * measured), by the one rule of imufreq_resonance_find with band tol: | |p|/omega - 1 |
+ * is linear between consecutive frames that have both, an interval is where it is at
+ * most tol with its edges interpolated at the band limits, and a frame without omega ends
+ * one (an interval between two such frames can last 0 s). tol must be in (0, 1) (EINVAL).
+ * hop_s is not used (kept for callers; the frame-counting rule before added one hop to
+ * each interval). *out is malloc'd (free()), *n_out its length.
  */
 IMUFREQ_API int imufreq_analyze_resonance(const double *t, const double *p, const double *omega,
                               size_t n, double tol, double hop_s,
@@ -282,7 +286,8 @@ struct imufreq_analyze_options {
 	                                   a first pass shows lines at the roll rate and
 	                                   taking them out leaves more free-mode frames above
 	                                   the noise (analyze_run.c) */
-	double resonance_tol;           /* |p| within this fraction of omega (default 0.1) */
+	double resonance_tol;           /* |p| within this fraction of omega, in (0, 1)
+	                                   (default 0.1; imufreq_resonance_find's band) */
 	double min_pfr_db;              /* the ridge tracker's peak-to-floor threshold; frames
 	                                   with no candidate above it are low_snr (default 10) */
 	double jump_cost_db_per_hz;     /* tracker cost of a frequency jump (default 20) */

@@ -5,6 +5,7 @@
  */
 #include <complex.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -201,58 +202,54 @@ enum imufreq_mode_label imufreq_analyze_label(double f_hz, double p_rad_s, int c
 	return w * p_rad_s > 0 ? IMUFREQ_MODE_NUTATION : IMUFREQ_MODE_PRECESSION;
 }
 
+/* The valid frame (finite p, omega > 0) nearest time tc; SIZE_MAX when none. */
+static size_t nearest_frame(const double *t, const double *p, const double *omega, size_t n,
+                            double tc)
+{
+	size_t best = SIZE_MAX;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(p[i]) && isfinite(omega[i]) && omega[i] > 0 &&
+		    (best == SIZE_MAX || fabs(t[i] - tc) < fabs(t[best] - tc)))
+			best = i;
+	return best;
+}
+
 int imufreq_analyze_resonance(const double *t, const double *p, const double *omega,
                               size_t n, double tol, double hop_s,
                               struct imufreq_resonance **out, size_t *n_out,
                               struct imufreq_error *err)
 {
+	(void)hop_s; /* the edges are interpolated: no frame-length term */
 	*out = NULL;
 	*n_out = 0;
-	size_t cap = 0, k = 0;
+	struct imufreq_resonance_params par;
+	imufreq_resonance_params_init(&par);
+	par.band = tol;
+	struct imufreq_resonance_result rr;
+	int rc = imufreq_resonance_find(t, p, omega, n, &par, &rr, err);
+	if (rc)
+		return rc;
 	struct imufreq_resonance *r = NULL;
-	size_t start = 0;
-	int in = 0;
-	double best = HUGE_VAL;
-	size_t ibest = 0;
-	for (size_t i = 0; i <= n; i++) {
-		int hit = 0;
-		double d = HUGE_VAL;
-		if (i < n && isfinite(p[i]) && isfinite(omega[i]) && omega[i] > 0) {
-			d = fabs(fabs(p[i]) / omega[i] - 1);
-			hit = d <= tol;
-		}
-		if (hit && !in) {
-			in = 1;
-			start = i;
-			best = HUGE_VAL;
-		}
-		if (hit && d < best) {
-			best = d;
-			ibest = i;
-		}
-		if (!hit && in) {
-			in = 0;
-			if (k == cap) {
-				size_t nc = cap ? 2 * cap : 8;
-				struct imufreq_resonance *nr = realloc(r, nc * sizeof *nr);
-				if (!nr) {
-					free(r);
-					return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-				}
-				r = nr;
-				cap = nc;
-			}
-			r[k].t0_s = t[start];
-			r[k].t1_s = t[i - 1];
-			r[k].duration_s = t[i - 1] - t[start] + hop_s;
-			r[k].min_ratio_err = best;
-			r[k].p_rad_s = p[ibest];
-			r[k].omega_rad_s = omega[ibest];
-			k++;
+	if (rr.n_intervals) {
+		r = malloc(rr.n_intervals * sizeof *r);
+		if (!r) {
+			imufreq_resonance_result_release(&rr);
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 		}
 	}
+	for (size_t k = 0; k < rr.n_intervals; k++) {
+		const struct imufreq_resonance_interval *v = &rr.intervals[k];
+		size_t i = nearest_frame(t, p, omega, n, v->t_closest);
+		r[k].t0_s = v->t_start;
+		r[k].t1_s = v->t_end;
+		r[k].duration_s = v->duration;
+		r[k].min_ratio_err = v->min_dev;
+		r[k].p_rad_s = i < n ? p[i] : IMUFREQ_MISSING;
+		r[k].omega_rad_s = i < n ? omega[i] : IMUFREQ_MISSING;
+	}
 	*out = r;
-	*n_out = k;
+	*n_out = rr.n_intervals;
+	imufreq_resonance_result_release(&rr);
 	return IMUFREQ_OK;
 }
 

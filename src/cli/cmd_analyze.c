@@ -125,8 +125,6 @@ static const struct number_opt {
 	 offsetof(struct imufreq_analyze_options, fit_window_s)},
 	{OPT_ROLL_THRESHOLD, "--roll-threshold", 0,
 	 offsetof(struct imufreq_analyze_options, roll_threshold_rad_s)},
-	{OPT_RES_TOL, "--resonance-tol", 1e-9,
-	 offsetof(struct imufreq_analyze_options, resonance_tol)},
 	{OPT_RAIL, "--rail-length", 0, offsetof(struct imufreq_analyze_options, rail_length_m)},
 	{OPT_RATE, "--rate", 1e-3, offsetof(struct imufreq_analyze_options, prep.rate_hz)},
 	{OPT_AZIMUTH, "--azimuth", -HUGE_VAL,
@@ -190,6 +188,13 @@ static int own_option(struct opts *o, int c, const char *arg)
 	case OPT_NO_BARO: ao->est.use_baro = 0; return 0;
 	case OPT_NO_AERO_ZERO: ao->est.aero_zero = 0; return 0;
 	case OPT_DETREND: return parse_detrend(arg, &ao->detrend);
+	case OPT_RES_TOL:
+		/* The band of imufreq_resonance_find: at 1 or more a roll rate of 0 is "near". */
+		if (num("--resonance-tol", arg, 1e-9, &ao->resonance_tol))
+			return CLI_EXIT_USAGE;
+		if (!(ao->resonance_tol < 1))
+			return cli_usage_error("analyze", "--resonance-tol: '%s' is not in (0, 1)", arg);
+		return 0;
 	case OPT_WINDOW_FN: {
 		int w = imufreq_window_from_name(arg);
 		if (w < 0)
