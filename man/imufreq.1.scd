@@ -634,7 +634,7 @@ integrator failure, 2 for a bad option.
 	rocket rolls or not: the gyros see the short-period mode without the drift of the
 	strapdown angle estimate, whose slow errors put spurious low-frequency lines into
 	the spectrum once a disturbance has decayed (on the simulated paper flight, coast
-	frames within 3 % of theory: 96 % with *rates*, 66 % with *beta*), and unlike one
+	frames within 3 % of theory: 100 % with *rates*, 96 % with *beta*), and unlike one
 	gyro axis it sees the mode in whichever plane it was excited), per-frame peaks with sub-bin interpolation, amplitude, SNR
 	against the frame's noise floor and the Cramer-Rao standard deviation, and ridge
 	tracking across frames (dynamic programming over the candidate peaks with a cost on
@@ -748,10 +748,10 @@ integrator failure, 2 for a bad option.
 		bounds. Fewer than 3 coarse frames with a line: 1 s. The window is a
 		continuous function of f, the SNR and df/dt (a median line 10 % lower gives a
 		window 10 % longer where the resolution bound decides): there is no count to
-		cross. On the samples and on the flights of *../shared* it gives 1.28 s (paper
-		flight), 1.34 s (spinning sample, Cramer-Rao bound: its lines are weak), 2.32 s
-		(Hedy, chirp bound; three periods would be 2.8 s), 1.03 s (Intrepid III),
-		2.12 s (NCSU Jackpot), 2.33 s (PSAS Launch 12).
+		cross. On the samples and on the flights of *../shared* it gives 1.24 s (paper
+		flight), 0.705 s (spinning sample, resolution bound), 2.40 s
+		(Hedy, chirp bound; three periods would be 2.95 s), 1.03 s (Intrepid III),
+		2.12 s (NCSU Jackpot), 2.41 s (PSAS Launch 12).
 
 	*--window-fn* _NAME_
 		Window: *hann* (default), *hamming*, *blackman*, *blackman-harris*, *rect*,

@@ -114,6 +114,9 @@ cli_tests += [
 # -- hostile
 cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh']
 
+# -- docs: the numbers and examples README.md and the man pages quote (issue 14)
+cli_tests += ['docs_numbers.sh']
+
 sh = find_program('sh')
 foreach t : cli_tests
   test(t, sh, args: [files(t)], suite: 'cli', env: test_env, protocol: 'tap',
