@@ -545,6 +545,70 @@ def check_block(doc, first, out, fix):
                                   lambda mm: mm.group(0) if mm.group(0) == "..." else next(it), line)
     return probs, "\n".join(lines)
 
+# ------------------------------------------------------- the source tree's dependencies
+STAGES = ["core", "ingest", "aero", "spectral", "rocket", "theory", "estimate", "sim",
+          "analyze", "compare", "report", "plot"]
+
+def stage_calls():
+    """{stage: set of stages it calls}, from the symbols of build/src/<stage>/libstage_*.a
+    beside the program; None when those archives or nm are absent."""
+    src = os.path.dirname(EXE)
+    defs, und = {}, {}
+    for st in STAGES:
+        a = os.path.join(src, st, "libstage_%s.a" % st)
+        try:
+            out = subprocess.run(["nm", "-g", a], stdout=subprocess.PIPE,
+                                 stderr=subprocess.DEVNULL).stdout.decode()
+        except OSError:
+            return None
+        if not os.path.exists(a):
+            return None
+        und[st] = set()
+        for line in out.split("\n"):
+            p = line.split()
+            if len(p) == 3 and p[1] in "TDRB":
+                defs[p[2]] = st
+            elif len(p) == 2 and p[0] == "U":
+                und[st].add(p[1])
+    return {st: {defs[u] for u in und[st] if u in defs and defs[u] != st} for st in STAGES}
+
+def tree_pass(doc, fix):
+    """TAP entries for README.md's Source tree: the table's "calls into" column against
+    the archives, and the layer list's rule (a folder calls only the lines above)."""
+    calls = stage_calls()
+    if calls is None:
+        return [("skip", "README.md: Source tree", "no stage archives beside " + EXE)], doc
+    tap = []
+    rx = re.compile(r"^\| `(\w+)/` \| ([^|]*) \| ([^|]*) \|$", re.M)
+    table = {m.group(1): m for m in rx.finditer(doc)}
+    for st in STAGES:
+        want = ", ".join(sorted(calls[st])) or "none"
+        m = table.get(st)
+        if m is None:
+            tap.append(("fail", "README.md: Source tree row %s/" % st, "no row for %s/" % st))
+            continue
+        got = m.group(3).strip()
+        tap.append(("ok" if got == want else "fail", "README.md: Source tree row %s/ calls into" % st,
+                    "" if got == want else "doc says %s, the archives say %s" % (got, want)))
+    if fix:
+        for st in reversed(sorted(table, key=lambda k: table[k].start())):
+            if st in calls:
+                m = table[st]
+                doc = doc[:m.start(3)] + (", ".join(sorted(calls[st])) or "none") + doc[m.end(3):]
+    span = block_lines(doc, "core  ")
+    if span is None:
+        tap.append(("fail", "README.md: Source tree layers", "no layer block starting with core"))
+        return tap, doc
+    layer = {}
+    for n, line in enumerate(doc.split("\n")[span[0]:span[1]]):
+        for st in re.split(r"\s{2,}", line)[0].split(","):
+            layer[st.strip()] = n
+    bad = ["%s calls %s" % (st, o) for st in STAGES for o in sorted(calls[st])
+           if st not in layer or o not in layer or layer[o] >= layer[st]]
+    tap.append(("fail" if bad else "ok", "README.md: Source tree layers, every call goes up",
+                "; ".join(bad)))
+    return tap, doc
+
 def docs_pass(fix):
     """TAP lines for every entry; with fix, the docs rewritten."""
     tap, docs = [], {}
@@ -594,6 +658,8 @@ def docs_pass(fix):
         tap.append(("fail" if probs else "ok", desc, "; ".join(probs)))
         if fix:
             docs[name] = new
+    t, docs["README.md"] = tree_pass(doc("README.md"), fix)
+    tap += t
     if fix:
         for name, s in docs.items():
             with open(os.path.join(TOP, name), "w", encoding="utf-8") as fh:
