@@ -115,7 +115,7 @@ cli_tests += [
 cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh']
 
 # -- docs: the numbers and examples README.md and the man pages quote (issue 14)
-cli_tests += ['docs_numbers.sh']
+cli_tests += ['docs_numbers.sh', 'readme_examples.sh']
 
 sh = find_program('sh')
 foreach t : cli_tests
