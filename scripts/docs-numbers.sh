@@ -72,6 +72,8 @@ HEDY = fl("hedy_tust_2025", "imu.csv")
 # the ones the docs show, with outputs written into the temporary directory.
 RUNS = {
     "theory": (["theory", os.path.join(S, "paper-rocket.json"), "-o", w("theory.csv")], None, [], []),
+    # The first, hand-derived tables of the sample rocket (scripts/paper-rocket.py).
+    "theory_hand": (["theory", w("hand.json"), "-o", w("theory_hand.csv")], None, [w("hand.json")], []),
     "aero_cg_burnout": (["aero", os.path.join(S, "paper-rocket.json"), "--mach", "0:2:2",
                          "--cg", "1.126", "-o", w("aero_b.csv")], None, [], []),
     "aero_cg_liftoff": (["aero", os.path.join(S, "paper-rocket.json"), "--mach", "0:2:2",
@@ -123,6 +125,9 @@ def run(name):
     return name, (p.returncode, p.stdout.decode("utf-8", "replace"))
 
 def run_all():
+    with open(w("hand.json"), "w") as fh:
+        subprocess.run([sys.executable, os.path.join(TOP, "scripts", "paper-rocket.py")],
+                       stdout=fh, check=True)
     first = [n for n in RUNS if not RUNS[n][3]]
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
         for name, res in pool.map(run, first):
@@ -198,6 +203,14 @@ def k_theory():
     apo = max(th, key=lambda x: float(x["alt_m"]))
     V["theory.apogee_m"] = "%.0f" % float(apo["alt_m"])
     V["theory.max_mach"] = f(max(float(x["mach"]) for x in th), 2)
+
+def k_hand():
+    th = rows(w("theory_hand.csv"))
+    V["hand.apogee_m"] = "%.0f" % max(float(x["alt_m"]) for x in th)
+    V["hand.max_mach"] = f(max(float(x["mach"]) for x in th), 2)
+    notes = " ".join(json.load(open(w("hand.json")))["notes"])
+    m = re.search(r"Static margin at M 0: ([\d.]+) cal at lift-off, ([\d.]+) cal at burnout", notes)
+    V["hand.margin.liftoff_cal"], V["hand.margin.burnout_cal"] = m.group(1), m.group(2)
 
 def k_aero():
     b = rows(w("aero_b.csv"))
@@ -372,7 +385,7 @@ def k_openrocket():
     V["openrocket.missing_channel"] = m.group(1) if m else "?"
 
 KEYS = [  # (function, runs it reads)
-    (k_theory, ["theory"]), (k_aero, ["aero_cg_burnout", "aero_cg_liftoff", "theory"]),
+    (k_theory, ["theory"]), (k_hand, ["theory_hand"]), (k_aero, ["aero_cg_burnout", "aero_cg_liftoff", "theory"]),
     (k_truth, []), (k_paper, ["paper_analyze"]), (k_fig9, ["fig9"]),
     (k_fig9_variants, ["fig9_measured", "fig9_w1", "fig9_beta", "fig9_gz"]),
     (k_spin, ["spin_analyze", "spin", "spin_w1"]),
@@ -405,6 +418,8 @@ DOCS = [
     # README: the sample rocket and aero
     ("README.md", "theory", "lift-off x_cg {rocket.liftoff.x_cg_m} m, I_x {rocket.liftoff.ix}, I_y {rocket.liftoff.iy} kg m^2"),
     ("README.md", "theory", "burnout {rocket.burnout.x_cg_m} m, {rocket.burnout.ix}, {rocket.burnout.iy} kg m^2"),
+    ("README.md", "hand", "hand-derived tables (below): {hand.margin.liftoff_cal} calibres at lift-off, {hand.margin.burnout_cal} at burnout"),
+    ("README.md", "hand", "those gave an apogee of {hand.apogee_m} m and Mach {hand.max_mach}"),
     ("README.md", "aero", "with the `imufreq aero` tables: {rocket.liftoff.margin_cal} calibres at lift-off, {rocket.burnout.margin_cal} at burnout"),
     ("README.md", "theory", "(point-mass trajectory; apogee {theory.apogee_m} m, maximum Mach {theory.max_mach} at burnout)"),
     ("README.md", "theory", "against {theory.apogee_m} m and Mach {theory.max_mach} with the `imufreq aero` tables"),
@@ -609,6 +624,35 @@ def tree_pass(doc, fix):
                 "; ".join(bad)))
     return tap, doc
 
+# ------------------------------------------- the Basic Finner table that test_aero prints
+def finner_pass(doc, fix):
+    """README.md's validation table against test_aero's TAP diagnostics (the unit test's
+    build beside the program: build/tests/test_aero; skipped without it)."""
+    exe = os.environ.get("IMUFREQ_TEST_AERO") or os.path.join(
+        os.path.dirname(os.path.dirname(EXE)), "tests", "test_aero")
+    desc = "README.md: the Basic Finner table, as test_aero prints it"
+    if not os.access(exe, os.X_OK):
+        return [("skip", desc, "no test_aero beside " + EXE)], doc
+    out = subprocess.run([exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         stdin=subprocess.DEVNULL).stdout.decode()
+    num = r"(-?\d+\.?\d*)"
+    rx = re.compile(r"^# (\d\.\d{3})" + (r"\s+" + num + r"\s*/\s*" + num) * 5 + r"\s*$", re.M)
+    rows = {m.group(1): "| %s | %s |" % (m.group(1), " | ".join(
+        "%s / %s" % (m.group(2 + 2 * i), m.group(3 + 2 * i)) for i in range(5)))
+        for m in rx.finditer(out)}
+    if not rows:
+        return [("fail", desc, "test_aero printed no table")], doc
+    probs = []
+    for mach, want in rows.items():
+        m = re.search(r"^\| %s \|.*\|$" % re.escape(mach), doc, re.M)
+        if m is None:
+            probs.append("no row for M %s" % mach)
+        elif m.group(0) != want:
+            probs.append("doc %r, test_aero %r" % (m.group(0), want))
+            if fix:
+                doc = doc[:m.start()] + want + doc[m.end():]
+    return [("fail" if probs else "ok", desc, "; ".join(probs))], doc
+
 def docs_pass(fix):
     """TAP lines for every entry; with fix, the docs rewritten."""
     tap, docs = [], {}
@@ -660,6 +704,8 @@ def docs_pass(fix):
             docs[name] = new
     t, docs["README.md"] = tree_pass(doc("README.md"), fix)
     tap += t
+    t, docs["README.md"] = finner_pass(doc("README.md"), fix)
+    tap += t
     if fix:
         for name, s in docs.items():
             with open(os.path.join(TOP, name), "w", encoding="utf-8") as fh:
@@ -694,7 +740,7 @@ def main():
                 print("ok %d - %s" % (i, desc))
             else:
                 nfail += 1
-                fixed = mode == "update" and ("doc says" in why or "program prints" in why)
+                fixed = mode == "update" and any(w in why for w in ("doc says", "program prints", "doc '"))
                 print("%s %d - %s" % ("updated" if fixed else "not ok", i, desc))
                 print("# " + why.replace("\n", "\n# "))
         print("1..%d" % len(tap))
