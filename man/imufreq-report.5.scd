@@ -17,6 +17,11 @@ of "unknown". In arrays (track columns) *null* means "no value for this frame", 
 array's description says. Times are the log's own time base unless the key ends in
 *\_from\_liftoff\_s*.
 
+The numbers in the layouts below show the shape and unit of each key; they are
+illustrations (some taken from runs on different logs), not the output of one run, and
+no test checks them. The numbers that the README and *imufreq*(1) quote from runs are
+checked by *tests/docs_numbers.sh*.
+
 ## ANALYZE REPORT
 
 Written by *imufreq analyze -o FILE*. Schema identifier *imufreq-analyze-report/1* (the

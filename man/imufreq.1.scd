@@ -785,7 +785,7 @@ integrator failure, 2 for a bad option.
 		2.2 periods in a 1 s Hann window a real signal's frequency came out up to 4 %
 		low depending on the phase (the track zig-zagged by that from frame to frame),
 		against at most 0.6 % with the mean; the complex rate's two modes came out 3 to
-		9 % low near two periods per window (*bench/accuracy.py*). The trend's leakage
+		9 % low near two periods per window (*bench/accuracy.py*, 2026-12-12). The trend's leakage
 		stays below the resolution floor (*--min-cycles*), where it is rejected.
 
 	*--min-pfr* _DB_

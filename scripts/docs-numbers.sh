@@ -653,6 +653,17 @@ def finner_pass(doc, fix):
                 doc = doc[:m.start()] + want + doc[m.end():]
     return [("fail" if probs else "ok", desc, "; ".join(probs))], doc
 
+# ------------------------------------------------- bench results carry their date
+def bench_pass(docs):
+    """Every paragraph that names a bench script (bench/...) gives the date of its run."""
+    tap = []
+    for name, text in docs:
+        bad = [p.strip().split("\n")[0][:60] for p in re.split(r"\n\s*\n", text)
+               if re.search(r"bench/\w", p) and not re.search(r"\b20\d\d-\d\d-\d\d\b", p)]
+        tap.append(("fail" if bad else "ok", "%s: every paragraph quoting bench/ has a date" % name,
+                    "no date in the paragraph(s) starting: " + " | ".join(bad)))
+    return tap
+
 def docs_pass(fix):
     """TAP lines for every entry; with fix, the docs rewritten."""
     tap, docs = [], {}
@@ -706,6 +717,7 @@ def docs_pass(fix):
     tap += t
     t, docs["README.md"] = finner_pass(doc("README.md"), fix)
     tap += t
+    tap += bench_pass([(n, doc(n)) for n in ("README.md", "man/imufreq.1.scd")])
     if fix:
         for name, s in docs.items():
             with open(os.path.join(TOP, name), "w", encoding="utf-8") as fh:
