@@ -124,7 +124,20 @@ def run(name):
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     return name, (p.returncode, p.stdout.decode("utf-8", "replace"))
 
+def test_aero_path():
+    return os.environ.get("IMUFREQ_TEST_AERO") or os.path.join(
+        os.path.dirname(os.path.dirname(EXE)), "tests", "test_aero")
+
+def run_test_aero():
+    exe = test_aero_path()
+    if not os.access(exe, os.X_OK):
+        return None, "no test_aero beside " + EXE
+    p = subprocess.run([exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       stdin=subprocess.DEVNULL)
+    return 0, p.stdout.decode()  # its TODO checks fail by design: its status is not ours
+
 def run_all():
+    results["test_aero"] = run_test_aero()
     with open(w("hand.json"), "w") as fh:
         subprocess.run([sys.executable, os.path.join(TOP, "scripts", "paper-rocket.py")],
                        stdout=fh, check=True)
@@ -211,6 +224,27 @@ def k_hand():
     notes = " ".join(json.load(open(w("hand.json")))["notes"])
     m = re.search(r"Static margin at M 0: ([\d.]+) cal at lift-off, ([\d.]+) cal at burnout", notes)
     V["hand.margin.liftoff_cal"], V["hand.margin.burnout_cal"] = m.group(1), m.group(2)
+
+def k_finner():
+    out = results["test_aero"][1]
+    def gate(mach, what):
+        m = re.search(r"^ok \d+ - M %s %s within [^(]*\(([-+]?[\d.]+) %%\)" % (mach, re.escape(what)),
+                      out, re.M)
+        return float(m.group(1))
+    V["finner.cmq.1077_pct1"] = f(abs(gate("1.077", "Cm_q + Cm_alphadot")), 1)
+    V["finner.cx0.1077_pct"] = "%.0f" % abs(gate("1.077", "Cx0"))
+    tab = {m.group(1): [float(x) for x in m.groups()[1:]] for m in re.finditer(
+        r"^# (\d\.\d{3})" + r"\s+(-?[\d.]+)\s*/\s*(-?[\d.]+)" * 5 + r"\s*$", out, re.M)}
+    for mach, key in (("1.077", "1077"), ("1.293", "1293")):
+        pred, meas = tab[mach][4], tab[mach][5]
+        V["finner.cmq.%s_pct" % key] = "%.0f" % (100 * abs(pred / meas - 1))
+    cx = [abs(gate(m, "Cx0")) for m in tab if float(m) >= 1.29]
+    V["finner.cx0.from13.min_pct"] = "%.0f" % min(cx)
+    V["finner.cx0.from13.max_pct"] = "%.0f" % max(cx)
+    nav = [100 * (1 - float(a) / float(b)) for a, b in re.findall(
+        r"Cl_p within 15 % of refs 1.4 data \((-?[\d.]+) vs (-?[\d.]+)\)", out)]
+    V["finner.navord.min_pct"] = "%.0f" % min(nav)
+    V["finner.navord.max_pct"] = "%.0f" % max(nav)
 
 def k_aero():
     b = rows(w("aero_b.csv"))
@@ -385,7 +419,7 @@ def k_openrocket():
     V["openrocket.missing_channel"] = m.group(1) if m else "?"
 
 KEYS = [  # (function, runs it reads)
-    (k_theory, ["theory"]), (k_hand, ["theory_hand"]), (k_aero, ["aero_cg_burnout", "aero_cg_liftoff", "theory"]),
+    (k_finner, ["test_aero"]), (k_theory, ["theory"]), (k_hand, ["theory_hand"]), (k_aero, ["aero_cg_burnout", "aero_cg_liftoff", "theory"]),
     (k_truth, []), (k_paper, ["paper_analyze"]), (k_fig9, ["fig9"]),
     (k_fig9_variants, ["fig9_measured", "fig9_w1", "fig9_beta", "fig9_gz"]),
     (k_spin, ["spin_analyze", "spin", "spin_w1"]),
@@ -425,6 +459,11 @@ DOCS = [
     ("README.md", "theory", "against {theory.apogee_m} m and Mach {theory.max_mach} with the `imufreq aero` tables"),
     ("README.md", "aero", "at Mach 2: {aero.m2.cm_q_burnout} about the burnout CG, {aero.m2.cm_q_liftoff} about the lift-off CG"),
     ("README.md", "theory", "(cm_q and cm_alphadot about the burnout CG, {rocket.burnout.x_cg_m} m)"),
+    ("README.md", "finner", "to {finner.cmq.1077_pct} % at M 1.08 and from 24 % to {finner.cmq.1293_pct} % at M 1.29"),
+    ("README.md", "finner", "M 1.08 from -27 % to -{finner.cx0.1077_pct} %; a steady -{finner.cx0.from13.min_pct} to -{finner.cx0.from13.max_pct} % bias remains from M 1.3 up"),
+    ("README.md", "finner", "(damping {finner.cmq.1077_pct1} % against 20 %, Cx0 {finner.cx0.1077_pct} % against"),
+    ("README.md", "finner", "the model lies {finner.navord.min_pct}-{finner.navord.max_pct} % below NAVORD"),
+    ("man/imufreq.1.scd", "finner", "{finner.navord.min_pct} to {finner.navord.max_pct} % below NAVORD Report 6652"),
     # README: simulate
     ("README.md", "truth", "crosses p_crit, rising, at t = {spin.truth.rising_s} s (and falls back below it at {spin.truth.falling_s} s"),
     # README: compare, the paper's Fig. 9
@@ -628,13 +667,10 @@ def tree_pass(doc, fix):
 def finner_pass(doc, fix):
     """README.md's validation table against test_aero's TAP diagnostics (the unit test's
     build beside the program: build/tests/test_aero; skipped without it)."""
-    exe = os.environ.get("IMUFREQ_TEST_AERO") or os.path.join(
-        os.path.dirname(os.path.dirname(EXE)), "tests", "test_aero")
     desc = "README.md: the Basic Finner table, as test_aero prints it"
-    if not os.access(exe, os.X_OK):
-        return [("skip", desc, "no test_aero beside " + EXE)], doc
-    out = subprocess.run([exe], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                         stdin=subprocess.DEVNULL).stdout.decode()
+    st, out = results["test_aero"]
+    if st is None:
+        return [("skip", desc, out)], doc
     num = r"(-?\d+\.?\d*)"
     rx = re.compile(r"^# (\d\.\d{3})" + (r"\s+" + num + r"\s*/\s*" + num) * 5 + r"\s*$", re.M)
     rows = {m.group(1): "| %s | %s |" % (m.group(1), " | ".join(
