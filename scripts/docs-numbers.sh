@@ -345,6 +345,8 @@ def k_intrepid():
     a = js("intrepid")
     V["intrepid.window_s"] = f(a["settings"]["window_s"], 2)
     V["intrepid.trim_lines"] = trim_lines(a)
+    V["intrepid.max_spin_rev_s"] = "%.0f" % max(abs(p) / (2 * math.pi) for p in a["roll"]["p_rad_s"]
+                                                if p is not None)
     neg = [tr for tr in a["track"] if tr["mode"] == "negative"][0]
     V["intrepid.negative.frames"] = str(neg["frames_with_peak"])
     V["intrepid.negative.nutation"] = str(sum(1 for x in neg["label"] if x == "nutation"))
@@ -366,6 +368,10 @@ def k_intrepid():
 def k_jackpot():
     a = js("jackpot_analyze")
     V["jackpot.roll_lines"] = trim_lines(a)
+    span = [x["t_s"] for x in compared_frames(js("jackpot"), "coast")]
+    V["jackpot.max_spin_rev_s"] = f(max(abs(p) / (2 * math.pi) for t, p in zip(
+        a["track"][0]["t_from_liftoff_s"], a["roll"]["p_rad_s"])
+        if p is not None and span[0] - 1e-6 <= t <= span[-1] + 1e-6), 1)
     V["jackpot.window_s"] = f(js("jackpot_auto")["settings"]["window_s"], 2)
     r = js("jackpot")
     c = r["phases"]["coast"]
@@ -489,11 +495,13 @@ DOCS = [
     # README: analyze on Intrepid III (the transcript is in BLOCKS)
     ("README.md", "intrepid", "Burnout ({intrepid.burnout_s} s log time) and apogee ({intrepid.apogee_s} s, {intrepid.apogee_m} m above the pad)"),
     ("README.md", "intrepid", "the estimated peak speed ({intrepid.max_airspeed} m/s)"),
+    ("README.md", "intrepid", "The rocket spins at up to {intrepid.max_spin_rev_s} rev/s (negative roll)"),
     ("README.md", "intrepid", "In {intrepid.trim_lines} frames the strongest line sat at the roll rate"),
     ("README.md", "intrepid", "is tracked in {intrepid.negative.frames} frames ({intrepid.negative.nutation} labelled nutation)"),
     ("README.md", "intrepid", "tracks both, in {intrepid.complex.positive} and {intrepid.complex.negative} frames, omega_n median {intrepid.complex.omega_n} rad/s"),
     ("README.md", "intrepid", "the largest total angle of attack is {intrepid.peak_total_aoa_deg} deg at +{intrepid.t_peak_total_aoa_s} s"),
     # README: Jackpot, PSAS Launch 12
+    ("README.md", "jackpot", "The rocket spins at up to {jackpot.max_spin_rev_s} rev/s."),
     ("README.md", "jackpot", "(analyze found {jackpot.roll_lines} frames with a line at the roll rate;"),
     ("README.md", "jackpot", "(correlation {jackpot.nutation.correlation} for nutation, {jackpot.omega_n.correlation} for omega_n)"),
     ("README.md", "jackpot", "nutation median {jackpot.nutation.median_pct} %, precession {jackpot.precession.median_pct} %, omega_n = sqrt(-w1 w2) {jackpot.omega_n.median_pct} % ({jackpot.omega_n.frames} coast frames)"),
