@@ -138,5 +138,11 @@ while IFS=$US read -r line mark cmd outs miss; do
 	fi
 	ok $s "README.md:$line: $cmd"
 	[ $s -eq 0 ] || tail -n 5 "$T/out" | sed 's/^/# /'
+	if [ "$mark" = quickstart ]; then
+		# What the Quick start says the main job prints.
+		for what in '^events ' '^peak alpha ' '^track ' '^damped fit after '; do
+			grep -q "$what" "$T/out"; ok $? "README.md:$line: quick start: the summary has '$what'"
+		done
+	fi
 done <"$T/examples"
 done_testing
