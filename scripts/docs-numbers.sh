@@ -322,6 +322,7 @@ def k_spin():
     bo = a["events"]["burnout"]["t_s"]
     V["spin.window_s"] = f(a["settings"]["window_s"], 3)
     V["spin.window_binding"] = a["stft"]["window_choice"]["binding"]
+    V["spin.f_line_hz"] = f(a["stft"]["window_choice"]["f_line_hz"], 2)
     V["spin.roll_line.frames"] = str(labels(a, "roll_line"))
     V["spin.roll_line.coast"] = str(labels(a, "roll_line", "coast", bo))
     V["spin.nutation.coast"] = str(labels(a, "nutation", "coast", bo))
@@ -491,6 +492,7 @@ DOCS = [
     ("README.md", "spin", "`dwelt near resonance for {spin.dwell_s} s (lock-in risk)` from {spin.dwell.start_s} to {spin.dwell.end_s} s, `p` crossing `p_crit` rising at {spin.crossing_s} s"),
     ("README.md", "truth", "(truth {spin.truth.rising_s} s)"),
     ("README.md", "spin", "the automatic window is {spin.window_s} s on this log"),
+    ("README.md", "spin", "three periods of its median line, {spin.f_line_hz} Hz)"),
     ("README.md", "spin", "with `--window 1` it is {spin.w1.dwell_s} s, to {spin.w1.dwell.end_s} s"),
     # README: analyze on Intrepid III (the transcript is in BLOCKS)
     ("README.md", "intrepid", "Burnout ({intrepid.burnout_s} s log time) and apogee ({intrepid.apogee_s} s, {intrepid.apogee_m} m above the pad)"),
@@ -531,7 +533,9 @@ BLOCKS = [
 WORDS = [
     ("README.md", "jackpot", "against the measured pitch frequency, which stays above the spin, `{jackpot.vs_pitch}`"),
     ("README.md", "openrocket", "analyze and compare refuse it: it has no {openrocket.missing_channel} channel"),
-    ("README.md", "spin", "so the {spin.window_binding} bound sets it)"),
+    ("README.md", "spin", "on this log (the {spin.window_binding} bound sets it"),
+    ("man/imufreq.1.scd", "spin", "(spinning sample, {spin.window_binding} bound)"),
+    ("man/imufreq.1.scd", "hedy", "(Hedy, {hedy.window_binding} bound;"),
 ]
 
 NUM = r"([-+]?\d+(?:\.\d+)?)"
