@@ -111,6 +111,9 @@ RUNS = {
              "--min-snr", "0", "-q", "-o", w("l12.json")], None, [L12_LOG, L12_OR], ["l12_convert"]),
     "l12_analyze": (["analyze", w("l12.imfb"), "--gap-factor", "80", "-q", "-o", w("l12_analyze.json")],
                     None, [L12_LOG], ["l12_convert"]),
+    "l12_w3": (["analyze", w("l12.imfb"), "--gap-factor", "80", "--rocket",
+                os.path.join(D, "psas-l12-rocket.json"), "--window", "3", "--min-pfr", "0", "-q",
+                "-o", w("l12_w3.json")], None, [L12_LOG], ["l12_convert"]),
     "openrocket_analyze": (["analyze", L12_OR, "-q", "-o", w("or.json")], None, [L12_OR], []),
 }
 
@@ -418,6 +421,13 @@ def k_l12():
     V["l12.theory.t20_hz"] = f(min(th, key=lambda x: abs(x["t_s"] - 20))["theory_hz"], 2)
     V["l12.verdict_t_s"] = f(r["resonance"]["vs_p_crit"]["verdict_t_s"], 2)
     V["l12.window_s"] = f(js("l12_analyze")["settings"]["window_s"], 2)
+    # The per-sample SNR of the compared line (positive) over the compared coast frames.
+    a = js("l12_w3")
+    ts = {round(x["t_s"], 2) for x in compared_frames(r, "coast")}
+    pos = [tr for tr in a["track"] if tr["mode"] == "positive"][0]
+    snr = [v for t, v in zip(pos["t_from_liftoff_s"], pos["snr_db"]) if v is not None and round(t, 2) in ts]
+    V["l12.snr.min_db"] = "%.0f" % min(snr)
+    V["l12.snr.max_db"] = "%.0f" % max(snr)
 
 def k_openrocket():
     st, out = results["openrocket_analyze"]
@@ -432,7 +442,7 @@ KEYS = [  # (function, runs it reads)
     (k_spin, ["spin_analyze", "spin", "spin_w1"]),
     (k_intrepid, ["intrepid", "intrepid_complex"]),
     (k_jackpot, ["jackpot", "jackpot_analyze", "jackpot_auto"]), (k_hedy, ["hedy"]),
-    (k_l12, ["l12", "l12_analyze"]), (k_openrocket, ["openrocket_analyze"]),
+    (k_l12, ["l12", "l12_analyze", "l12_w3"]), (k_openrocket, ["openrocket_analyze"]),
 ]
 
 def compute():
@@ -511,6 +521,7 @@ DOCS = [
     ("README.md", "jackpot", "falls from {jackpot.nutation.first_hz} Hz after burnout to {jackpot.nutation.last_hz} Hz before apogee"),
     ("README.md", "l12", "rises with the speed to {l12.theory.max_hz} Hz at burnout ({l12.theory.max_t_s} s) and falls to {l12.theory.t20_hz} Hz at 20 s"),
     ("README.md", "l12", "falling from {l12.coast.first_hz} to {l12.coast.last_hz} Hz in step with theory"),
+    ("README.md", "l12", "(per-sample SNR {l12.snr.min_db}-{l12.snr.max_db} dB in the 3 s window"),
     ("README.md", "l12", "it is one clean line from {l12.coast.first_s} to {l12.coast.last_s} s"),
     ("README.md", "l12", "(correlation {l12.coast.correlation}) at {l12.coast.ratio} times theory (median {l12.coast.median_pct} %, {l12.coast.frames} frames)"),
     ("README.md", "l12", "`passed through resonance at t={l12.verdict_t_s} s`"),
