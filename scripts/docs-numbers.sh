@@ -11,15 +11,21 @@
 # tests/data and, where the docs quote them, the flights of $IMUFREQ_SHARED (default
 # ../shared); without those, their numbers are reported as skipped, never as failures.
 #
-# How a number is tied to the docs: the table DOCS below holds (file, text) pairs whose
-# text is the doc's own wording with {key} where the number stands. The text is matched
-# with any run of white space (a line break too) standing for a space, and must occur
-# exactly once; --check compares the number found there with the key's value, --update
-# writes the value in. A quoted command output (a code block) is an entry of BLOCKS: each
-# of its lines must be a line of the command's output, in order, "..." standing for any
-# text; --update rewrites the numbers of a line whose words match. Numbers the docs quote
-# about earlier versions ("before", "previously", "the former ...") are history and not
-# checked; bench results are quoted with the bench script and the date of the run.
+# How a number is tied to the docs: the table DOCS below holds (file, group, text) entries
+# whose text is the doc's own wording with {key} where the number stands (WORDS: a word,
+# such as a verdict). The text is matched with any run of white space (a line break too)
+# standing for a space, and must occur exactly once in its file; --check compares what
+# stands there with the key's value, --update writes the value in. A quoted command
+# output (a code block) is an entry of BLOCKS: each of its lines must be a line of the
+# command's output, in order, "..." standing for any text; --update rewrites the numbers
+# of a line whose words match. Also checked: README's Basic Finner table against what
+# test_aero prints, its Source tree against the symbols of the stage archives (nm), and
+# that every paragraph naming a bench/ script gives the date of its run (bench results
+# are not rerun here). Numbers about earlier versions ("before", "previously", "the
+# former ...") are history and not checked.
+#
+# To quote a new number: add its run to RUNS (if new), compute its key in a k_* function
+# (listed in KEYS with the runs it reads), and add the sentence to DOCS.
 set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
 exec python3 - "$top" "$@" <<'PY'
