@@ -115,6 +115,10 @@ RUNS = {
     "l12": (["compare", w("l12.imfb"), "--gap-factor", "80", "--rocket",
              os.path.join(D, "psas-l12-rocket.json"), "--trajectory", L12_OR, "--window", "3",
              "--min-snr", "0", "-q", "-o", w("l12.json")], None, [L12_LOG, L12_OR], ["l12_convert"]),
+    "l12_beta": (["compare", w("l12.imfb"), "--gap-factor", "80", "--rocket",
+                  os.path.join(D, "psas-l12-rocket.json"), "--trajectory", L12_OR, "--window", "3",
+                  "--min-snr", "0", "--signal", "beta", "-q", "-o", w("l12_beta.json")],
+                 None, [L12_LOG, L12_OR], ["l12_convert"]),
     "l12_analyze": (["analyze", w("l12.imfb"), "--gap-factor", "80", "-q", "-o", w("l12_analyze.json")],
                     None, [L12_LOG], ["l12_convert"]),
     "l12_w3": (["analyze", w("l12.imfb"), "--gap-factor", "80", "--rocket",
@@ -425,6 +429,9 @@ def k_l12():
     V["l12.theory.max_hz"] = f(top["theory_hz"], 1)
     V["l12.theory.max_t_s"] = f(top["t_s"], 1)
     V["l12.theory.t20_hz"] = f(min(th, key=lambda x: abs(x["t_s"] - 20))["theory_hz"], 2)
+    b = js("l12_beta")["phases"]["coast"]
+    V["l12.beta.median_pct"] = pct(b["median_rel"], 0, True)
+    V["l12.beta.correlation"] = f(b["correlation"], 2)
     V["l12.verdict_t_s"] = f(r["resonance"]["vs_p_crit"]["verdict_t_s"], 2)
     V["l12.window_s"] = f(js("l12_analyze")["settings"]["window_s"], 2)
     # The per-sample SNR of the compared line (positive) over the compared coast frames.
@@ -448,7 +455,7 @@ KEYS = [  # (function, runs it reads)
     (k_spin, ["spin_analyze", "spin", "spin_w1"]),
     (k_intrepid, ["intrepid", "intrepid_complex"]),
     (k_jackpot, ["jackpot", "jackpot_analyze", "jackpot_auto"]), (k_hedy, ["hedy"]),
-    (k_l12, ["l12", "l12_analyze", "l12_w3"]), (k_openrocket, ["openrocket_analyze"]),
+    (k_l12, ["l12", "l12_analyze", "l12_w3", "l12_beta"]), (k_openrocket, ["openrocket_analyze"]),
 ]
 
 def compute():
@@ -530,6 +537,7 @@ DOCS = [
     ("README.md", "l12", "(per-sample SNR {l12.snr.min_db}-{l12.snr.max_db} dB in the 3 s window"),
     ("README.md", "l12", "it is one clean line from {l12.coast.first_s} to {l12.coast.last_s} s"),
     ("README.md", "l12", "(correlation {l12.coast.correlation}) at {l12.coast.ratio} times theory (median {l12.coast.median_pct} %, {l12.coast.frames} frames)"),
+    ("README.md", "l12", "that were not this mode (coast median {l12.beta.median_pct} %, correlation {l12.beta.correlation})"),
     ("README.md", "l12", "`passed through resonance at t={l12.verdict_t_s} s`"),
     # imufreq(1)
     ("man/imufreq.1.scd", "truth", "(t = {spin.truth.rising_s} s, {spin.truth.crossing_hz} Hz; it falls back below it at {spin.truth.falling_s} s"),
