@@ -84,7 +84,6 @@ RUNS = {
                          "--cg", "1.126", "-o", w("aero_b.csv")], None, [], []),
     "aero_cg_liftoff": (["aero", os.path.join(S, "paper-rocket.json"), "--mach", "0:2:2",
                          "--cg", "1.312", "-o", w("aero_l.csv")], None, [], []),
-    "paper_analyze": (["analyze", PAPER[0], "-q", "-o", w("paper_analyze.json")], None, [], []),
     "fig9": (["compare"] + PAPER + TRUTH + ["-o", w("fig9.json")], None, [], []),
     "fig9_measured": (["compare"] + PAPER + ["-q", "-o", w("fig9_measured.json")], None, [], []),
     "fig9_w1": (["compare"] + PAPER + TRUTH + ["--window", "1", "-q", "-o", w("fig9_w1.json")],
@@ -114,16 +113,14 @@ RUNS = {
                      w("l12.imfb")], None, [L12_LOG], []),
     "l12": (["compare", w("l12.imfb"), "--gap-factor", "80", "--rocket",
              os.path.join(D, "psas-l12-rocket.json"), "--trajectory", L12_OR, "--window", "3",
-             "--min-snr", "0", "-q", "-o", w("l12.json")], None, [L12_LOG, L12_OR], ["l12_convert"]),
+             "--min-snr", "0", "-q", "-o", w("l12.json"), "--csv", w("l12.csv")], None,
+            [L12_LOG, L12_OR], ["l12_convert"]),
     "l12_beta": (["compare", w("l12.imfb"), "--gap-factor", "80", "--rocket",
                   os.path.join(D, "psas-l12-rocket.json"), "--trajectory", L12_OR, "--window", "3",
                   "--min-snr", "0", "--signal", "beta", "-q", "-o", w("l12_beta.json")],
                  None, [L12_LOG, L12_OR], ["l12_convert"]),
     "l12_analyze": (["analyze", w("l12.imfb"), "--gap-factor", "80", "-q", "-o", w("l12_analyze.json")],
                     None, [L12_LOG], ["l12_convert"]),
-    "l12_w3": (["analyze", w("l12.imfb"), "--gap-factor", "80", "--rocket",
-                os.path.join(D, "psas-l12-rocket.json"), "--window", "3", "--min-pfr", "0", "-q",
-                "-o", w("l12_w3.json")], None, [L12_LOG], ["l12_convert"]),
     "openrocket_analyze": (["analyze", L12_OR, "-q", "-o", w("or.json")], None, [L12_OR], []),
 }
 
@@ -286,8 +283,9 @@ def k_truth():
     V["spin.truth.crossing_hz"] = f(pc[i] / (2 * math.pi), 2)
 
 def k_paper():
-    a = js("paper_analyze")
-    V["paper.window_s"] = f(a["settings"]["window_s"], 2)
+    # compare tracks exactly as analyze does; its summary names the window.
+    m = re.search(r"in the ([\d.]+) s window", results["fig9"][1])
+    V["paper.window_s"] = f(float(m.group(1)), 2)
 
 def k_fig9():
     r = js("fig9")
@@ -434,11 +432,8 @@ def k_l12():
     V["l12.beta.correlation"] = f(b["correlation"], 2)
     V["l12.verdict_t_s"] = f(r["resonance"]["vs_p_crit"]["verdict_t_s"], 2)
     V["l12.window_s"] = f(js("l12_analyze")["settings"]["window_s"], 2)
-    # The per-sample SNR of the compared line (positive) over the compared coast frames.
-    a = js("l12_w3")
-    ts = {round(x["t_s"], 2) for x in compared_frames(r, "coast")}
-    pos = [tr for tr in a["track"] if tr["mode"] == "positive"][0]
-    snr = [v for t, v in zip(pos["t_from_liftoff_s"], pos["snr_db"]) if v is not None and round(t, 2) in ts]
+    # The per-sample SNR of the compared line over the compared coast frames.
+    snr = [float(x["snr_db"]) for x in rows(w("l12.csv")) if x["counted"] == "1" and x["phase"] == "coast"]
     V["l12.snr.min_db"] = "%.0f" % min(snr)
     V["l12.snr.max_db"] = "%.0f" % max(snr)
 
@@ -450,12 +445,12 @@ def k_openrocket():
 
 KEYS = [  # (function, runs it reads)
     (k_finner, ["test_aero"]), (k_theory, ["theory"]), (k_hand, ["theory_hand"]), (k_aero, ["aero_cg_burnout", "aero_cg_liftoff", "theory"]),
-    (k_truth, []), (k_paper, ["paper_analyze"]), (k_fig9, ["fig9"]),
+    (k_truth, []), (k_paper, ["fig9"]), (k_fig9, ["fig9"]),
     (k_fig9_variants, ["fig9_measured", "fig9_w1", "fig9_beta", "fig9_gz"]),
     (k_spin, ["spin_analyze", "spin", "spin_w1"]),
     (k_intrepid, ["intrepid", "intrepid_complex"]),
     (k_jackpot, ["jackpot", "jackpot_analyze", "jackpot_auto"]), (k_hedy, ["hedy"]),
-    (k_l12, ["l12", "l12_analyze", "l12_w3", "l12_beta"]), (k_openrocket, ["openrocket_analyze"]),
+    (k_l12, ["l12", "l12_analyze", "l12_beta"]), (k_openrocket, ["openrocket_analyze"]),
 ]
 
 def compute():
