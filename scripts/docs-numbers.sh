@@ -681,18 +681,37 @@ def tree_pass(doc, fix):
             if st in calls:
                 m = table[st]
                 doc = doc[:m.start(3)] + (", ".join(sorted(calls[st])) or "none") + doc[m.end(3):]
-    span = block_lines(doc, "core  ")
+    span = block_lines(doc, "core")
     if span is None:
         tap.append(("fail", "README.md: Source tree layers", "no layer block starting with core"))
         return tap, doc
+    lines = doc.split("\n")
     layer = {}
-    for n, line in enumerate(doc.split("\n")[span[0]:span[1]]):
-        for st in re.split(r"\s{2,}", line)[0].split(","):
+    for n, line in enumerate(lines[span[0]:span[1]]):
+        for st in line.split(","):
             layer[st.strip()] = n
     bad = ["%s calls %s" % (st, o) for st in STAGES for o in sorted(calls[st])
            if st not in layer or o not in layer or layer[o] >= layer[st]]
     tap.append(("fail" if bad else "ok", "README.md: Source tree layers, every call goes up",
                 "; ".join(bad)))
+    if bad and fix:
+        # Each folder one line above the highest folder it calls, in STAGES order.
+        depth = {}
+        def d(st, seen=()):
+            if st not in depth:
+                if st in seen:
+                    raise ValueError("the folders call each other: " + " -> ".join(seen + (st,)))
+                depth[st] = 1 + max([d(o, seen + (st,)) for o in calls[st]] or [-1])
+            return depth[st]
+        try:
+            for st in STAGES:
+                d(st)
+        except ValueError as e:
+            tap[-1] = ("fail", tap[-1][1], str(e))
+            return tap, doc
+        new = [", ".join(st for st in STAGES if depth[st] == k) for k in range(max(depth.values()) + 1)]
+        lines[span[0]:span[1]] = new + ["cli"]
+        doc = "\n".join(lines)
     return tap, doc
 
 # ------------------------------------------- the Basic Finner table that test_aero prints
