@@ -632,8 +632,13 @@ def check_block(doc, first, out, fix):
     return probs, "\n".join(lines)
 
 # ------------------------------------------------------- the source tree's dependencies
-STAGES = ["core", "ingest", "aero", "spectral", "rocket", "theory", "estimate", "sim",
-          "analyze", "compare", "report", "plot"]
+# The library's folders of src/ (each with a meson.build; cli/ is the program), in the
+# order the README lists them; a folder this list lacks is added at the end.
+ORDER = ["core", "ingest", "aero", "spectral", "rocket", "theory", "estimate", "sim",
+         "analyze", "compare", "report", "plot"]
+_found = sorted(d for d in os.listdir(os.path.join(TOP, "src")) if d != "cli" and
+                os.path.exists(os.path.join(TOP, "src", d, "meson.build")))
+STAGES = [d for d in ORDER if d in _found] + [d for d in _found if d not in ORDER]
 
 def stage_calls():
     """{stage: set of stages it calls}, from the symbols of build/src/<stage>/libstage_*.a
@@ -657,6 +662,32 @@ def stage_calls():
             elif len(p) == 2 and p[0] == "U":
                 und[st].add(p[1])
     return {st: {defs[u] for u in und[st] if u in defs and defs[u] != st} for st in STAGES}
+
+def include_pass():
+    """README's rule for headers: a folder of src/ includes its own headers, core/'s and
+    the public ones (imufreq/*.h, and the generated imufreq-config.h), nothing else; cli/
+    names its own as cli/*.h."""
+    src = os.path.join(TOP, "src")
+    bad = []
+    for st in STAGES + ["cli"]:
+        folder = os.path.join(src, st)
+        for name in sorted(os.listdir(folder)):
+            if not name.endswith((".c", ".h")):
+                continue
+            for n, line in enumerate(open(os.path.join(folder, name), encoding="utf-8"), 1):
+                m = re.match(r'\s*#\s*include\s+"([^"]+)"', line)
+                if not m:
+                    continue
+                inc = m.group(1)
+                ok_ = (inc.startswith("imufreq/") or inc == "imufreq-config.h" or
+                       os.path.exists(os.path.join(folder, inc)) or
+                       (st != "cli" and os.path.exists(os.path.join(src, "core", inc))) or
+                       (st == "cli" and inc.startswith("cli/") and
+                        os.path.exists(os.path.join(src, inc))))
+                if not ok_:
+                    bad.append("src/%s/%s:%d includes \"%s\"" % (st, name, n, inc))
+    return [("fail" if bad else "ok", "README.md: Source tree, each folder includes only its own, core's and public headers",
+             "; ".join(bad))]
 
 def tree_pass(doc, fix):
     """TAP entries for README.md's Source tree: the table's "calls into" column against
@@ -801,7 +832,7 @@ def docs_pass(fix):
         if fix:
             docs[name] = new
     t, docs["README.md"] = tree_pass(doc("README.md"), fix)
-    tap += t
+    tap += t + include_pass()
     t, docs["README.md"] = finner_pass(doc("README.md"), fix)
     tap += t
     tap += bench_pass([(n, doc(n)) for n in ("README.md", "man/imufreq.1.scd")])
