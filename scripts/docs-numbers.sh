@@ -843,9 +843,11 @@ def docs_pass(fix):
     return tap
 
 def main():
-    if not os.access(EXE, os.X_OK):
-        sys.exit("docs-numbers.sh: %s is not an executable (build first, or give IMUFREQ)" % EXE)
     try:
+        if not os.access(EXE, os.X_OK):
+            print("docs-numbers.sh: %s is not an executable (build first, or give IMUFREQ)" % EXE,
+                  file=sys.stderr)
+            return 1
         run_all()
         compute()
         if mode in ("print", "json"):
