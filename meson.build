@@ -37,6 +37,7 @@ fftw_dep = dependency('fftw3')
 gsl_dep = dependency('gsl')
 cjson_dep = dependency('libcjson')
 nettle_dep = dependency('nettle')   # SHA-256 of the input file in reports
+zlib_dep = dependency('zlib')       # CRC-32 of the imfb binary format
 csv_dep = dependency('libcsv', required: false)
 if not csv_dep.found()
   csv_dep = cc.find_library('csv', has_headers: ['csv.h'])
@@ -67,6 +68,7 @@ summary({
   'libcjson': cjson_dep.found(),
   'libcsv': csv_dep.found(),
   'nettle': nettle_dep.found(),
+  'zlib': zlib_dep.found(),
   'cairo (plots)': cairo_dep.found(),
   'man pages': get_option('man-pages').allowed(),
 }, section: 'Dependencies')

@@ -7,5 +7,5 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
 	gcc libc6-dev meson ninja-build pkg-config python3 \
-	libfftw3-dev libgsl-dev libcjson-dev libcsv-dev nettle-dev libcairo2-dev scdoc \
+	libfftw3-dev libgsl-dev libcjson-dev libcsv-dev nettle-dev zlib1g-dev libcairo2-dev scdoc \
 	"$@" >/dev/null

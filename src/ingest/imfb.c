@@ -11,40 +11,15 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include "bytes.h"
 #include "imufreq/imfb.h"
 
-/*
- * CRC-32 by slicing-by-16: the slicing-by-8 of Kounavis and Berry ("A systematic
- * approach to building high performance software-based CRC generators", 2005) taken to
- * 16 bytes a step. zlib's crc32() computes the same value; a private copy keeps
- * libimufreq free of a dependency for 40 lines, and slicing keeps the checksum at
- * several GB/s so that it does not bound the reader's speed.
- */
-#include "crc32_table.h"
-
+/* CRC-32 is zlib's: one implementation, vectorised where the machine allows it. */
 unsigned long imufreq_crc32(unsigned long crc_in, const void *data, size_t n)
 {
-	const uint8_t *p = data;
-	uint32_t crc = ~(uint32_t)crc_in;
-	while (n >= 16) {
-		uint32_t a = crc ^ get_le32(p), b = get_le32(p + 4), c = get_le32(p + 8),
-		         d = get_le32(p + 12);
-		crc = crc32_table[15][a & 0xff] ^ crc32_table[14][(a >> 8) & 0xff] ^
-		      crc32_table[13][(a >> 16) & 0xff] ^ crc32_table[12][a >> 24] ^
-		      crc32_table[11][b & 0xff] ^ crc32_table[10][(b >> 8) & 0xff] ^
-		      crc32_table[9][(b >> 16) & 0xff] ^ crc32_table[8][b >> 24] ^
-		      crc32_table[7][c & 0xff] ^ crc32_table[6][(c >> 8) & 0xff] ^
-		      crc32_table[5][(c >> 16) & 0xff] ^ crc32_table[4][c >> 24] ^
-		      crc32_table[3][d & 0xff] ^ crc32_table[2][(d >> 8) & 0xff] ^
-		      crc32_table[1][(d >> 16) & 0xff] ^ crc32_table[0][d >> 24];
-		p += 16;
-		n -= 16;
-	}
-	while (n--)
-		crc = crc32_table[0][(crc ^ *p++) & 0xff] ^ (crc >> 8);
-	return ~crc;
+	return crc32_z(crc_in, data, n);
 }
 
 /* Limits (imufreq-log(5) lists them). */
