@@ -15,6 +15,7 @@
 
 #include "bytes.h"
 #include "imufreq/imfb.h"
+#include "ingest_internal.h"
 
 /* CRC-32 is zlib's: one implementation, vectorised where the machine allows it. */
 unsigned long imufreq_crc32(unsigned long crc_in, const void *data, size_t n)
@@ -647,20 +648,6 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 	}
 }
 
-/*
- * imufreq_series_warn() drops a warning it has no memory for; a reader must not then
- * return a log that looks whole. Call after reading.
- */
-static int warnings_intact(const struct imufreq_series *s, struct imufreq_error *err)
-{
-	size_t all = imufreq_series_warning_count(s);
-	size_t want = all < IMUFREQ_SERIES_MAX_WARNINGS ? all : IMUFREQ_SERIES_MAX_WARNINGS;
-	if (imufreq_series_warnings_kept(s) < want)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory",
-		                         imufreq_series_source(s));
-	return IMUFREQ_OK;
-}
-
 static void count_missing(struct imufreq_series *s)
 {
 	size_t rows = imufreq_series_rows(s);
@@ -693,7 +680,7 @@ static int read_all(struct reader *r, struct imufreq_series **out, struct imufre
 		rc = read_blocks(r, err);
 	}
 	if (!rc)
-		rc = warnings_intact(r->s, err);
+		rc = ingest_warnings_intact(r->s, err);
 	if (!rc) {
 		count_missing(r->s);
 		*out = r->s;

@@ -16,6 +16,7 @@
 
 #include "bytes.h"
 #include "imufreq/layout.h"
+#include "ingest_internal.h"
 #include "readall.h"
 #include "json_internal.h"
 
@@ -807,20 +808,6 @@ static int decode_tagged(struct dec *d, const uint8_t *b, size_t len, struct imu
 	return IMUFREQ_OK;
 }
 
-/*
- * imufreq_series_warn() drops a warning it has no memory for; a reader must not then
- * return a log that looks whole. Call after reading.
- */
-static int warnings_intact(const struct imufreq_series *s, struct imufreq_error *err)
-{
-	size_t all = imufreq_series_warning_count(s);
-	size_t want = all < IMUFREQ_SERIES_MAX_WARNINGS ? all : IMUFREQ_SERIES_MAX_WARNINGS;
-	if (imufreq_series_warnings_kept(s) < want)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory",
-		                         imufreq_series_source(s));
-	return IMUFREQ_OK;
-}
-
 int imufreq_layout_decode(const struct imufreq_layout *l, const void *data, size_t len,
                           const char *name, struct imufreq_series **out,
                           struct imufreq_error *err)
@@ -866,7 +853,7 @@ int imufreq_layout_decode(const struct imufreq_layout *l, const void *data, size
 	if (d.clk.n_wraps)
 		imufreq_series_warn(d.s, 0, "the time counter wrapped %zu times (unwrapped)",
 		                    d.clk.n_wraps);
-	if ((rc = warnings_intact(d.s, err)))
+	if ((rc = ingest_warnings_intact(d.s, err)))
 		goto out;
 	/* Missing counts, as every reader reports them. */
 	size_t rows = imufreq_series_rows(d.s);

@@ -3,6 +3,7 @@
 stage_ingest = static_library('stage_ingest',
   files(
     'imfb.c',
+    'ingest_internal.c',
     'layout.c',
     'log.c',
     'log_bin.c',
