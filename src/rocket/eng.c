@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "imufreq/eng.h"
-#include "readall.h"
+#include "rocket_file.h"
 
 #define ENG_MAX_BYTES (16u << 20)
 
@@ -221,19 +221,12 @@ fail:
 int imufreq_eng_read(struct imufreq_eng **out, const char *path, struct imufreq_error *err)
 {
 	*out = NULL;
-	FILE *fp = fopen(path, "rb");
-	if (fp == NULL)
-		return imufreq_error_set(err, IMUFREQ_EIO, "%s: cannot open: %s", path,
-		                         strerror(errno));
 	char *buf = NULL;
 	size_t len = 0;
-	int status = imufreq_read_all_fd(fileno(fp), path, NULL, 0, ENG_MAX_BYTES, &buf, &len, err);
-	if (status)
-		goto done;
-	status = imufreq_eng_parse(out, buf ? buf : "", len, path, err);
-done:
+	int status = rocket_read_file(path, ENG_MAX_BYTES, &buf, &len, err);
+	if (!status)
+		status = imufreq_eng_parse(out, buf ? buf : "", len, path, err);
 	free(buf);
-	fclose(fp);
 	return status;
 }
 

@@ -20,7 +20,7 @@
 #include "imufreq/eng.h"
 #include "imufreq/rocket.h"
 #include "rocket_internal.h"
-#include "readall.h"
+#include "rocket_file.h"
 #include "json_internal.h"
 
 #define ROCKET_MAX_BYTES (16u << 20)
@@ -784,13 +784,9 @@ int imufreq_rocket_load(struct imufreq_rocket **out, const char *path,
                         struct imufreq_error *err)
 {
 	*out = NULL;
-	FILE *fp = fopen(path, "rb");
-	if (fp == NULL)
-		return imufreq_error_set(err, IMUFREQ_EIO, "%s: cannot open: %s", path,
-		                         strerror(errno));
 	char *buf = NULL;
 	size_t len = 0;
-	int st = imufreq_read_all_fd(fileno(fp), path, NULL, 0, ROCKET_MAX_BYTES, &buf, &len, err);
+	int st = rocket_read_file(path, ROCKET_MAX_BYTES, &buf, &len, err);
 	if (st)
 		goto done;
 	/* Directory of the file, for a relative thrust_curve. */
@@ -806,7 +802,6 @@ int imufreq_rocket_load(struct imufreq_rocket **out, const char *path,
 	                          dir[0] ? dir : NULL, err);
 done:
 	free(buf);
-	fclose(fp);
 	return st;
 }
 
