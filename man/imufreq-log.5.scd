@@ -101,7 +101,15 @@ computed 0x048e8e27): the block is damaged
 ```
 A file cut inside a block, or before the end block (a logger that lost power), is read up
 to the last whole block, and the log carries a warning saying where it was cut and how
-many rows were read; the partial block is never decoded. Memory follows the bytes
+many rows were read; the partial block is never decoded. A file cut before block 0 is
+whole holds no rows and is an error naming the byte offset:
+```
+log.imfb: byte 472: file cut inside block 0 (4000 of 8020 bytes present): no whole
+block to read
+```
+Every row needs a finite time: a NaN or infinite time is an error naming the block, the
+row and the byte offset of the block (the CSV reader drops such a row; a binary file has
+no row to drop). Memory follows the bytes
 present: a header announcing 2^40 rows costs nothing unless the rows are there.
 
 ## Binary layouts

@@ -76,8 +76,13 @@ cmp -s "$T/rt.csv" "$T/pipe.csv"; ok $? "through a pipe: imfb on stdout, read fr
 
 # Truncated and damaged input.
 head -c 30000 "$T/a.imfb" >"$T/cut.imfb"
-"$IMUFREQ" convert "$T/cut.imfb" "$T/cut.csv" 2>"$T/err"; ok $? "truncated imfb converts what is whole (exit 0)"
-grep -q "warning: .*cut inside block 0" "$T/err"; ok $? "and warns where it was cut"
+"$IMUFREQ" convert "$T/cut.imfb" "$T/cut.csv" 2>"$T/err"; expect_status 1 $? "imfb cut inside block 0 (no whole block) fails"
+grep -q "cut.imfb: byte [0-9]*: file cut inside block 0 .*no whole block" "$T/err"; ok $? "naming the file and the byte offset"
+[ ! -e "$T/cut.csv" ]; ok $? "and writes no output"
+python3 "$GEN" "$T/two.imfb" 20000 1000   # two blocks (16384 rows of 7 f64 channels, then 3616)
+head -c 1000000 "$T/two.imfb" >"$T/cut1.imfb"
+"$IMUFREQ" convert "$T/cut1.imfb" "$T/cut1.csv" 2>"$T/err"; ok $? "imfb cut inside block 1 converts block 0 (exit 0)"
+grep -q "warning: .*cut inside block 1" "$T/err"; ok $? "and warns where it was cut"
 python3 -c "
 import sys; b = bytearray(open(sys.argv[1], 'rb').read()); b[len(b) // 2] ^= 1
 open(sys.argv[2], 'wb').write(b)" "$T/a.imfb" "$T/bad.imfb"

@@ -94,7 +94,7 @@ with open(d + "/block.imfb", "wb") as f:
 PY
 limited 0 'header announces 1099511627776 rows, file has 100' "imfb header claiming 2^40 rows" \
 	"$IMUFREQ" inspect "$T/claims.imfb"
-limited 0 'file cut inside block 0' "imfb block claiming 2^20 rows, 100 present" \
+limited 1 'file cut inside block 0' "imfb block claiming 2^20 rows, 100 present" \
 	"$IMUFREQ" inspect "$T/block.imfb"
 
 done_testing

@@ -271,9 +271,12 @@ static void test_errors(void)
 
 	/*
 	 * Truncation at every byte offset: either an error naming the byte offset (inside the
-	 * header) or success with exactly the whole blocks and a warning saying what was cut.
+	 * header, or before block 0 is whole: no rows to read) or success with exactly the
+	 * whole blocks and a warning saying what was cut.
 	 */
-	int bad = 0;
+	int bad = 0, bad0 = 0;
+	char at0[64];
+	snprintf(at0, sizeof at0, "t.imfb: byte %zu: file cut ", block0);
 	for (size_t len = 0; len < n; len++) {
 		struct imufreq_series *q = NULL;
 		rc = read_buf(b, len, &q, &err);
@@ -285,6 +288,15 @@ static void test_errors(void)
 			continue;
 		}
 		size_t whole = (len - block0) / blk;
+		if (whole == 0) {
+			if (rc != IMUFREQ_EFORMAT || q || strncmp(err.msg, at0, strlen(at0)) != 0 ||
+			    !strstr(err.msg, "block 0")) {
+				if (!bad0++)
+					tap_diag("len %zu: rc %d %s", len, rc, err.msg);
+			}
+			imufreq_series_free(q);
+			continue;
+		}
 		size_t want_rows = whole * 100 > 300 ? 300 : whole * 100;
 		if (rc != 0 || imufreq_series_rows(q) != want_rows || !series_equal(s, q, want_rows) ||
 		    imufreq_series_warning_count(q) != 1 || !strstr(imufreq_series_warning(q, 0), "cut")) {
@@ -296,6 +308,8 @@ static void test_errors(void)
 	}
 	tap_ok(bad == 0, "truncated at each of %zu byte offsets: error with offset or whole blocks "
 	       "+ warning (%d bad)", n, bad);
+	tap_ok(bad0 == 0, "cut before block 0 is whole (%zu offsets): refused, naming the file "
+	       "and byte %zu (%d bad)", blk, block0, bad0);
 	free(b);
 	imufreq_series_free(s);
 }
@@ -370,11 +384,39 @@ static void test_csv_writer(void)
 	imufreq_series_free(s);
 }
 
+/* A NaN or infinite time in a block is refused (the CSV reader drops such rows). */
+static void test_bad_time(void)
+{
+	struct imufreq_error err = {0};
+	struct imufreq_series *s = make_series(300, 0), *r = NULL;
+	imufreq_series_time_mut(s)[150] = (double)NAN;
+	size_t n;
+	uint8_t *b = to_memory(s, 100, &n);
+	uint32_t h = (uint32_t)b[12] | (uint32_t)b[13] << 8;
+	/* header, then block 0: 16-byte head, 100 rows of 10 f64 channels, CRC */
+	size_t block1 = 16 + h + 4 + 16 + 100 * 10 * 8 + 4;
+	char want[96];
+	snprintf(want, sizeof want, "t.imfb: byte %zu: block 1: row 150: time is NaN", block1);
+	int rc = read_buf(b, n, &r, &err);
+	tap_ok(rc == IMUFREQ_EFORMAT && r == NULL && strncmp(err.msg, want, strlen(want)) == 0,
+	       "NaN time refused with block, row and byte offset: %s", err.msg);
+	free(b);
+	imufreq_series_time_mut(s)[150] = 12.5;
+	imufreq_series_time_mut(s)[0] = -(double)INFINITY;
+	b = to_memory(s, 100, &n);
+	rc = read_buf(b, n, &r, &err);
+	tap_ok(rc == IMUFREQ_EFORMAT && r == NULL && strstr(err.msg, "block 0: row 0: time is infinite"),
+	       "infinite time refused: %s", err.msg);
+	free(b);
+	imufreq_series_free(s);
+}
+
 int main(void)
 {
 	test_crc();
 	test_roundtrip();
 	test_errors();
+	test_bad_time();
 	test_csv_writer();
 	return tap_done();
 }

@@ -243,6 +243,8 @@ struct reader {
 	uint64_t announced;
 	size_t row_bytes;
 	struct imufreq_series *s;
+	uint64_t block_at;     /* byte offset of the block being decoded, for messages */
+	uint32_t block_index;
 };
 
 static void reader_release(struct reader *r)
@@ -518,6 +520,25 @@ static void decode_column(double *dst, const uint8_t *p, size_t n, const struct 
 			dst[i] = dst[i] * ch->scale + ch->offset;
 }
 
+/*
+ * Every row needs a finite time, as in the CSV reader (which drops a row without one). A
+ * binary file has no row to drop: a NaN or infinite time is damage, refused with the
+ * row and the byte offset of its block.
+ */
+static int check_time(const struct reader *r, size_t first, size_t n, struct imufreq_error *err)
+{
+	const double *t = imufreq_series_time(r->s) + first;
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(t[i]))
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: block %lu: row %zu: time is %s (every "
+			                         "row needs a finite time)",
+			                         r->src.name, (unsigned long long)r->block_at,
+			                         (unsigned long)r->block_index, first + i,
+			                         isnan(t[i]) ? "NaN" : "infinite");
+	return IMUFREQ_OK;
+}
+
 static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
                         struct imufreq_error *err)
 {
@@ -533,7 +554,7 @@ static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
 		else if (ch->target >= 0)
 			decode_column(imufreq_series_data_mut(r->s, ch->target) + rows, p, n, ch);
 	}
-	return IMUFREQ_OK;
+	return check_time(r, rows, n, err);
 }
 
 static int read_blocks(struct reader *r, struct imufreq_error *err)
@@ -550,6 +571,11 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 		int rc = src_get(in, BLOCK_HEAD, &p, &got, err);
 		if (rc)
 			return rc;
+		if (got == 0 && k == 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: file cut before block 0 (no data "
+			                         "block, no end block): no rows to read",
+			                         nm, (unsigned long long)at);
 		if (got == 0) {
 			imufreq_series_warn(r->s, 0,
 			                    "byte %llu: file cut before block %lu (no end block): "
@@ -563,6 +589,11 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "%s: byte %llu: block %lu: bad block marker (damaged "
 			                         "or not a block boundary)",
 			                         nm, (unsigned long long)at, (unsigned long)k);
+		if (got < BLOCK_HEAD && k == 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: file cut inside the head of block 0 "
+			                         "(%zu of %u bytes): no whole block to read",
+			                         nm, (unsigned long long)at, got, BLOCK_HEAD);
 		if (got < BLOCK_HEAD) {
 			imufreq_series_warn(r->s, 0,
 			                    "byte %llu: file cut inside the head of block %lu (%zu of "
@@ -582,6 +613,11 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 		if (memcmp(head, "IMEN", 4) == 0) {
 			if ((rc = src_get(in, END_BLOCK - BLOCK_HEAD, &p, &got, err)))
 				return rc;
+			if (got < END_BLOCK - BLOCK_HEAD && k == 0)
+				return imufreq_error_set(err, IMUFREQ_EFORMAT,
+				                         "%s: byte %llu: file cut inside the end block, "
+				                         "after no data block: no rows to read",
+				                         nm, (unsigned long long)at);
 			if (got < END_BLOCK - BLOCK_HEAD) {
 				imufreq_series_warn(r->s, 0, "byte %llu: file cut inside the end block",
 				                    (unsigned long long)at);
@@ -625,6 +661,12 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 		size_t need = (size_t)n * r->row_bytes + 4;
 		if ((rc = src_get(in, need, &p, &got, err)))
 			return rc;
+		if (got < need && k == 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: file cut inside block 0 (%zu of %zu "
+			                         "bytes present): no whole block to read",
+			                         nm, (unsigned long long)at, got + BLOCK_HEAD,
+			                         need + BLOCK_HEAD);
 		if (got < need) {
 			imufreq_series_warn(r->s, 0,
 			                    "byte %llu: file cut inside block %lu (%zu of %zu bytes "
@@ -643,6 +685,8 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "is damaged",
 			                         nm, (unsigned long long)at, (unsigned long)k, rows,
 			                         rows + n - 1, (unsigned long)stored, (unsigned long)crc);
+		r->block_at = at;
+		r->block_index = k;
 		if ((rc = decode_block(r, p, n, err)))
 			return rc;
 	}
