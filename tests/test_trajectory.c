@@ -381,9 +381,27 @@ static void test_rocketpy(void)
 	imufreq_trajectory_free(t);
 }
 
+/* The event names the writer uses are the ones the reader knows (either way). */
+static void test_event_names(void)
+{
+	static const char *const names[] = {"ignition", "liftoff", "rail_exit", "burnout",
+	                                    "mach1_up", "mach1_down", "apogee"};
+	int bad = 0;
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+		int k = imufreq_trajectory_event_kind(names[i]);
+		bad += k == IMUFREQ_EVENT_OTHER || strcmp(imufreq_trajectory_event_name(k), names[i]) != 0;
+	}
+	tap_ok(bad == 0, "event names: kind and back for the 7 known events (%d bad)", bad);
+	tap_ok(imufreq_trajectory_event_kind("LaunchRod") == IMUFREQ_EVENT_RAIL_EXIT &&
+	       imufreq_trajectory_event_kind("parachute") == IMUFREQ_EVENT_OTHER &&
+	       strcmp(imufreq_trajectory_event_name(IMUFREQ_EVENT_OTHER), "event") == 0,
+	       "OpenRocket's LAUNCHROD is rail_exit; unknown names and kinds");
+}
+
 int main(void)
 {
 	gsl_set_error_handler_off();
+	test_event_names();
 	test_parabola();
 	test_rocket_equation();
 	test_paper_rocket();

@@ -121,6 +121,14 @@ IMUFREQ_API int imufreq_trajectory_parse(struct imufreq_trajectory **out, const 
 IMUFREQ_API int imufreq_trajectory_write_csv(FILE *fp, const struct imufreq_trajectory *t,
                                  struct imufreq_error *err);
 
+/*
+ * Event names of the trajectory files, either way: "ignition", "liftoff", "rail_exit"
+ * (OpenRocket's "launchrod" too), "burnout", "mach1_up", "mach1_down", "apogee", case
+ * insensitive. An unknown name is IMUFREQ_EVENT_OTHER; an unknown kind is "event".
+ */
+IMUFREQ_API int imufreq_trajectory_event_kind(const char *name);
+IMUFREQ_API const char *imufreq_trajectory_event_name(int kind);
+
 struct imufreq_point_mass_options {
 	double dt_out_s;    /* output interval, s (default 0.01) */
 	double rtol, atol;  /* ODE tolerances (default 1e-9 relative, 1e-6 absolute) */

@@ -136,32 +136,6 @@ static void add_note(struct imufreq_trajectory *t, const char *fmt, ...)
 
 /* ---- events: names shared by all formats ---- */
 
-static const struct {
-	const char *name;
-	int kind;
-} event_names[] = {
-	{"ignition", IMUFREQ_EVENT_IGNITION}, {"liftoff", IMUFREQ_EVENT_LIFTOFF},
-	{"rail_exit", IMUFREQ_EVENT_RAIL_EXIT}, {"launchrod", IMUFREQ_EVENT_RAIL_EXIT},
-	{"burnout", IMUFREQ_EVENT_BURNOUT}, {"mach1_up", IMUFREQ_EVENT_MACH1_UP},
-	{"mach1_down", IMUFREQ_EVENT_MACH1_DOWN}, {"apogee", IMUFREQ_EVENT_APOGEE},
-};
-
-static int event_kind(const char *name)
-{
-	for (size_t i = 0; i < sizeof event_names / sizeof event_names[0]; i++)
-		if (strcasecmp(event_names[i].name, name) == 0)
-			return event_names[i].kind;
-	return IMUFREQ_EVENT_OTHER;
-}
-
-static const char *event_name(int kind)
-{
-	for (size_t i = 0; i < sizeof event_names / sizeof event_names[0]; i++)
-		if (event_names[i].kind == kind)
-			return event_names[i].name;
-	return "event";
-}
-
 /* ---- units ---- */
 
 enum qty { Q_NONE, Q_TIME, Q_LENGTH, Q_SPEED, Q_ANGLE, Q_RATE, Q_MASS, Q_INERTIA,
@@ -472,7 +446,7 @@ static int parse_or_event(const char *s, size_t len, struct imufreq_trajectory *
 	for (char *p = name; *p; p++)
 		if (*p >= 'A' && *p <= 'Z')
 			*p = (char)(*p - 'A' + 'a');
-	imufreq_trajectory_add_event(t, event_kind(name), ts, name);
+	imufreq_trajectory_add_event(t, imufreq_trajectory_event_kind(name), ts, name);
 	return 1;
 }
 
@@ -753,7 +727,7 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
 				st = fail(&c, l->no, "expected \"# event NAME TIME_S\"");
 				goto done;
 			}
-			imufreq_trajectory_add_event(t, event_kind(ename), ts, ename);
+			imufreq_trajectory_add_event(t, imufreq_trajectory_event_kind(ename), ts, ename);
 		}
 	}
 	/* Rows. */
@@ -919,47 +893,4 @@ done:
 	if (!is_stdin)
 		fclose(fp);
 	return st;
-}
-
-int imufreq_trajectory_write_csv(FILE *fp, const struct imufreq_trajectory *t,
-                                 struct imufreq_error *err)
-{
-	for (size_t i = 0; i < t->n_events; i++)
-		fprintf(fp, "# event %s %.17g\n",
-		        t->events[i].kind == IMUFREQ_EVENT_OTHER ? t->events[i].name
-		                                                 : event_name(t->events[i].kind),
-		        t->events[i].t_s);
-	const struct {
-		const char *name;
-		const double *a;
-	} cols[] = {
-		{"time_s", t->time_s}, {"alt_m", t->alt_m}, {"v_mps", t->v_mps}, {"mach", t->mach},
-		{"qbar_pa", t->qbar_pa}, {"rho_kgm3", t->rho_kgm3}, {"p_rad_s", t->p_rad_s},
-		{"mass_kg", t->mass_kg}, {"ix_kgm2", t->ix_kgm2}, {"iy_kgm2", t->iy_kgm2},
-		{"x_cg_m", t->x_cg_m}, {"x_cp_m", t->x_cp_m}, {"cn_alpha", t->cn_alpha},
-		{"north_m", t->north_m}, {"east_m", t->east_m}, {"vz_mps", t->vz_mps},
-		{"thrust_n", t->thrust_n}, {"drag_n", t->drag_n},
-	};
-	const size_t nc = sizeof cols / sizeof cols[0];
-	int first = 1;
-	for (size_t j = 0; j < nc; j++)
-		if (cols[j].a) {
-			fprintf(fp, "%s%s", first ? "" : ",", cols[j].name);
-			first = 0;
-		}
-	fputc('\n', fp);
-	for (size_t i = 0; i < t->n; i++) {
-		first = 1;
-		for (size_t j = 0; j < nc; j++)
-			if (cols[j].a) {
-				fprintf(fp, first ? "%.17g" : ",%.17g", cols[j].a[i]);
-				first = 0;
-			}
-		if (fputc('\n', fp) == EOF)
-			break;
-	}
-	if (ferror(fp))
-		return imufreq_error_set(err, IMUFREQ_EIO, "cannot write the trajectory: %s",
-		                         strerror(errno));
-	return IMUFREQ_OK;
 }
