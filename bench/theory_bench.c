@@ -8,6 +8,7 @@
 #include <time.h>
 #include <gsl/gsl_errno.h>
 
+#include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 #include "imufreq/theory.h"
 #include "imufreq/trajectory.h"
@@ -28,7 +29,7 @@ int main(int argc, char **argv)
 	gsl_set_error_handler_off();
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *r;
-	if (imufreq_rocket_load(&r, argv[1], &err)) {
+	if (imufreq_aero_rocket_load(&r, argv[1], &err)) {
 		fprintf(stderr, "%s\n", err.msg);
 		return 1;
 	}

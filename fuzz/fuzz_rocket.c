@@ -7,6 +7,7 @@
 #include <stdint.h>
 #include <stddef.h>
 
+#include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -15,7 +16,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *r = NULL;
-	if (imufreq_rocket_parse(&r, (const char *)data, size, "fuzz.json",
+	if (imufreq_aero_rocket_parse(&r, (const char *)data, size, "fuzz.json",
 	                         "/nonexistent-imufreq-fuzz", &err) != IMUFREQ_OK)
 		return 0;
 	static const double t[] = {-1, 0, 0.5, 3, 1e9};

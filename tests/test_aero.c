@@ -697,6 +697,29 @@ static void test_continuity(void)
 	scan_continuity(&g, 1.2, "two fin sets, boattail");
 }
 
+/*
+ * The geometry section as the commands see it: the rocket reader's parse
+ * (rocket_geometry_from_json, white box), then aero's check, whose messages are relative
+ * to the geometry (imufreq_aero_rocket_geometry prefixes them the same way).
+ */
+static int aero_geometry_from_json(const cJSON *node, const char *path,
+                                   struct imufreq_aero_geometry **out,
+                                   struct imufreq_error *err)
+{
+	*out = NULL;
+	struct imufreq_aero_geometry *g = malloc(sizeof *g);
+	if (!g)
+		return IMUFREQ_ENOMEM;
+	int rc = rocket_geometry_from_json(node, path, g, err);
+	if (!rc && (rc = imufreq_aero_geometry_check(g, err)))
+		imufreq_error_prefix(err, "%s.", path);
+	if (rc)
+		free(g);
+	else
+		*out = g;
+	return rc;
+}
+
 static void expect_json_error(const char *json, const char *want)
 {
 	struct imufreq_error err = {0};
@@ -826,7 +849,7 @@ static void test_sample(void)
 	snprintf(path, sizeof path, "%s/samples/paper-rocket.json", src);
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *full = NULL, *geo = NULL;
-	if (!tap_ok(imufreq_rocket_load(&full, path, &err) == 0, "sample loads %s", err.msg))
+	if (!tap_ok(imufreq_aero_rocket_load(&full, path, &err) == 0, "sample loads %s", err.msg))
 		return;
 	tap_ok(imufreq_aero_rocket_computed(full) == 0, "sample: every table from the file");
 	FILE *fp = fopen(path, "rb");
@@ -838,7 +861,22 @@ static void test_sample(void)
 	cJSON *j = cJSON_Parse(text);
 	cJSON_DeleteItemFromObjectCaseSensitive(j, "aero");
 	char *t = cJSON_PrintUnformatted(j);
-	int rc = t ? imufreq_rocket_parse(&geo, t, strlen(t), "geo.json", src, &err) : -1;
+	int rc = t ? imufreq_aero_rocket_parse(&geo, t, strlen(t), "geo.json", src, &err) : -1;
+	/* The rocket reader alone reads the geometry and computes nothing from it (the rocket
+	 * model sits below aero); imufreq_aero_rocket_tables() then gives the same tables. */
+	struct imufreq_rocket *plain = NULL;
+	if (t && imufreq_rocket_parse(&plain, t, strlen(t), "geo.json", src, &err) == 0) {
+		tap_ok(imufreq_rocket_aero_computed(plain) == 0 && imufreq_rocket_geometry(plain) &&
+		       (imufreq_rocket_has(plain) & IMUFREQ_ROCKET_GEOMETRY) &&
+		       !(imufreq_rocket_has(plain) & IMUFREQ_ROCKET_AERO),
+		       "rocket reader: geometry read, no table computed");
+		tap_ok(imufreq_aero_rocket_tables(plain, &err) == 0 &&
+		       imufreq_aero_rocket_computed(plain) == 0xffu &&
+		       imufreq_aero_rocket_tables(plain, &err) == 0 &&
+		       imufreq_aero_rocket_computed(plain) == 0xffu,
+		       "aero tables from the geometry afterwards (twice: the same) %s", err.msg);
+		imufreq_rocket_free(plain);
+	}
 	cJSON_free(t);
 	cJSON_Delete(j);
 	if (!tap_ok(rc == 0, "sample without aero tables loads %s", err.msg)) {

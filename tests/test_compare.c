@@ -13,6 +13,7 @@
 #include <cjson/cJSON.h>
 
 #include "imufreq/compare.h"
+#include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 #include "imufreq/theory.h"
 #include "tap.h"
@@ -376,7 +377,7 @@ static void test_jackpot_rocket(void)
 	snprintf(path, sizeof path, "%s/tests/data/jackpot4-rocket.json", src ? src : ".");
 	struct imufreq_rocket *rk = NULL;
 	struct imufreq_error err = {0};
-	int rc = imufreq_rocket_load(&rk, path, &err);
+	int rc = imufreq_aero_rocket_load(&rk, path, &err);
 	tap_ok(rc == 0, "jackpot4-rocket.json loads (%s)", err.msg);
 	if (rc)
 		return;

@@ -31,7 +31,7 @@ static struct imufreq_rocket *parse(const char *text, struct imufreq_error *err)
 {
 	struct imufreq_rocket *r = NULL;
 	imufreq_error_clear(err);
-	imufreq_rocket_parse(&r, text, strlen(text), "rocket.json", tmpdir, err);
+	imufreq_aero_rocket_parse(&r, text, strlen(text), "rocket.json", tmpdir, err);
 	return r;
 }
 
@@ -173,10 +173,10 @@ static void test_good(void)
 	char p[512];
 	snprintf(p, sizeof p, "%s/r.json", tmpdir);
 	struct imufreq_rocket *r2 = NULL;
-	int st = imufreq_rocket_load(&r2, p, &err);
+	int st = imufreq_aero_rocket_load(&r2, p, &err);
 	tap_ok(st == 0 && r2 != NULL, "load from a file (%s)", err.msg);
 	imufreq_rocket_free(r2);
-	tap_ok(imufreq_rocket_load(&r2, "/nonexistent/r.json", &err) == IMUFREQ_EIO &&
+	tap_ok(imufreq_aero_rocket_load(&r2, "/nonexistent/r.json", &err) == IMUFREQ_EIO &&
 	       strstr(err.msg, "/nonexistent/r.json: cannot open") != NULL, "missing file: %s",
 	       err.msg);
 }
@@ -313,6 +313,13 @@ static void test_errors(void)
 	expect_error("{\"launch\": {\"elevation_deg\": 80, \"rail_length_m\": -1}}",
 	             "rocket.json: launch.rail_length_m: must not be negative, got -1");
 	expect_error("{\"geometry\": 3}", "rocket.json: geometry: expected an object");
+	/* A geometry whose values disagree (a fin behind the base) is read by the rocket
+	 * reader and refused by aero before any table is computed, with the same path. */
+	expect_error("{\"geometry\": {\"nose\": {\"shape\": \"cone\", \"length_m\": 0.3, "
+	             "\"diameter_m\": 0.1}, \"fins\": [{\"count\": 3, \"root_chord_m\": 0.2, "
+	             "\"tip_chord_m\": 0.1, \"span_m\": 0.1, \"thickness_m\": 0.003, \"x_le_m\": 0.25}]}}",
+	             "rocket.json: geometry.fins[0].x_le_m: the root chord (0.25 to 0.45 m) must lie "
+	             "on the body (0 to 0.3 m)");
 	expect_error("{\"notes\": 3}",
 	             "rocket.json: notes: expected a string or an array of strings, got a number");
 	expect_error("{\"name\": 3}", "rocket.json: name: expected a string, got a number");

@@ -206,7 +206,7 @@ static struct imufreq_rocket *geometry_damping(const char *path, struct imufreq_
 	char *out = cJSON_PrintUnformatted(j);
 	cJSON_Delete(j);
 	struct imufreq_rocket *rk = NULL;
-	if (out && imufreq_rocket_parse(&rk, out, strlen(out), "geometry-damping.json", ".",
+	if (out && imufreq_aero_rocket_parse(&rk, out, strlen(out), "geometry-damping.json", ".",
 	                                err) != 0)
 		rk = NULL;
 	free(out);
@@ -251,7 +251,7 @@ int main(void)
 	snprintf(path, sizeof path, "%s/samples/paper-rocket.json", src);
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *rk = NULL;
-	if (!tap_ok(imufreq_rocket_load(&rk, path, &err) == 0, "load %s %s", path, err.msg))
+	if (!tap_ok(imufreq_aero_rocket_load(&rk, path, &err) == 0, "load %s %s", path, err.msg))
 		return tap_done();
 	experiment(rk, "tables", 0);
 	imufreq_rocket_free(rk);

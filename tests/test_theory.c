@@ -8,6 +8,7 @@
 #include <gsl/gsl_math.h>
 #include <gsl/gsl_rng.h>
 
+#include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 #include "imufreq/theory.h"
 #include "imufreq/trajectory.h"
@@ -82,7 +83,7 @@ static struct imufreq_rocket *rocket(const char *json)
 {
 	struct imufreq_rocket *r = NULL;
 	struct imufreq_error err = {0};
-	if (imufreq_rocket_parse(&r, json, strlen(json), "t.json", NULL, &err) != 0)
+	if (imufreq_aero_rocket_parse(&r, json, strlen(json), "t.json", NULL, &err) != 0)
 		tap_ok(0, "rocket parses: %s", err.msg);
 	return r;
 }

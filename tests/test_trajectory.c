@@ -8,6 +8,7 @@
 #include <gsl/gsl_math.h>
 
 #include "imufreq/atmosphere.h"
+#include "imufreq/aero.h"
 #include "imufreq/rocket.h"
 #include "imufreq/trajectory.h"
 #include "tap.h"
@@ -16,7 +17,7 @@ static struct imufreq_rocket *rocket(const char *json)
 {
 	struct imufreq_rocket *r = NULL;
 	struct imufreq_error err = {0};
-	if (imufreq_rocket_parse(&r, json, strlen(json), "test.json", NULL, &err) != 0)
+	if (imufreq_aero_rocket_parse(&r, json, strlen(json), "test.json", NULL, &err) != 0)
 		tap_ok(0, "rocket parses: %s", err.msg);
 	return r;
 }
@@ -191,7 +192,7 @@ static void test_paper_rocket(void)
 	snprintf(p, sizeof p, "%s/samples/paper-rocket.json", src ? src : ".");
 	struct imufreq_rocket *r = NULL;
 	struct imufreq_error err = {0};
-	if (!tap_ok(imufreq_rocket_load(&r, p, &err) == 0, "paper rocket loads (%s)", err.msg))
+	if (!tap_ok(imufreq_aero_rocket_load(&r, p, &err) == 0, "paper rocket loads (%s)", err.msg))
 		return;
 	struct imufreq_trajectory *t = NULL;
 	int st = imufreq_trajectory_point_mass(&t, r, NULL, &err);

@@ -17,9 +17,9 @@
  * rocket has cm_q < 0; the rolling moment is positive about +x (forward).
  * All coefficients are linear (small angle of attack, alpha -> 0).
  *
- * The geometry is a plain parameter struct; imufreq_aero_geometry_check() validates it.
- * Nothing here allocates except aero_geometry_from_json (internal) and the caller's own
- * storage; every function is reentrant.
+ * The geometry is a plain parameter struct (imufreq/geometry.h, part of the rocket model);
+ * imufreq_aero_geometry_check() validates it. Nothing here allocates except the caller's
+ * own storage and the rocket loaders; every function is reentrant.
  */
 #ifndef IMUFREQ_AERO_H
 #define IMUFREQ_AERO_H
@@ -28,82 +28,10 @@
 
 #include <stddef.h>
 #include "imufreq/error.h"
+#include "imufreq/geometry.h"
 #include "imufreq/rocket.h"
 
-#define IMUFREQ_AERO_MAX_BODY 32 /* body tubes and transitions after the nose */
-#define IMUFREQ_AERO_MAX_FINS 8  /* fin sets */
 #define IMUFREQ_AERO_MAX_MACH 10.0 /* largest Mach number accepted (methods aimed at 0-4) */
-
-enum imufreq_aero_nose_shape {
-	IMUFREQ_AERO_NOSE_CONE,
-	IMUFREQ_AERO_NOSE_OGIVE,     /* tangent ogive */
-	IMUFREQ_AERO_NOSE_ELLIPSOID, /* half prolate ellipsoid (blunt tip) */
-	IMUFREQ_AERO_NOSE_POWER,     /* r = R (x/L)^n, 0 < n <= 1 (n = 1/2: parabolic-power) */
-	IMUFREQ_AERO_NOSE_HAACK,     /* Haack series, C = 0 von Karman (LD-Haack), 1/3 LV-Haack */
-};
-
-struct imufreq_aero_nose {
-	enum imufreq_aero_nose_shape shape;
-	double length_m;   /* > 0 */
-	double diameter_m; /* base diameter, > 0 */
-	double param;      /* POWER: exponent n in (0, 1]; HAACK: C in [0, 2/3]; else unused */
-};
-
-enum imufreq_aero_body_kind {
-	IMUFREQ_AERO_TUBE,       /* constant diameter d_aft_m */
-	IMUFREQ_AERO_TRANSITION, /* conical frustum from the previous diameter to d_aft_m */
-};
-
-/* Body sections follow the nose in order; each starts where the previous one ends. */
-struct imufreq_aero_body {
-	enum imufreq_aero_body_kind kind;
-	double length_m; /* > 0 */
-	double d_aft_m;  /* diameter at the aft end, > 0 (a boattail is a transition that narrows) */
-};
-
-enum imufreq_aero_fin_section {
-	IMUFREQ_AERO_FIN_FLAT,         /* flat plate, square leading and trailing edges */
-	IMUFREQ_AERO_FIN_ROUNDED,      /* flat plate, rounded leading edge, square trailing edge */
-	IMUFREQ_AERO_FIN_WEDGE,        /* sharp leading edge, thickening to t at a blunt TE */
-	IMUFREQ_AERO_FIN_DOUBLE_WEDGE, /* sharp LE and TE, thickness t at mid-chord */
-};
-
-/* One set of identical fins, evenly spaced round the body, trapezoidal planform. */
-struct imufreq_aero_fins {
-	int count;              /* 1..16 */
-	double root_chord_m;    /* > 0 */
-	double tip_chord_m;     /* >= 0 */
-	double span_m;          /* exposed semispan, root to tip, > 0 */
-	double sweep_m;         /* axial offset of the tip LE behind the root LE (may be < 0) */
-	double thickness_m;     /* maximum thickness, >= 0, < root chord */
-	enum imufreq_aero_fin_section section;
-	double cant_rad;        /* cant angle as built; > 0 gives a positive rolling moment */
-	double x_le_m;          /* root leading edge from the nose tip */
-};
-
-/* Model choices (bit flags in imufreq_aero_geometry.models). */
-enum imufreq_aero_models {
-	/* Base drag by the paper's Eq. 6 at all Mach numbers; default: Eq. 6 up to M 1,
-	 * McCoy's MC DRAG base-pressure fit above M 1.2, smoothly blended in between. */
-	IMUFREQ_AERO_BASE_PAPER = 1 << 0,
-	/* Supersonic fins by first-order (Ackeret) theory only; default adds the second-order
-	 * (Busemann) thickness term of wedge sections, both surfaces counted. */
-	IMUFREQ_AERO_FINS_LINEAR = 1 << 1,
-};
-
-struct imufreq_aero_geometry {
-	struct imufreq_aero_nose nose;
-	size_t n_body;
-	struct imufreq_aero_body body[IMUFREQ_AERO_MAX_BODY];
-	size_t n_fins;
-	struct imufreq_aero_fins fins[IMUFREQ_AERO_MAX_FINS];
-	double nozzle_exit_d_m; /* 0 when unknown: power-on base drag then equals power-off */
-	double roughness_m;     /* equivalent sand-grain roughness, 0 = smooth */
-	unsigned models;        /* enum imufreq_aero_models */
-};
-
-/* Zero the geometry (no body sections, no fins, default models). */
-IMUFREQ_API void imufreq_aero_geometry_init(struct imufreq_aero_geometry *g);
 
 /*
  * Validate: positive lengths, fins on the body, diameters consistent... Messages name the
@@ -200,11 +128,20 @@ enum imufreq_aero_coeff_bits {
 };
 
 /*
- * When a rocket file has a geometry section, imufreq_rocket_load() computes from it every
- * coefficient table the file's aero section does not give (tables override geometry,
+ * When a rocket file has a geometry section, imufreq_aero_rocket_tables() computes from it
+ * every coefficient table the file's aero section does not give (tables override geometry,
  * coefficient by coefficient), on the Mach grid 0 to 4 in steps of 0.05 plus 4.5 and 5,
- * with the conditions of imufreq_aero_rocket_conditions().
+ * with the conditions of imufreq_aero_rocket_conditions(), and installs them in the rocket
+ * (imufreq_rocket_set_aero_table). The rocket reader itself does not compute aerodynamics:
+ * the rocket model sits below aero. imufreq_aero_rocket_load() and _parse() are the rocket
+ * reader followed by imufreq_aero_rocket_tables(), what every command uses.
  */
+IMUFREQ_API int imufreq_aero_rocket_tables(struct imufreq_rocket *r, struct imufreq_error *err);
+IMUFREQ_API int imufreq_aero_rocket_load(struct imufreq_rocket **out, const char *path,
+                                         struct imufreq_error *err);
+IMUFREQ_API int imufreq_aero_rocket_parse(struct imufreq_rocket **out, const char *text,
+                                          size_t len, const char *name, const char *dir,
+                                          struct imufreq_error *err);
 
 /* The rocket's geometry; IMUFREQ_ENODATA (and a message) when the file has none. */
 IMUFREQ_API int imufreq_aero_rocket_geometry(const struct imufreq_rocket *r,

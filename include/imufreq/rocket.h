@@ -15,6 +15,7 @@
 
 #include <stddef.h>
 #include "imufreq/error.h"
+#include "imufreq/geometry.h"
 
 struct imufreq_rocket;
 
@@ -22,7 +23,8 @@ enum imufreq_rocket_part {
 	IMUFREQ_ROCKET_REFERENCE = 1 << 0, /* diameter, reference area and length */
 	IMUFREQ_ROCKET_MASS = 1 << 1,      /* mass properties at lift-off and burnout, or table */
 	IMUFREQ_ROCKET_MOTOR = 1 << 2,     /* thrust curve or constant thrust, propellant mass */
-	IMUFREQ_ROCKET_AERO = 1 << 3,      /* Mach tables (given, or computed from geometry) */
+	IMUFREQ_ROCKET_AERO = 1 << 3,      /* Mach tables (given, or computed from geometry by
+	                                      imufreq_aero_rocket_tables) */
 	IMUFREQ_ROCKET_GEOMETRY = 1 << 4,  /* nose, body, fins (for imufreq aero) */
 	IMUFREQ_ROCKET_LAUNCH = 1 << 5,    /* launch site and rail */
 };
@@ -32,6 +34,9 @@ enum imufreq_rocket_part {
  * "rocket.json: aero.cn_alpha[3]: Mach table must increase"; unknown keys are errors.
  * Relative paths inside the file (a .eng thrust curve) are resolved against the file's
  * directory. *out is owned by the caller (imufreq_rocket_free).
+ * A geometry section is read but no coefficient is computed from it here (the rocket model
+ * sits below aero): imufreq_aero_rocket_load() reads the file and computes the tables the
+ * aero section does not give.
  */
 IMUFREQ_API int imufreq_rocket_load(struct imufreq_rocket **out, const char *path,
                         struct imufreq_error *err);
@@ -109,5 +114,42 @@ struct imufreq_launch_site {
 	double wind_ned_mps[3];/* constant wind velocity (toward), north/east/down */
 };
 IMUFREQ_API void imufreq_rocket_launch(const struct imufreq_rocket *r, struct imufreq_launch_site *out);
+
+/*
+ * The geometry section as read (types and keys checked, values not yet validated against
+ * each other: imufreq_aero_geometry_check() does that), or NULL when the file has none.
+ * Owned by r.
+ */
+IMUFREQ_API const struct imufreq_aero_geometry *imufreq_rocket_geometry(const struct imufreq_rocket *r);
+/* The file name messages about r use (the name given to imufreq_rocket_parse). */
+IMUFREQ_API const char *imufreq_rocket_source(const struct imufreq_rocket *r);
+
+/* The coefficient tables of a rocket (the aero section's keys, imufreq-rocket(5)). */
+enum imufreq_rocket_coeff {
+	IMUFREQ_COEFF_CN_ALPHA,
+	IMUFREQ_COEFF_X_CP,
+	IMUFREQ_COEFF_CM_ALPHA,    /* about aero.cm_alpha_ref_x_m; converted to x_cp on evaluation */
+	IMUFREQ_COEFF_CM_Q,
+	IMUFREQ_COEFF_CM_ALPHADOT,
+	IMUFREQ_COEFF_CA_ON,
+	IMUFREQ_COEFF_CA_OFF,
+	IMUFREQ_COEFF_CL_P,
+	IMUFREQ_COEFF_CL_0,
+	IMUFREQ_COEFF_CL_DELTA,    /* times aero.fin_cant_deg gives cl_0 */
+	IMUFREQ_COEFF_COUNT
+};
+
+/*
+ * Install a Mach table for coefficient c computed elsewhere (the aero module, from the
+ * geometry): copied; mach strictly increasing, 1 <= n <= 100000. Does nothing and returns
+ * IMUFREQ_OK when the file already gave that coefficient (or its alternative form: x_cp
+ * for cm_alpha, cl_0 for cl_delta), so tables in the file override computed ones. Sets
+ * the IMUFREQ_ROCKET_AERO part bit. IMUFREQ_EINVAL / IMUFREQ_ENOMEM on failure.
+ */
+IMUFREQ_API int imufreq_rocket_set_aero_table(struct imufreq_rocket *r, enum imufreq_rocket_coeff c,
+                                              const double *mach, const double *val, size_t n,
+                                              struct imufreq_error *err);
+/* Bit (1u << c) for every table installed by imufreq_rocket_set_aero_table. */
+IMUFREQ_API unsigned imufreq_rocket_aero_computed(const struct imufreq_rocket *r);
 
 #endif

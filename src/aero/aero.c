@@ -32,13 +32,7 @@
 #define M_ROLL0 0.8   /* roll damping: strip theory to here, slender-body theory from M 1 */
 #define ROLL_FFT 1024 /* samples of the cross-flow boundary in the slender roll solution */
 
-/* ---- geometry: init, names, check ---------------------------------------------------- */
-
-void imufreq_aero_geometry_init(struct imufreq_aero_geometry *g)
-{
-	memset(g, 0, sizeof *g);
-	g->nose.shape = IMUFREQ_AERO_NOSE_OGIVE;
-}
+/* ---- geometry: names, check (imufreq_aero_geometry_init is the rocket model's) ------- */
 
 void imufreq_aero_conditions_init(struct imufreq_aero_conditions *c)
 {

@@ -284,7 +284,7 @@ int cmd_aero(int argc, char **argv)
 	struct imufreq_outfile *of = NULL;
 	char *text = NULL;
 	struct imufreq_aero_geometry g;
-	if (imufreq_rocket_load(&r, argv[optind], &err)) {
+	if (imufreq_aero_rocket_load(&r, argv[optind], &err)) {
 		cli_fail(&err);
 		goto out;
 	}

@@ -19,6 +19,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
+#include "imufreq/aero.h"
 #include "imufreq/analyze.h"
 #include "imufreq/log.h"
 #include "imufreq/plot.h"
@@ -400,7 +401,7 @@ int cmd_analyze(int argc, char **argv)
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *rocket = NULL;
 	if (rocket_path) {
-		if (imufreq_rocket_load(&rocket, rocket_path, &err))
+		if (imufreq_aero_rocket_load(&rocket, rocket_path, &err))
 			return cli_fail(&err);
 		o.est.rocket = rocket;
 	}

@@ -15,6 +15,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
+#include "imufreq/aero.h"
 #include "imufreq/analyze.h"
 #include "imufreq/atmosphere.h"
 #include "imufreq/compare.h"
@@ -712,7 +713,7 @@ int cmd_compare(int argc, char **argv)
 	memset(&r, 0, sizeof r);
 	int status = CLI_EXIT_FAILURE;
 
-	if ((rc = imufreq_rocket_load(&r.rk, o.rocket, &err)))
+	if ((rc = imufreq_aero_rocket_load(&r.rk, o.rocket, &err)))
 		goto fail;
 	struct imufreq_launch_site site;
 	imufreq_rocket_launch(r.rk, &site);

@@ -464,7 +464,7 @@ int cmd_simulate(int argc, char **argv)
 	memset(&cv, 0, sizeof cv);
 	struct imufreq_series *log = NULL;
 	int status = CLI_EXIT_FAILURE;
-	if (imufreq_rocket_load(&rocket, a.rocket, &err))
+	if (imufreq_aero_rocket_load(&rocket, a.rocket, &err))
 		return cli_fail(&err);
 	if (!a.quiet) { /* aero: say which tables came from the geometry */
 		char note[512];

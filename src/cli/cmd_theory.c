@@ -386,7 +386,7 @@ int cmd_theory(int argc, char **argv)
 	struct imufreq_theory_point *pts = NULL;
 	struct imufreq_outfile *of = NULL;
 	int rc = CLI_EXIT_FAILURE;
-	if (imufreq_rocket_load(&r, rocket_path, &err) != 0)
+	if (imufreq_aero_rocket_load(&r, rocket_path, &err) != 0)
 		goto fail;
 	{ /* aero: say which tables came from the geometry */
 		char note[512];

@@ -1,7 +1,9 @@
 /*
  * geometry_json.c: the rocket file's "geometry" object (schema in imufreq-rocket(5)).
  * Every error names the JSON path; unknown keys are errors so that a misspelt key
- * ("root_cord_m") is not silently replaced by a default.
+ * ("root_cord_m") is not silently replaced by a default. The checks of the values against
+ * each other (fins on the body, diameters that join) are aero's
+ * imufreq_aero_geometry_check(), made before any coefficient is computed.
  */
 #include <math.h>
 #include <stdio.h>
@@ -295,26 +297,18 @@ static int parse(const cJSON *node, const char *path, struct imufreq_aero_geomet
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s.supersonic_fins: \"%s\" is not one of busemann, linear",
 		                         path, sfins);
-
-	/* Range and consistency checks name fields relative to the geometry. */
-	if ((rc = imufreq_aero_geometry_check(g, err)))
-		return imufreq_error_prefix(err, "%s.", path);
 	return IMUFREQ_OK;
 }
 
-int aero_geometry_from_json(const cJSON *node, const char *path,
-                            struct imufreq_aero_geometry **out, struct imufreq_error *err)
+void imufreq_aero_geometry_init(struct imufreq_aero_geometry *g)
 {
-	*out = NULL;
-	struct imufreq_aero_geometry *g = malloc(sizeof *g);
-	if (!g)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", path);
-	imufreq_aero_geometry_init(g);
-	int rc = parse(node, path ? path : "geometry", g, err);
-	if (rc) {
-		free(g);
-		return rc;
-	}
-	*out = g;
-	return IMUFREQ_OK;
+	memset(g, 0, sizeof *g);
+	g->nose.shape = IMUFREQ_AERO_NOSE_OGIVE;
+}
+
+int rocket_geometry_from_json(const cJSON *node, const char *path,
+                              struct imufreq_aero_geometry *out, struct imufreq_error *err)
+{
+	imufreq_aero_geometry_init(out);
+	return parse(node, path ? path : "geometry", out, err);
 }

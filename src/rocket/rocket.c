@@ -19,7 +19,7 @@
 
 #include "imufreq/eng.h"
 #include "imufreq/rocket.h"
-#include "rocket_internal.h"
+#include "geometry_json.h"
 #include "rocket_file.h"
 #include "json_internal.h"
 
@@ -55,12 +55,14 @@ struct imufreq_rocket {
 	double thrust_const, burn_time, total_impulse, prop_mass, nozzle_x;
 	int prop_given; /* motor.propellant_mass_kg was in the file */
 
-	struct table aero[ROCKET_COEFF_COUNT];
-	int aero_from_file[ROCKET_COEFF_COUNT];
-	unsigned aero_computed; /* bit c: table c installed by rocket_set_aero_table */
+	struct table aero[IMUFREQ_COEFF_COUNT];
+	int aero_from_file[IMUFREQ_COEFF_COUNT];
+	unsigned aero_computed; /* bit c: table c installed by imufreq_rocket_set_aero_table */
 	double cma_ref_x, fin_cant_rad;
 
-	cJSON *geometry;
+	int have_geometry;
+	struct imufreq_aero_geometry geometry;
+	char *source; /* file name for messages */
 	struct imufreq_launch_site launch;
 };
 
@@ -546,12 +548,12 @@ static int parse_aero(struct imufreq_rocket *r, const struct ctx *c, const cJSON
 	/* JSON key -> coefficient; cd_on/cd_off are the same numbers as ca_on/ca_off. */
 	static const struct {
 		const char *key;
-		enum rocket_coeff c;
+		enum imufreq_rocket_coeff c;
 	} map[] = {
-		{"cn_alpha", ROCKET_CN_ALPHA}, {"x_cp_m", ROCKET_X_CP}, {"cm_alpha", ROCKET_CM_ALPHA},
-		{"cm_q", ROCKET_CM_Q}, {"cm_alphadot", ROCKET_CM_ALPHADOT}, {"ca_on", ROCKET_CA_ON},
-		{"ca_off", ROCKET_CA_OFF}, {"cd_on", ROCKET_CA_ON}, {"cd_off", ROCKET_CA_OFF},
-		{"cl_p", ROCKET_CL_P}, {"cl_0", ROCKET_CL_0}, {"cl_delta", ROCKET_CL_DELTA},
+		{"cn_alpha", IMUFREQ_COEFF_CN_ALPHA}, {"x_cp_m", IMUFREQ_COEFF_X_CP}, {"cm_alpha", IMUFREQ_COEFF_CM_ALPHA},
+		{"cm_q", IMUFREQ_COEFF_CM_Q}, {"cm_alphadot", IMUFREQ_COEFF_CM_ALPHADOT}, {"ca_on", IMUFREQ_COEFF_CA_ON},
+		{"ca_off", IMUFREQ_COEFF_CA_OFF}, {"cd_on", IMUFREQ_COEFF_CA_ON}, {"cd_off", IMUFREQ_COEFF_CA_OFF},
+		{"cl_p", IMUFREQ_COEFF_CL_P}, {"cl_0", IMUFREQ_COEFF_CL_0}, {"cl_delta", IMUFREQ_COEFF_CL_DELTA},
 	};
 	static const char *const pairs[][2] = {
 		{"x_cp_m", "cm_alpha"}, {"ca_on", "cd_on"}, {"ca_off", "cd_off"},
@@ -584,18 +586,18 @@ static int parse_aero(struct imufreq_rocket *r, const struct ctx *c, const cJSON
 	    (st = get_num(c, j, "aero", "fin_cant_deg", 0, ANY, &cant_deg, &have_cant)))
 		return st;
 	r->fin_cant_rad = cant_deg * M_PI / 180.0;
-	int have_cma = r->aero_from_file[ROCKET_CM_ALPHA];
+	int have_cma = r->aero_from_file[IMUFREQ_COEFF_CM_ALPHA];
 	if (have_cma && !have_ref)
 		return fail(c, IMUFREQ_EFORMAT, "aero.cm_alpha_ref_x_m",
 		            "required with aero.cm_alpha (the point the moment is taken about)");
 	if (have_ref && !have_cma)
 		return fail(c, IMUFREQ_EFORMAT, "aero.cm_alpha_ref_x_m", "only used with aero.cm_alpha");
-	if (have_cma && !r->aero_from_file[ROCKET_CN_ALPHA])
+	if (have_cma && !r->aero_from_file[IMUFREQ_COEFF_CN_ALPHA])
 		return fail(c, IMUFREQ_EFORMAT, "aero.cm_alpha",
 		            "needs aero.cn_alpha to convert to a centre of pressure");
-	if (r->aero_from_file[ROCKET_CL_DELTA] && !have_cant)
+	if (r->aero_from_file[IMUFREQ_COEFF_CL_DELTA] && !have_cant)
 		return fail(c, IMUFREQ_EFORMAT, "aero.fin_cant_deg", "required with aero.cl_delta");
-	if (have_cant && !r->aero_from_file[ROCKET_CL_DELTA])
+	if (have_cant && !r->aero_from_file[IMUFREQ_COEFF_CL_DELTA])
 		return fail(c, IMUFREQ_EFORMAT, "aero.fin_cant_deg", "only used with aero.cl_delta");
 	r->has |= IMUFREQ_ROCKET_AERO;
 	return IMUFREQ_OK;
@@ -643,7 +645,7 @@ static int parse_launch(struct imufreq_rocket *r, const struct ctx *c, const cJS
 	return IMUFREQ_OK;
 }
 
-/* Checks across sections, after the geometry hook. */
+/* Checks across sections, after the geometry section. */
 static int check_consistency(struct imufreq_rocket *r, const struct ctx *c)
 {
 	if (r->mass_mode == MASS_ENDPOINTS && r->mb < r->m0) {
@@ -678,12 +680,12 @@ void imufreq_rocket_free(struct imufreq_rocket *r)
 	free(r->name);
 	for (int k = 0; k < MT_COUNT; k++)
 		table_free(&r->mt[k]);
-	for (int k = 0; k < ROCKET_COEFF_COUNT; k++)
+	for (int k = 0; k < IMUFREQ_COEFF_COUNT; k++)
 		table_free(&r->aero[k]);
 	free(r->thr_t);
 	free(r->thr_f);
 	free(r->thr_cum);
-	cJSON_Delete(r->geometry);
+	free(r->source);
 	free(r);
 }
 
@@ -744,7 +746,8 @@ int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t l
 		goto done;
 	}
 	r->name = dup_str(nm ? nm->valuestring : "");
-	if (r->name == NULL) {
+	r->source = dup_str(c.name);
+	if (r->name == NULL || r->source == NULL) {
 		st = nomem(&c);
 		goto done;
 	}
@@ -765,10 +768,15 @@ int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t l
 		          "required with aero (coefficients need S_ref and l_ref)");
 		goto done;
 	}
-	/* The aero module's geometry parser plugs in here (rocket_internal.h). */
-	if ((s = cJSON_GetObjectItemCaseSensitive(root, "geometry")) &&
-	    (st = rocket_geometry_hook(r, s, c.name, err)))
-		goto done;
+	/* The geometry is read here; coefficients from it are aero's (imufreq_aero_rocket_tables). */
+	if ((s = cJSON_GetObjectItemCaseSensitive(root, "geometry"))) {
+		if ((st = rocket_geometry_from_json(s, "geometry", &r->geometry, err))) {
+			imufreq_error_prefix(err, "%s: ", c.name);
+			goto done;
+		}
+		r->have_geometry = 1;
+		r->has |= IMUFREQ_ROCKET_GEOMETRY;
+	}
 	if ((st = check_consistency(r, &c)))
 		goto done;
 	*out = r;
@@ -954,23 +962,23 @@ void imufreq_rocket_aero(const struct imufreq_rocket *r, double mach,
                          struct imufreq_aero_coeffs *out)
 {
 	out->mach = mach;
-	out->cn_alpha = table_eval(&r->aero[ROCKET_CN_ALPHA], mach);
-	if (r->aero[ROCKET_CM_ALPHA].n > 0) {
+	out->cn_alpha = table_eval(&r->aero[IMUFREQ_COEFF_CN_ALPHA], mach);
+	if (r->aero[IMUFREQ_COEFF_CM_ALPHA].n > 0) {
 		/* Cm_ref = -CN_alpha (x_cp - x_ref) / l  =>  x_cp = x_ref - Cm_ref l / CN_alpha. */
-		double cm = table_eval(&r->aero[ROCKET_CM_ALPHA], mach);
+		double cm = table_eval(&r->aero[IMUFREQ_COEFF_CM_ALPHA], mach);
 		out->x_cp_m = r->cma_ref_x - cm * r->ref.l_m / out->cn_alpha;
 	} else {
-		out->x_cp_m = table_eval(&r->aero[ROCKET_X_CP], mach);
+		out->x_cp_m = table_eval(&r->aero[IMUFREQ_COEFF_X_CP], mach);
 	}
-	out->cm_q = table_eval(&r->aero[ROCKET_CM_Q], mach);
-	out->cm_alphadot = table_eval(&r->aero[ROCKET_CM_ALPHADOT], mach);
-	out->ca_on = table_eval(&r->aero[ROCKET_CA_ON], mach);
-	out->ca_off = table_eval(&r->aero[ROCKET_CA_OFF], mach);
-	out->cl_p = table_eval(&r->aero[ROCKET_CL_P], mach);
-	if (r->aero[ROCKET_CL_DELTA].n > 0)
-		out->cl_0 = table_eval(&r->aero[ROCKET_CL_DELTA], mach) * r->fin_cant_rad;
+	out->cm_q = table_eval(&r->aero[IMUFREQ_COEFF_CM_Q], mach);
+	out->cm_alphadot = table_eval(&r->aero[IMUFREQ_COEFF_CM_ALPHADOT], mach);
+	out->ca_on = table_eval(&r->aero[IMUFREQ_COEFF_CA_ON], mach);
+	out->ca_off = table_eval(&r->aero[IMUFREQ_COEFF_CA_OFF], mach);
+	out->cl_p = table_eval(&r->aero[IMUFREQ_COEFF_CL_P], mach);
+	if (r->aero[IMUFREQ_COEFF_CL_DELTA].n > 0)
+		out->cl_0 = table_eval(&r->aero[IMUFREQ_COEFF_CL_DELTA], mach) * r->fin_cant_rad;
 	else
-		out->cl_0 = table_eval(&r->aero[ROCKET_CL_0], mach);
+		out->cl_0 = table_eval(&r->aero[IMUFREQ_COEFF_CL_0], mach);
 }
 
 void imufreq_rocket_launch(const struct imufreq_rocket *r, struct imufreq_launch_site *out)
@@ -978,19 +986,20 @@ void imufreq_rocket_launch(const struct imufreq_rocket *r, struct imufreq_launch
 	*out = r->launch;
 }
 
-/* ---- internal interface for the geometry (aero) module ---- */
+/* ---- tables computed elsewhere (aero, from the geometry) ---- */
 
-int rocket_set_aero_table(struct imufreq_rocket *r, enum rocket_coeff c, const double *mach,
-                          const double *val, size_t n, struct imufreq_error *err)
+int imufreq_rocket_set_aero_table(struct imufreq_rocket *r, enum imufreq_rocket_coeff c,
+                                  const double *mach, const double *val, size_t n,
+                                  struct imufreq_error *err)
 {
-	if ((unsigned)c >= ROCKET_COEFF_COUNT || n < 1 || n > ROCKET_MAX_TABLE)
+	if ((unsigned)c >= IMUFREQ_COEFF_COUNT || n < 1 || n > ROCKET_MAX_TABLE)
 		return imufreq_error_set(err, IMUFREQ_EINVAL, "rocket_set_aero_table: bad arguments");
 	if (r->aero_from_file[c] || r->aero[c].n > 0)
 		return IMUFREQ_OK;
-	if ((c == ROCKET_X_CP && r->aero[ROCKET_CM_ALPHA].n > 0) ||
-	    (c == ROCKET_CM_ALPHA && r->aero[ROCKET_X_CP].n > 0) ||
-	    (c == ROCKET_CL_0 && r->aero[ROCKET_CL_DELTA].n > 0) ||
-	    (c == ROCKET_CL_DELTA && r->aero[ROCKET_CL_0].n > 0))
+	if ((c == IMUFREQ_COEFF_X_CP && r->aero[IMUFREQ_COEFF_CM_ALPHA].n > 0) ||
+	    (c == IMUFREQ_COEFF_CM_ALPHA && r->aero[IMUFREQ_COEFF_X_CP].n > 0) ||
+	    (c == IMUFREQ_COEFF_CL_0 && r->aero[IMUFREQ_COEFF_CL_DELTA].n > 0) ||
+	    (c == IMUFREQ_COEFF_CL_DELTA && r->aero[IMUFREQ_COEFF_CL_0].n > 0))
 		return IMUFREQ_OK;
 	for (size_t i = 1; i < n; i++)
 		if (!(mach[i] > mach[i - 1]))
@@ -1014,24 +1023,17 @@ int rocket_set_aero_table(struct imufreq_rocket *r, enum rocket_coeff c, const d
 	return IMUFREQ_OK;
 }
 
-unsigned rocket_aero_computed(const struct imufreq_rocket *r)
+unsigned imufreq_rocket_aero_computed(const struct imufreq_rocket *r)
 {
 	return r->aero_computed;
 }
 
-int rocket_keep_geometry(struct imufreq_rocket *r, const cJSON *geometry,
-                         struct imufreq_error *err)
+const struct imufreq_aero_geometry *imufreq_rocket_geometry(const struct imufreq_rocket *r)
 {
-	cJSON *d = cJSON_Duplicate(geometry, 1);
-	if (d == NULL)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	cJSON_Delete(r->geometry);
-	r->geometry = d;
-	r->has |= IMUFREQ_ROCKET_GEOMETRY;
-	return IMUFREQ_OK;
+	return r->have_geometry ? &r->geometry : NULL;
 }
 
-const cJSON *rocket_geometry_json(const struct imufreq_rocket *r)
+const char *imufreq_rocket_source(const struct imufreq_rocket *r)
 {
-	return r->geometry;
+	return r->source;
 }

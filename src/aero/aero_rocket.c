@@ -1,7 +1,8 @@
 /*
- * rocket_geometry.c: the rocket file's "geometry" section (rocket_geometry_hook, see
- * rocket_internal.h): parse it (geometry_json.c), keep it, and compute the coefficient tables
- * the file's "aero" section does not give.
+ * aero_rocket.c: aerodynamics of a rocket file: validate its geometry section and compute
+ * from it the coefficient tables the file's "aero" section does not give, installed in the
+ * rocket with imufreq_rocket_set_aero_table(). Calls go one way, aero -> rocket: the rocket
+ * reader (src/rocket/) reads the geometry and knows nothing of aerodynamics.
  *
  * Moment reference: one table cannot follow the CG as propellant burns, and the rocket
  * file's cm_q / cm_alphadot are "about the CG". The tables are computed about the CG after
@@ -15,26 +16,25 @@
 
 #include <gsl/gsl_math.h>
 
-#include "geometry_json.h"
 #include "imufreq/aero.h"
 #include "imufreq/atmosphere.h"
-#include "rocket_internal.h"
+#include "imufreq/rocket.h"
 
 #define GRID_N 83 /* 0 to 4 by 0.05, then 4.5 and 5 */
 
 static const struct {
-	enum rocket_coeff c;
+	enum imufreq_rocket_coeff c;
 	unsigned bit;
 	const char *name;
 } coeff_map[] = {
-	{ROCKET_CN_ALPHA, IMUFREQ_AERO_CN_ALPHA, "cn_alpha"},
-	{ROCKET_X_CP, IMUFREQ_AERO_X_CP, "x_cp_m"},
-	{ROCKET_CM_Q, IMUFREQ_AERO_CM_Q, "cm_q"},
-	{ROCKET_CM_ALPHADOT, IMUFREQ_AERO_CM_ALPHADOT, "cm_alphadot"},
-	{ROCKET_CA_ON, IMUFREQ_AERO_CA_ON, "ca_on"},
-	{ROCKET_CA_OFF, IMUFREQ_AERO_CA_OFF, "ca_off"},
-	{ROCKET_CL_P, IMUFREQ_AERO_CL_P, "cl_p"},
-	{ROCKET_CL_0, IMUFREQ_AERO_CL_0, "cl_0"},
+	{IMUFREQ_COEFF_CN_ALPHA, IMUFREQ_AERO_CN_ALPHA, "cn_alpha"},
+	{IMUFREQ_COEFF_X_CP, IMUFREQ_AERO_X_CP, "x_cp_m"},
+	{IMUFREQ_COEFF_CM_Q, IMUFREQ_AERO_CM_Q, "cm_q"},
+	{IMUFREQ_COEFF_CM_ALPHADOT, IMUFREQ_AERO_CM_ALPHADOT, "cm_alphadot"},
+	{IMUFREQ_COEFF_CA_ON, IMUFREQ_AERO_CA_ON, "ca_on"},
+	{IMUFREQ_COEFF_CA_OFF, IMUFREQ_AERO_CA_OFF, "ca_off"},
+	{IMUFREQ_COEFF_CL_P, IMUFREQ_AERO_CL_P, "cl_p"},
+	{IMUFREQ_COEFF_CL_0, IMUFREQ_AERO_CL_0, "cl_0"},
 };
 #define NMAP (sizeof coeff_map / sizeof coeff_map[0])
 
@@ -62,15 +62,14 @@ void imufreq_aero_rocket_conditions(const struct imufreq_rocket *r,
 int imufreq_aero_rocket_geometry(const struct imufreq_rocket *r,
                                  struct imufreq_aero_geometry *out, struct imufreq_error *err)
 {
-	const cJSON *node = rocket_geometry_json(r);
-	if (!node)
+	const struct imufreq_aero_geometry *g = imufreq_rocket_geometry(r);
+	if (!g)
 		return imufreq_error_set(err, IMUFREQ_ENODATA, "no geometry section");
-	struct imufreq_aero_geometry *g;
-	int rc = aero_geometry_from_json(node, "geometry", &g, err);
+	/* Range and consistency checks name fields relative to the geometry. */
+	int rc = imufreq_aero_geometry_check(g, err);
 	if (rc)
-		return rc;
+		return imufreq_error_prefix(err, "geometry.");
 	*out = *g;
-	free(g);
 	return IMUFREQ_OK;
 }
 
@@ -107,7 +106,7 @@ int imufreq_aero_rocket_at(const struct imufreq_rocket *r, double mach, double x
 
 unsigned imufreq_aero_rocket_computed(const struct imufreq_rocket *r)
 {
-	unsigned raw = rocket_aero_computed(r), bits = 0;
+	unsigned raw = imufreq_rocket_aero_computed(r), bits = 0;
 	for (size_t i = 0; i < NMAP; i++)
 		if (raw & (1u << coeff_map[i].c))
 			bits |= coeff_map[i].bit;
@@ -142,17 +141,21 @@ void imufreq_aero_rocket_describe(const struct imufreq_rocket *r, char *buf, siz
 	}
 }
 
-int rocket_geometry_hook(struct imufreq_rocket *r, const cJSON *geometry, const char *name,
-                         struct imufreq_error *err)
+int imufreq_aero_rocket_tables(struct imufreq_rocket *r, struct imufreq_error *err)
 {
-	struct imufreq_aero_geometry *g = NULL;
+	if (!imufreq_rocket_geometry(r))
+		return IMUFREQ_OK;
+	const char *name = imufreq_rocket_source(r);
+	struct imufreq_aero_geometry *g = malloc(sizeof *g);
 	struct imufreq_aero_result *res = NULL;
 	double *mach = NULL, *val = NULL;
-	int rc = aero_geometry_from_json(geometry, "geometry", &g, err);
-	if (rc)
-		return imufreq_error_prefix(err, "%s: ", name);
-	if ((rc = rocket_keep_geometry(r, geometry, err)))
+	if (!g)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: geometry: out of memory", name);
+	int rc = imufreq_aero_rocket_geometry(r, g, err);
+	if (rc) {
+		imufreq_error_prefix(err, "%s: ", name);
 		goto out;
+	}
 
 	struct imufreq_aero_conditions c;
 	imufreq_aero_rocket_conditions(r, &c);
@@ -181,24 +184,24 @@ int rocket_geometry_hook(struct imufreq_rocket *r, const cJSON *geometry, const 
 		for (size_t i = 0; i < GRID_N; i++)
 			imufreq_aero_rescale(&res[i], ref.s_m2, ref.l_m);
 	for (size_t k = 0; k < NMAP; k++) {
-		enum rocket_coeff cc = coeff_map[k].c;
-		if (!have_cg && (cc == ROCKET_CM_Q || cc == ROCKET_CM_ALPHADOT))
+		enum imufreq_rocket_coeff cc = coeff_map[k].c;
+		if (!have_cg && (cc == IMUFREQ_COEFF_CM_Q || cc == IMUFREQ_COEFF_CM_ALPHADOT))
 			continue;
 		for (size_t i = 0; i < GRID_N; i++) {
 			const struct imufreq_aero_result *o = &res[i];
 			switch (cc) {
-			case ROCKET_CN_ALPHA: val[i] = o->cn_alpha; break;
-			case ROCKET_X_CP: val[i] = o->x_cp_m; break;
-			case ROCKET_CM_Q: val[i] = o->cm_q; break;
-			case ROCKET_CM_ALPHADOT: val[i] = o->cm_alphadot; break;
-			case ROCKET_CA_ON: val[i] = o->ca_on; break;
-			case ROCKET_CA_OFF: val[i] = o->ca_off; break;
-			case ROCKET_CL_P: val[i] = o->cl_p; break;
-			case ROCKET_CL_0: val[i] = o->cl_0; break;
+			case IMUFREQ_COEFF_CN_ALPHA: val[i] = o->cn_alpha; break;
+			case IMUFREQ_COEFF_X_CP: val[i] = o->x_cp_m; break;
+			case IMUFREQ_COEFF_CM_Q: val[i] = o->cm_q; break;
+			case IMUFREQ_COEFF_CM_ALPHADOT: val[i] = o->cm_alphadot; break;
+			case IMUFREQ_COEFF_CA_ON: val[i] = o->ca_on; break;
+			case IMUFREQ_COEFF_CA_OFF: val[i] = o->ca_off; break;
+			case IMUFREQ_COEFF_CL_P: val[i] = o->cl_p; break;
+			case IMUFREQ_COEFF_CL_0: val[i] = o->cl_0; break;
 			default: val[i] = NAN;
 			}
 		}
-		if ((rc = rocket_set_aero_table(r, cc, mach, val, GRID_N, err))) {
+		if ((rc = imufreq_rocket_set_aero_table(r, cc, mach, val, GRID_N, err))) {
 			imufreq_error_prefix(err, "%s: geometry: %s: ", name, coeff_map[k].name);
 			goto out;
 		}
@@ -208,5 +211,27 @@ out:
 	free(res);
 	free(mach);
 	free(val);
+	return rc;
+}
+
+int imufreq_aero_rocket_load(struct imufreq_rocket **out, const char *path,
+                             struct imufreq_error *err)
+{
+	int rc = imufreq_rocket_load(out, path, err);
+	if (!rc && (rc = imufreq_aero_rocket_tables(*out, err))) {
+		imufreq_rocket_free(*out);
+		*out = NULL;
+	}
+	return rc;
+}
+
+int imufreq_aero_rocket_parse(struct imufreq_rocket **out, const char *text, size_t len,
+                              const char *name, const char *dir, struct imufreq_error *err)
+{
+	int rc = imufreq_rocket_parse(out, text, len, name, dir, err);
+	if (!rc && (rc = imufreq_aero_rocket_tables(*out, err))) {
+		imufreq_rocket_free(*out);
+		*out = NULL;
+	}
 	return rc;
 }
