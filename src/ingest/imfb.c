@@ -314,15 +314,10 @@ static int parse_channel(struct reader *r, struct cursor *c, unsigned i, int *se
 	return IMUFREQ_OK;
 }
 
-static int read_header(struct reader *r, struct imufreq_error *err)
+/* The 16 fixed bytes: magic, version, flags, header length (returned in *hlen). */
+static int check_fixed(const struct src *in, const uint8_t *p, size_t got, uint32_t *hlen,
+                       struct imufreq_error *err)
 {
-	struct src *in = &r->src;
-	const uint8_t *p;
-	size_t got;
-	uint8_t fixed[16];
-	int rc = src_get(in, 16, &p, &got, err);
-	if (rc)
-		return rc;
 	if (got > 0 && got < IMUFREQ_IMFB_MAGIC_LEN && memcmp(p, IMUFREQ_IMFB_MAGIC, got) == 0)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %zu: file ends inside the magic number", in->name,
@@ -334,9 +329,8 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %zu: file ends inside the 16-byte file header",
 		                         in->name, got);
-	memcpy(fixed, p, 16);
-	unsigned version = get_le16(fixed + 8), flags = get_le16(fixed + 10);
-	uint32_t hlen = get_le32(fixed + 12);
+	unsigned version = get_le16(p + 8), flags = get_le16(p + 10);
+	*hlen = get_le32(p + 12);
 	if (version != IMUFREQ_IMFB_VERSION)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 8: format version %u is not supported (this "
@@ -345,11 +339,21 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 	if (flags)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 10: unknown header flags 0x%04x", in->name, flags);
-	if (hlen > HEADER_MAX)
+	if (*hlen > HEADER_MAX)
 		return imufreq_error_set(err, IMUFREQ_ELIMIT,
 		                         "%s: byte 12: header length %lu exceeds the limit of %u bytes",
-		                         in->name, (unsigned long)hlen, HEADER_MAX);
-	if ((rc = src_get(in, (size_t)hlen + 4, &p, &got, err)))
+		                         in->name, (unsigned long)*hlen, HEADER_MAX);
+	return IMUFREQ_OK;
+}
+
+/* The header body and its CRC (over the fixed bytes too): *body holds hlen bytes. */
+static int read_body(struct src *in, const uint8_t fixed[16], uint32_t hlen,
+                     const uint8_t **body, struct imufreq_error *err)
+{
+	const uint8_t *p;
+	size_t got;
+	int rc = src_get(in, (size_t)hlen + 4, &p, &got, err);
+	if (rc)
 		return rc;
 	if (got < (size_t)hlen + 4)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
@@ -365,28 +369,115 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 		                         "0x%08lx, computed 0x%08lx): the header is damaged",
 		                         in->name, (unsigned long)(16 + hlen + 3),
 		                         (unsigned long)stored, (unsigned long)crc);
+	*body = p;
+	return IMUFREQ_OK;
+}
 
-	struct cursor c = {.p = p, .n = hlen, .base = 16, .name = in->name, .err = err};
-	uint32_t n_ch = 0, brows = 0;
-	unsigned n_meta = 0;
-	if ((rc = cur_u32(&c, "channel count", &n_ch)) ||
-	    (rc = cur_u32(&c, "block rows", &brows)) ||
-	    (rc = cur_u64(&c, "row count", &r->announced)) ||
-	    (rc = cur_u16(&c, "metadata count", &n_meta)))
+/* The counts at the start of the body: channels, rows per block, rows, metadata. */
+static int read_counts(struct reader *r, struct cursor *c, uint32_t *n_ch, unsigned *n_meta,
+                       struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	uint32_t brows = 0;
+	int rc;
+	if ((rc = cur_u32(c, "channel count", n_ch)) ||
+	    (rc = cur_u32(c, "block rows", &brows)) ||
+	    (rc = cur_u64(c, "row count", &r->announced)) ||
+	    (rc = cur_u16(c, "metadata count", n_meta)))
 		return rc;
-	if (n_ch == 0 || n_ch > CHANNELS_MAX)
-		return imufreq_error_set(err, n_ch ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
-		                         "%s: byte 16: %lu channels (must be 1 to %u)", in->name,
-		                         (unsigned long)n_ch, CHANNELS_MAX);
+	if (*n_ch == 0 || *n_ch > CHANNELS_MAX)
+		return imufreq_error_set(err, *n_ch ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
+		                         "%s: byte 16: %lu channels (must be 1 to %u)", nm,
+		                         (unsigned long)*n_ch, CHANNELS_MAX);
 	if (brows == 0 || brows > BLOCK_ROWS_MAX)
 		return imufreq_error_set(err, brows ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
-		                         "%s: byte 20: %lu rows per block (must be 1 to %u)", in->name,
+		                         "%s: byte 20: %lu rows per block (must be 1 to %u)", nm,
 		                         (unsigned long)brows, BLOCK_ROWS_MAX);
-	if (n_meta > META_MAX)
+	if (*n_meta > META_MAX)
 		return imufreq_error_set(err, IMUFREQ_ELIMIT,
-		                         "%s: byte 32: %u metadata entries (limit %u)", in->name,
-		                         n_meta, META_MAX);
+		                         "%s: byte 32: %u metadata entries (limit %u)", nm, *n_meta,
+		                         META_MAX);
 	r->block_rows = brows;
+	return IMUFREQ_OK;
+}
+
+/* The channel table: exactly the rest of the body, with one 'time' channel. */
+static int read_channels(struct reader *r, struct cursor *c, uint32_t n_ch,
+                         struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	r->ch = calloc(n_ch, sizeof *r->ch);
+	if (!r->ch)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", nm);
+	r->n_ch = n_ch;
+	int seen[IMUFREQ_CH_COUNT + 1] = {0};
+	int rc;
+	for (unsigned i = 0; i < n_ch; i++)
+		if ((rc = parse_channel(r, c, i, seen, err)))
+			return rc;
+	if (c->pos != c->n)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: %lu unexpected bytes at the end of the header",
+		                         nm, (unsigned long long)(c->base + c->pos),
+		                         (unsigned long)(c->n - c->pos));
+	if (!seen[IMUFREQ_CH_COUNT])
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: the channel table has no 'time'",
+		                         nm);
+	for (unsigned i = 0; i < n_ch; i++) {
+		r->ch[i].byte_off = r->row_bytes;
+		r->row_bytes += type_size[r->ch[i].type]; /* <= 256 * 8: no overflow */
+	}
+	return IMUFREQ_OK;
+}
+
+/* The series the blocks fill: its channels, then the file's metadata. */
+static int make_series(struct reader *r, char *(*meta)[2], unsigned n_meta,
+                       struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	r->s = imufreq_series_alloc(nm);
+	if (!r->s)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", nm);
+	int rc;
+	for (unsigned i = 0; i < r->n_ch; i++) {
+		struct chan *ch = &r->ch[i];
+		if (ch->target >= 0) {
+			rc = imufreq_series_add_channel(r->s, ch->target, ch->column[0] ? ch->column : NULL,
+			                                ch->source_unit[0] ? ch->source_unit : NULL, err);
+			if (rc)
+				return rc;
+		} else if (ch->target == -1) {
+			imufreq_series_warn(r->s, 0, "channel '%s' is not an imufreq channel; ignored",
+			                    ch->name);
+		}
+	}
+	if ((rc = imufreq_series_set_meta(r->s, "format", "imfb", err)))
+		return rc;
+	for (unsigned i = 0; i < n_meta; i++)
+		if ((rc = imufreq_series_set_meta(r->s, meta[i][0], meta[i][1], err)))
+			return rc;
+	return IMUFREQ_OK;
+}
+
+static int read_header(struct reader *r, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const uint8_t *p;
+	size_t got;
+	uint8_t fixed[16];
+	uint32_t hlen = 0;
+	int rc = src_get(in, 16, &p, &got, err);
+	if (rc || (rc = check_fixed(in, p, got, &hlen, err)))
+		return rc;
+	memcpy(fixed, p, 16);
+	if ((rc = read_body(in, fixed, hlen, &p, err)))
+		return rc;
+
+	struct cursor c = {.p = p, .n = hlen, .base = 16, .name = in->name, .err = err};
+	uint32_t n_ch = 0;
+	unsigned n_meta = 0;
+	if ((rc = read_counts(r, &c, &n_ch, &n_meta, err)))
+		return rc;
 	/* Metadata goes straight into the series, which needs its channels first: keep it. */
 	char *(*meta)[2] = n_meta ? calloc(n_meta, sizeof *meta) : NULL;
 	if (n_meta && !meta)
@@ -400,56 +491,9 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 			goto out;
 		}
 	}
-	r->ch = calloc(n_ch, sizeof *r->ch);
-	if (!r->ch) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", in->name);
+	if ((rc = read_channels(r, &c, n_ch, err)))
 		goto out;
-	}
-	r->n_ch = n_ch;
-	int seen[IMUFREQ_CH_COUNT + 1] = {0};
-	for (unsigned i = 0; i < n_ch; i++)
-		if ((rc = parse_channel(r, &c, i, seen, err)))
-			goto out;
-	if (c.pos != c.n) {
-		rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
-		                       "%s: byte %llu: %lu unexpected bytes at the end of the header",
-		                       in->name, (unsigned long long)(c.base + c.pos),
-		                       (unsigned long)(c.n - c.pos));
-		goto out;
-	}
-	if (!seen[IMUFREQ_CH_COUNT]) {
-		rc = imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: the channel table has no 'time'",
-		                       in->name);
-		goto out;
-	}
-	for (unsigned i = 0; i < n_ch; i++) {
-		r->ch[i].byte_off = r->row_bytes;
-		r->row_bytes += type_size[r->ch[i].type]; /* <= 256 * 8: no overflow */
-	}
-
-	r->s = imufreq_series_alloc(in->name);
-	if (!r->s) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", in->name);
-		goto out;
-	}
-	for (unsigned i = 0; i < n_ch; i++) {
-		struct chan *ch = &r->ch[i];
-		if (ch->target >= 0) {
-			rc = imufreq_series_add_channel(r->s, ch->target, ch->column[0] ? ch->column : NULL,
-			                                ch->source_unit[0] ? ch->source_unit : NULL, err);
-			if (rc)
-				goto out;
-		} else if (ch->target == -1) {
-			imufreq_series_warn(r->s, 0, "channel '%s' is not an imufreq channel; ignored",
-			                    ch->name);
-		}
-	}
-	if ((rc = imufreq_series_set_meta(r->s, "format", "imfb", err)))
-		goto out;
-	for (unsigned i = 0; i < n_meta; i++)
-		if ((rc = imufreq_series_set_meta(r->s, meta[i][0], meta[i][1], err)))
-			goto out;
-	rc = IMUFREQ_OK;
+	rc = make_series(r, meta, n_meta, err);
 out:
 	for (unsigned i = 0; i < n_read; i++) {
 		free(meta[i][0]);
@@ -557,12 +601,110 @@ static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
 	return check_time(r, rows, n, err);
 }
 
+/*
+ * The end block at byte at (head already read): its CRC, its row count, nothing after it.
+ * A file cut inside it keeps the rows before, with a warning, unless there are none.
+ */
+static int read_end_block(struct reader *r, const uint8_t head[BLOCK_HEAD], uint64_t at,
+                          uint32_t k, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const char *nm = in->name;
+	size_t rows = imufreq_series_rows(r->s);
+	const uint8_t *p;
+	size_t got;
+	int rc = src_get(in, END_BLOCK - BLOCK_HEAD, &p, &got, err);
+	if (rc)
+		return rc;
+	if (got < END_BLOCK - BLOCK_HEAD && k == 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: file cut inside the end block, "
+		                         "after no data block: no rows to read",
+		                         nm, (unsigned long long)at);
+	if (got < END_BLOCK - BLOCK_HEAD) {
+		imufreq_series_warn(r->s, 0, "byte %llu: file cut inside the end block",
+		                    (unsigned long long)at);
+		return IMUFREQ_OK;
+	}
+	uint32_t crc = (uint32_t)imufreq_crc32(0, head, BLOCK_HEAD);
+	uint32_t stored = get_le32(p);
+	if (crc != stored)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: end block: checksum mismatch "
+		                         "(stored 0x%08lx, computed 0x%08lx)",
+		                         nm, (unsigned long long)at, (unsigned long)stored,
+		                         (unsigned long)crc);
+	uint64_t total = get_le64(head + 8);
+	if (total != rows)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: end block counts %llu rows, the "
+		                         "blocks hold %zu",
+		                         nm, (unsigned long long)at, (unsigned long long)total, rows);
+	uint64_t end = in->off;
+	if ((rc = src_get(in, 1, &p, &got, err)))
+		return rc;
+	if (got)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: byte %llu: data after the end block",
+		                         nm, (unsigned long long)end);
+	if (r->announced != ROWS_UNKNOWN && r->announced != rows)
+		imufreq_series_warn(r->s, 0, "header announces %llu rows, file has %zu",
+		                    (unsigned long long)r->announced, rows);
+	return IMUFREQ_OK;
+}
+
+/*
+ * The payload of data block k (n rows) at byte at: a file cut inside it keeps the blocks
+ * before, with a warning (*cut set), unless it is block 0; a whole one is checked and
+ * decoded.
+ */
+static int read_payload(struct reader *r, const uint8_t head[BLOCK_HEAD], uint64_t at,
+                        uint32_t k, uint32_t n, int *cut, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const char *nm = in->name;
+	size_t rows = imufreq_series_rows(r->s);
+	const uint8_t *p;
+	size_t got;
+	/* n <= 2^20 and row_bytes <= 2048: the product fits in 32 bits plus change. */
+	size_t need = (size_t)n * r->row_bytes + 4;
+	int rc = src_get(in, need, &p, &got, err);
+	if (rc)
+		return rc;
+	if (got < need && k == 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: file cut inside block 0 (%zu of %zu "
+		                         "bytes present): no whole block to read",
+		                         nm, (unsigned long long)at, got + BLOCK_HEAD,
+		                         need + BLOCK_HEAD);
+	if (got < need) {
+		imufreq_series_warn(r->s, 0,
+		                    "byte %llu: file cut inside block %lu (%zu of %zu bytes "
+		                    "present): its %lu rows were not read; read %zu rows from "
+		                    "%lu whole blocks",
+		                    (unsigned long long)at, (unsigned long)k, got + BLOCK_HEAD,
+		                    need + BLOCK_HEAD, (unsigned long)n, rows, (unsigned long)k);
+		*cut = 1;
+		return IMUFREQ_OK;
+	}
+	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, head, BLOCK_HEAD), p, need - 4);
+	uint32_t stored = get_le32(p + need - 4);
+	if (crc != stored)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: block %lu (rows %zu-%zu): checksum "
+		                         "mismatch (stored 0x%08lx, computed 0x%08lx): the block "
+		                         "is damaged",
+		                         nm, (unsigned long long)at, (unsigned long)k, rows,
+		                         rows + n - 1, (unsigned long)stored, (unsigned long)crc);
+	r->block_at = at;
+	r->block_index = k;
+	return decode_block(r, p, n, err);
+}
+
 static int read_blocks(struct reader *r, struct imufreq_error *err)
 {
 	struct src *in = &r->src;
 	const char *nm = in->name;
-	uint32_t k = 0;
-	for (;; k++) {
+	for (uint32_t k = 0;; k++) {
 		uint64_t at = in->off;
 		size_t rows = imufreq_series_rows(r->s);
 		const uint8_t *p;
@@ -610,46 +752,8 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "missing or damaged)",
 			                         nm, (unsigned long long)at, (unsigned long)k,
 			                         (unsigned long)index);
-		if (memcmp(head, "IMEN", 4) == 0) {
-			if ((rc = src_get(in, END_BLOCK - BLOCK_HEAD, &p, &got, err)))
-				return rc;
-			if (got < END_BLOCK - BLOCK_HEAD && k == 0)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: file cut inside the end block, "
-				                         "after no data block: no rows to read",
-				                         nm, (unsigned long long)at);
-			if (got < END_BLOCK - BLOCK_HEAD) {
-				imufreq_series_warn(r->s, 0, "byte %llu: file cut inside the end block",
-				                    (unsigned long long)at);
-				return IMUFREQ_OK;
-			}
-			uint32_t crc = (uint32_t)imufreq_crc32(0, head, BLOCK_HEAD);
-			uint32_t stored = get_le32(p);
-			if (crc != stored)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: end block: checksum mismatch "
-				                         "(stored 0x%08lx, computed 0x%08lx)",
-				                         nm, (unsigned long long)at, (unsigned long)stored,
-				                         (unsigned long)crc);
-			uint64_t total = get_le64(head + 8);
-			if (total != rows)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: end block counts %llu rows, the "
-				                         "blocks hold %zu",
-				                         nm, (unsigned long long)at,
-				                         (unsigned long long)total, rows);
-			uint64_t end = in->off;
-			if ((rc = src_get(in, 1, &p, &got, err)))
-				return rc;
-			if (got)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: data after the end block", nm,
-				                         (unsigned long long)end);
-			if (r->announced != ROWS_UNKNOWN && r->announced != rows)
-				imufreq_series_warn(r->s, 0, "header announces %llu rows, file has %zu",
-				                    (unsigned long long)r->announced, rows);
-			return IMUFREQ_OK;
-		}
+		if (memcmp(head, "IMEN", 4) == 0)
+			return read_end_block(r, head, at, k, err);
 		uint32_t n = get_le32(head + 8), reserved = get_le32(head + 12);
 		if (n == 0 || n > r->block_rows || reserved)
 			return imufreq_error_set(err, IMUFREQ_EFORMAT,
@@ -657,37 +761,8 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "reserved 0)",
 			                         nm, (unsigned long long)at, (unsigned long)k,
 			                         (unsigned long)n, (unsigned long)r->block_rows);
-		/* n <= 2^20 and row_bytes <= 2048: the product fits in 32 bits plus change. */
-		size_t need = (size_t)n * r->row_bytes + 4;
-		if ((rc = src_get(in, need, &p, &got, err)))
-			return rc;
-		if (got < need && k == 0)
-			return imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                         "%s: byte %llu: file cut inside block 0 (%zu of %zu "
-			                         "bytes present): no whole block to read",
-			                         nm, (unsigned long long)at, got + BLOCK_HEAD,
-			                         need + BLOCK_HEAD);
-		if (got < need) {
-			imufreq_series_warn(r->s, 0,
-			                    "byte %llu: file cut inside block %lu (%zu of %zu bytes "
-			                    "present): its %lu rows were not read; read %zu rows from "
-			                    "%lu whole blocks",
-			                    (unsigned long long)at, (unsigned long)k, got + BLOCK_HEAD,
-			                    need + BLOCK_HEAD, (unsigned long)n, rows, (unsigned long)k);
-			return IMUFREQ_OK;
-		}
-		uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, head, BLOCK_HEAD), p, need - 4);
-		uint32_t stored = get_le32(p + need - 4);
-		if (crc != stored)
-			return imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                         "%s: byte %llu: block %lu (rows %zu-%zu): checksum "
-			                         "mismatch (stored 0x%08lx, computed 0x%08lx): the block "
-			                         "is damaged",
-			                         nm, (unsigned long long)at, (unsigned long)k, rows,
-			                         rows + n - 1, (unsigned long)stored, (unsigned long)crc);
-		r->block_at = at;
-		r->block_index = k;
-		if ((rc = decode_block(r, p, n, err)))
+		int cut = 0;
+		if ((rc = read_payload(r, head, at, k, n, &cut, err)) || cut)
 			return rc;
 	}
 }

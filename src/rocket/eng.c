@@ -80,6 +80,129 @@ static int push(struct imufreq_eng *e, size_t *cap, double t, double f)
 	return 0;
 }
 
+/* A line holds at most this many fields that matter (the header has ENG_HEADER_FIELDS). */
+#define ENG_MAX_FIELDS 8
+#define ENG_HEADER_FIELDS 7
+/* Bytes of an offending field quoted in a message. */
+#define ENG_QUOTE_MAX 40
+
+/* One line cut into whitespace-separated fields (comments after ';' removed). */
+struct eng_line {
+	const char *tok[ENG_MAX_FIELDS];
+	size_t tl[ENG_MAX_FIELDS];
+	size_t nt; /* fields found, possibly more than ENG_MAX_FIELDS */
+};
+
+static void split_fields(const char *cur, const char *le, struct eng_line *l)
+{
+	const char *semi = memchr(cur, ';', (size_t)(le - cur));
+	if (semi)
+		le = semi;
+	l->nt = 0;
+	for (;;) {
+		const char *s;
+		size_t n = token(&cur, le, &s);
+		if (n == 0)
+			break;
+		if (l->nt < ENG_MAX_FIELDS) {
+			l->tok[l->nt] = s;
+			l->tl[l->nt] = n;
+		}
+		l->nt++;
+	}
+}
+
+static int quote_len(size_t n)
+{
+	return (int)(n > ENG_QUOTE_MAX ? ENG_QUOTE_MAX : n);
+}
+
+/* The motor header: name diameter_mm length_mm delays propellant_kg total_kg manufacturer. */
+static int parse_header(struct imufreq_eng *e, const struct eng_line *l, const char *name,
+                        long line, struct imufreq_error *err)
+{
+	if (l->nt != ENG_HEADER_FIELDS)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s:%ld: header needs 7 fields (name diameter_mm "
+		                         "length_mm delays propellant_kg total_kg "
+		                         "manufacturer), found %zu", name, line, l->nt);
+	static const char *what[] = {"diameter_mm", "length_mm", "propellant_kg", "total_kg"};
+	double *dst[] = {&e->diameter_mm, &e->length_mm, &e->propellant_kg, &e->total_kg};
+	const size_t idx[] = {1, 2, 4, 5};
+	for (int k = 0; k < 4; k++)
+		if (parse_num(l->tok[idx[k]], l->tl[idx[k]], dst[k]) != 0 || *dst[k] < 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s:%ld: header %s \"%.*s\" is not a "
+			                         "non-negative number", name, line, what[k],
+			                         quote_len(l->tl[idx[k]]), l->tok[idx[k]]);
+	copy_tok(e->name, sizeof e->name, l->tok[0], l->tl[0]);
+	copy_tok(e->delays, sizeof e->delays, l->tok[3], l->tl[3]);
+	copy_tok(e->manufacturer, sizeof e->manufacturer, l->tok[6], l->tl[6]);
+	return IMUFREQ_OK;
+}
+
+/*
+ * One "time_s thrust_n" point. *stop is set at a second motor's header (only the first
+ * motor is read); cut says the line had no end of line.
+ */
+static int parse_point(struct imufreq_eng *e, size_t *cap, const struct eng_line *l, int cut,
+                       const char *name, long line, int *stop, struct imufreq_error *err)
+{
+	double t, f;
+	if (l->nt == ENG_HEADER_FIELDS && parse_num(l->tok[0], l->tl[0], &t) != 0 && e->n > 1) {
+		*stop = 1;
+		return IMUFREQ_OK;
+	}
+	if (l->nt != 2)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s:%ld: expected \"time_s thrust_n\", found %zu fields",
+		                         name, line, l->nt);
+	if (parse_num(l->tok[0], l->tl[0], &t) != 0 || parse_num(l->tok[1], l->tl[1], &f) != 0) {
+		int bad = parse_num(l->tok[0], l->tl[0], &t) != 0 ? 0 : 1;
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s:%ld: %s \"%.*s\" is not a number",
+		                         name, line, bad == 0 ? "time" : "thrust",
+		                         quote_len(l->tl[bad]), l->tok[bad]);
+	}
+	if (f < 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s:%ld: thrust %g is negative", name,
+		                         line, f);
+	if (t == 0 && e->n == 1) {
+		e->f_n[0] = f; /* an explicit first point at t = 0 replaces the implicit one */
+		return IMUFREQ_OK;
+	}
+	if (!(t > e->t_s[e->n - 1]))
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s:%ld: time %g does not increase (previous %g)", name, line,
+		                         t, e->t_s[e->n - 1]);
+	if (e->n >= IMUFREQ_ENG_MAX_POINTS)
+		return imufreq_error_set(err, IMUFREQ_ELIMIT, "%s:%ld: more than %d points", name,
+		                         line, IMUFREQ_ENG_MAX_POINTS);
+	if (push(e, cap, t, f) != 0)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", name);
+	/* A last point without end of line whose thrust is not the burnout 0: the file
+	 * was most likely cut inside it (its number may be short), so it is refused. */
+	if (cut && f > 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s:%ld: last point (thrust %g N) has no end of line "
+		                         "and the curve does not end at 0 N: file cut?",
+		                         name, line, f);
+	return IMUFREQ_OK;
+}
+
+/* What a whole curve needs: a header, a thrust point, some impulse. */
+static int check_curve(const struct imufreq_eng *e, int have_header, const char *name,
+                       long line, struct imufreq_error *err)
+{
+	if (!have_header)
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s: no motor header line", name);
+	if (e->n < 2)
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s:%ld: no thrust points after the "
+		                         "header", name, line);
+	if (!(imufreq_eng_total_impulse(e) > 0))
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s: total impulse is zero", name);
+	return IMUFREQ_OK;
+}
+
 int imufreq_eng_parse(struct imufreq_eng **out, const char *text, size_t len, const char *name,
                       struct imufreq_error *err)
 {
@@ -88,131 +211,34 @@ int imufreq_eng_parse(struct imufreq_eng **out, const char *text, size_t len, co
 	size_t cap = 0;
 	if (e == NULL)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", name);
-	int have_header = 0;
+	int have_header = 0, stop = 0;
 	long line = 0;
 	const char *p = text, *end = text + len;
 	int status = IMUFREQ_OK;
-	while (p < end) {
+	while (p < end && !stop) {
 		const char *eol = memchr(p, '\n', (size_t)(end - p));
 		const char *le = eol ? eol : end;
 		line++;
 		const char *cur = p;
 		p = eol ? eol + 1 : end;
-		const char *semi = memchr(cur, ';', (size_t)(le - cur));
-		if (semi)
-			le = semi;
-		const char *tok[8];
-		size_t tl[8];
-		size_t nt = 0;
-		for (;;) {
-			const char *s;
-			size_t n = token(&cur, le, &s);
-			if (n == 0)
-				break;
-			if (nt < 8) {
-				tok[nt] = s;
-				tl[nt] = n;
-			}
-			nt++;
-		}
-		if (nt == 0)
+		struct eng_line l;
+		split_fields(cur, le, &l);
+		if (l.nt == 0)
 			continue;
-		if (!have_header) {
-			if (nt != 7) {
-				status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                           "%s:%ld: header needs 7 fields (name diameter_mm "
-				                           "length_mm delays propellant_kg total_kg "
-				                           "manufacturer), found %zu", name, line, nt);
-				goto fail;
-			}
-			static const char *what[] = {"diameter_mm", "length_mm", "propellant_kg",
-			                             "total_kg"};
-			double *dst[] = {&e->diameter_mm, &e->length_mm, &e->propellant_kg, &e->total_kg};
-			const size_t idx[] = {1, 2, 4, 5};
-			for (int k = 0; k < 4; k++) {
-				if (parse_num(tok[idx[k]], tl[idx[k]], dst[k]) != 0 || *dst[k] < 0) {
-					status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-					                           "%s:%ld: header %s \"%.*s\" is not a "
-					                           "non-negative number", name, line, what[k],
-					                           (int)(tl[idx[k]] > 40 ? 40 : tl[idx[k]]),
-					                           tok[idx[k]]);
-					goto fail;
-				}
-			}
-			copy_tok(e->name, sizeof e->name, tok[0], tl[0]);
-			copy_tok(e->delays, sizeof e->delays, tok[3], tl[3]);
-			copy_tok(e->manufacturer, sizeof e->manufacturer, tok[6], tl[6]);
+		if (have_header) {
+			status = parse_point(e, &cap, &l, eol == NULL, name, line, &stop, err);
+		} else if (!(status = parse_header(e, &l, name, line, err))) {
 			have_header = 1;
 			if (push(e, &cap, 0.0, 0.0) != 0)
-				goto nomem;
-			continue;
+				status = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", name);
 		}
-		double t, f;
-		if (nt == 7 && parse_num(tok[0], tl[0], &t) != 0 && e->n > 1)
-			break; /* a second motor's header: only the first motor is read */
-		if (nt != 2) {
-			status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                           "%s:%ld: expected \"time_s thrust_n\", found %zu fields",
-			                           name, line, nt);
+		if (status)
 			goto fail;
-		}
-		if (parse_num(tok[0], tl[0], &t) != 0 || parse_num(tok[1], tl[1], &f) != 0) {
-			int bad = parse_num(tok[0], tl[0], &t) != 0 ? 0 : 1;
-			status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                           "%s:%ld: %s \"%.*s\" is not a number", name, line,
-			                           bad == 0 ? "time" : "thrust",
-			                           (int)(tl[bad] > 40 ? 40 : tl[bad]), tok[bad]);
-			goto fail;
-		}
-		if (f < 0) {
-			status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                           "%s:%ld: thrust %g is negative", name, line, f);
-			goto fail;
-		}
-		if (t == 0 && e->n == 1) {
-			e->f_n[0] = f; /* an explicit first point at t = 0 replaces the implicit one */
-			continue;
-		}
-		if (!(t > e->t_s[e->n - 1])) {
-			status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                           "%s:%ld: time %g does not increase (previous %g)", name,
-			                           line, t, e->t_s[e->n - 1]);
-			goto fail;
-		}
-		if (e->n >= IMUFREQ_ENG_MAX_POINTS) {
-			status = imufreq_error_set(err, IMUFREQ_ELIMIT, "%s:%ld: more than %d points",
-			                           name, line, IMUFREQ_ENG_MAX_POINTS);
-			goto fail;
-		}
-		if (push(e, &cap, t, f) != 0)
-			goto nomem;
-		/* A last point without end of line whose thrust is not the burnout 0: the file
-		 * was most likely cut inside it (its number may be short), so it is refused. */
-		if (eol == NULL && f > 0) {
-			status = imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                           "%s:%ld: last point (thrust %g N) has no end of line "
-			                           "and the curve does not end at 0 N: file cut?",
-			                           name, line, f);
-			goto fail;
-		}
 	}
-	if (!have_header) {
-		status = imufreq_error_set(err, IMUFREQ_ENODATA, "%s: no motor header line", name);
+	if ((status = check_curve(e, have_header, name, line, err)))
 		goto fail;
-	}
-	if (e->n < 2) {
-		status = imufreq_error_set(err, IMUFREQ_ENODATA, "%s:%ld: no thrust points after the "
-		                           "header", name, line);
-		goto fail;
-	}
-	if (!(imufreq_eng_total_impulse(e) > 0)) {
-		status = imufreq_error_set(err, IMUFREQ_ENODATA, "%s: total impulse is zero", name);
-		goto fail;
-	}
 	*out = e;
 	return IMUFREQ_OK;
-nomem:
-	status = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", name);
 fail:
 	imufreq_eng_free(e);
 	return status;
