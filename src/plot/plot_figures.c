@@ -24,6 +24,9 @@ enum {
 	C_SPEC_THEORY = 0xFF4040,
 	C_SPEC_ROLL = 0x00E5FF,
 	C_SPEC_PCRIT = 0xFF66FF,
+	C_SPEC_RIDGE2 = 0xFFB0B0, /* the second mode's ridge, beside the white first */
+	C_SPEC_EVENT = 0xFFFFFF,  /* event lines over the spectrogram */
+	C_PITCH_GREY = 0x7F7F7F,  /* the pitch frequency for reference in the roll panel */
 };
 
 #define XLABEL_T "time since lift-off (s)"
@@ -99,11 +102,24 @@ static int events(struct imufreq_plot *p, size_t panel, const struct imufreq_plo
 	return IMUFREQ_OK;
 }
 
-static int build(struct imufreq_plot *p, const struct imufreq_plot_flight *f, unsigned want,
-                 struct work *w, struct imufreq_error *err)
+/* Frequency panels end this much above the highest measured or theory value. */
+#define FREQ_HEADROOM 1.3
+/* Without --f-max the spectrogram ends at this many times the highest such value. */
+#define SPEC_FMAX_FACTOR 2.0
+
+/* What every panel of one figure shares: the time axis and the frequency range. */
+struct frame {
+	double t0, t1;  /* time axis of every time panel */
+	double f1;      /* highest measured, theory or simulated frequency, Hz */
+	double fmax;    /* top of the spectrogram, Hz (NaN: its own top) */
+	const char *theory_label;
+	int first_time_panel; /* the next time panel labels the events */
+};
+
+static void frame_init(struct frame *fr, const struct imufreq_plot_flight *f, unsigned want)
 {
 	size_t nf = f->n_frames, nr = f->n_roll;
-	const char *theory_label = f->theory_label ? f->theory_label : "theory";
+	fr->theory_label = f->theory_label ? f->theory_label : "theory";
 	/* One time axis for every time panel. */
 	double t0 = INFINITY, t1 = -INFINITY;
 	if (want & IMUFREQ_FIG_SPECTROGRAM) {
@@ -120,122 +136,174 @@ static int build(struct imufreq_plot *p, const struct imufreq_plot_flight *f, un
 		t0 = isfinite(t0) ? t0 - 1 : 0;
 		t1 = t0 + 2;
 	}
+	fr->t0 = t0;
+	fr->t1 = t1;
 	/* Frequency axes: up to twice the highest measured or theory value. */
 	double f0 = INFINITY, f1 = -INFINITY;
 	span(f->freq_hz, nf, &f0, &f1);
 	span(f->theory_hz, nf, &f0, &f1);
 	span(f->sim_freq_hz, nf, &f0, &f1);
-	double fmax = f->f_max_hz > 0 ? f->f_max_hz : (isfinite(f1) && f1 > 0 ? 2.0 * f1 : (double)NAN);
+	fr->f1 = f1;
+	fr->fmax = f->f_max_hz > 0 ? f->f_max_hz
+	                           : (isfinite(f1) && f1 > 0 ? SPEC_FMAX_FACTOR * f1 : (double)NAN);
+	fr->first_time_panel = !(want & IMUFREQ_FIG_SPECTROGRAM);
+}
+
+/* Axes of a time panel (x from the frame). */
+static void time_axes(struct imufreq_plot_axes *ax, const struct frame *fr, const char *ylabel)
+{
+	imufreq_plot_axes_init(ax);
+	ax->xlabel = XLABEL_T;
+	ax->ylabel = ylabel;
+	ax->x_min = fr->t0;
+	ax->x_max = fr->t1;
+}
+
+static int panel_spectrogram(struct imufreq_plot *p, const struct imufreq_plot_flight *f,
+                             const struct frame *fr, const struct work *w,
+                             struct imufreq_error *err)
+{
+	size_t nf = f->n_frames, nr = f->n_roll, pn;
+	char ylabel[160];
+	if (f->signal)
+		snprintf(ylabel, sizeof ylabel, "frequency of %s (Hz)", f->signal);
+	else
+		snprintf(ylabel, sizeof ylabel, "frequency (Hz)");
 	struct imufreq_plot_axes ax;
-	size_t pn;
+	time_axes(&ax, fr, ylabel);
+	ax.weight = 1.5;
+	double fmax = fr->fmax;
+	double ftop = f->spec.f0_hz + ((double)f->spec.bins - 0.5) * f->spec.df_hz;
+	double fbot = f->spec.f0_hz - 0.5 * f->spec.df_hz;
+	/* A two-sided spectrogram (complex signal) keeps its negative half. */
+	ax.y_min = fbot < 0 && f->spec.f0_hz >= 0 ? 0 : fbot;
+	ax.y_max = isfinite(fmax) && fmax < ftop && fmax > ax.y_min ? fmax : ftop;
+	if (f->spec.f0_hz < 0 && isfinite(fmax) && -fmax > fbot)
+		ax.y_min = -fmax;
 	int rc;
-	if (want & IMUFREQ_FIG_SPECTROGRAM) {
-		char ylabel[160];
-		if (f->signal)
-			snprintf(ylabel, sizeof ylabel, "frequency of %s (Hz)", f->signal);
-		else
-			snprintf(ylabel, sizeof ylabel, "frequency (Hz)");
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = XLABEL_T;
-		ax.ylabel = ylabel;
-		ax.x_min = t0;
-		ax.x_max = t1;
-		ax.weight = 1.5;
-		double ftop = f->spec.f0_hz + ((double)f->spec.bins - 0.5) * f->spec.df_hz;
-		double fbot = f->spec.f0_hz - 0.5 * f->spec.df_hz;
-		/* A two-sided spectrogram (complex signal) keeps its negative half. */
-		ax.y_min = fbot < 0 && f->spec.f0_hz >= 0 ? 0 : fbot;
-		ax.y_max = isfinite(fmax) && fmax < ftop && fmax > ax.y_min ? fmax : ftop;
-		if (f->spec.f0_hz < 0 && isfinite(fmax) && -fmax > fbot)
-			ax.y_min = -fmax;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
-		    (rc = imufreq_plot_spectrogram(p, pn, &f->spec, err)) ||
-		    (rc = add(p, pn, f->t_s, f->spec_ridge_hz[0] ? f->spec_ridge_hz[0] : f->freq_hz,
-		              nf, NULL, NULL, C_SPEC_RIDGE, 3.5, 0, IMUFREQ_PLOT_SCATTER,
-		              "tracked ridge", err)) ||
-		    (rc = add(p, pn, f->t_s, f->spec_ridge_hz[1], nf, NULL, NULL, 0xFFB0B0, 3.0, 0,
-		              IMUFREQ_PLOT_SCATTER, "tracked ridge (other mode)", err)) ||
-		    (rc = add(p, pn, f->t_s, f->theory_hz, nf, NULL, NULL, C_SPEC_THEORY, 2.0, 0,
-		              IMUFREQ_PLOT_LINE, theory_label, err)) ||
-		    (rc = add(p, pn, f->roll_t_s, w->roll_hz, nr, NULL, NULL, C_SPEC_ROLL, 1.5, 0,
-		              IMUFREQ_PLOT_LINE, "roll rate |p|", err)) ||
-		    (rc = add(p, pn, f->roll_t_s, w->pcrit_hz, nr, NULL, NULL, C_SPEC_PCRIT, 1.5, 1,
-		              IMUFREQ_PLOT_LINE, "p_crit", err)) ||
-		    (rc = events(p, pn, f, 1, 0xFFFFFF, err)))
-			return rc;
-	}
-	int first_time_panel = !(want & IMUFREQ_FIG_SPECTROGRAM);
-	if (want & IMUFREQ_FIG_FREQ_TIME) {
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = XLABEL_T;
-		ax.ylabel = "pitch frequency (Hz)";
-		ax.x_min = t0;
-		ax.x_max = t1;
-		ax.y_min = 0;
-		if (isfinite(f1) && f1 > 0)
-			ax.y_max = 1.3 * f1;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
-		    (rc = add(p, pn, f->t_s, f->freq_hz, nf, w->lo, w->hi, C_MEASURED, 1.8, 0,
-		              IMUFREQ_PLOT_LINE,
-		              w->lo ? "measured (band: 1 sigma CRLB)" : "measured", err)) ||
-		    (rc = add(p, pn, f->t_s, f->sim_freq_hz, nf, NULL, NULL, C_SIM, 1.5, 1,
-		              IMUFREQ_PLOT_LINE, "simulation, measured", err)) ||
-		    (rc = add(p, pn, f->t_s, f->theory_hz, nf, NULL, NULL, C_THEORY, 2.0, 0,
-		              IMUFREQ_PLOT_LINE, theory_label, err)) ||
-		    (rc = events(p, pn, f, first_time_panel, C_EVENT, err)))
-			return rc;
-		first_time_panel = 0;
-	}
-	if (want & IMUFREQ_FIG_FREQ_MACH) {
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = "Mach number";
-		ax.ylabel = "pitch frequency (Hz)";
-		ax.y_min = 0;
-		if (isfinite(f1) && f1 > 0)
-			ax.y_max = 1.3 * f1;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
-		    (rc = add(p, pn, f->mach, f->freq_hz, nf, w->lo, w->hi, C_MEASURED, 3.0, 0,
-		              IMUFREQ_PLOT_SCATTER, "measured (bars: 1 sigma)", err)) ||
-		    (rc = add(p, pn, f->mach, f->sim_freq_hz, nf, NULL, NULL, C_SIM, 3.0, 0,
-		              IMUFREQ_PLOT_SCATTER, "simulation, measured", err)) ||
-		    (rc = add(p, pn, f->mach, f->theory_hz, nf, NULL, NULL, C_THEORY, 2.0, 0,
-		              IMUFREQ_PLOT_LINE, theory_label, err)))
-			return rc;
-	}
-	if (want & IMUFREQ_FIG_ANGLES) {
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = XLABEL_T;
-		ax.ylabel = "angle (deg)";
-		ax.x_min = t0;
-		ax.x_max = t1;
-		ax.weight = 0.8;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
-		    (rc = add(p, pn, f->aoa_t_s, f->alpha_deg, f->n_aoa, NULL, NULL, C_MEASURED, 1.2,
-		              0, IMUFREQ_PLOT_LINE, "angle of attack alpha", err)) ||
-		    (rc = add(p, pn, f->aoa_t_s, f->beta_deg, f->n_aoa, NULL, NULL, C_BETA, 1.2, 0,
-		              IMUFREQ_PLOT_LINE, "sideslip beta", err)) ||
-		    (rc = events(p, pn, f, first_time_panel, C_EVENT, err)))
-			return rc;
-		first_time_panel = 0;
-	}
-	if (want & IMUFREQ_FIG_ROLL) {
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = XLABEL_T;
-		ax.ylabel = "roll rate (Hz)";
-		ax.x_min = t0;
-		ax.x_max = t1;
-		ax.y_min = 0;
-		ax.weight = 0.8;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
-		    (rc = add(p, pn, f->roll_t_s, w->roll_hz, nr, NULL, NULL, C_MEASURED, 1.5, 0,
-		              IMUFREQ_PLOT_LINE, "roll rate |p|/2pi", err)) ||
-		    (rc = add(p, pn, f->roll_t_s, w->pcrit_hz, nr, NULL, NULL, C_PCRIT, 1.8, 1,
-		              IMUFREQ_PLOT_LINE, "p_crit/2pi (theory)", err)) ||
-		    (rc = add(p, pn, f->t_s, f->freq_hz, nf, NULL, NULL, 0x7F7F7F, 1.2, 0,
-		              IMUFREQ_PLOT_LINE, "measured pitch frequency", err)) ||
-		    (rc = events(p, pn, f, first_time_panel, C_EVENT, err)))
-			return rc;
-	}
+	if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
+	    (rc = imufreq_plot_spectrogram(p, pn, &f->spec, err)) ||
+	    (rc = add(p, pn, f->t_s, f->spec_ridge_hz[0] ? f->spec_ridge_hz[0] : f->freq_hz,
+	              nf, NULL, NULL, C_SPEC_RIDGE, 3.5, 0, IMUFREQ_PLOT_SCATTER,
+	              "tracked ridge", err)) ||
+	    (rc = add(p, pn, f->t_s, f->spec_ridge_hz[1], nf, NULL, NULL, C_SPEC_RIDGE2, 3.0, 0,
+	              IMUFREQ_PLOT_SCATTER, "tracked ridge (other mode)", err)) ||
+	    (rc = add(p, pn, f->t_s, f->theory_hz, nf, NULL, NULL, C_SPEC_THEORY, 2.0, 0,
+	              IMUFREQ_PLOT_LINE, fr->theory_label, err)) ||
+	    (rc = add(p, pn, f->roll_t_s, w->roll_hz, nr, NULL, NULL, C_SPEC_ROLL, 1.5, 0,
+	              IMUFREQ_PLOT_LINE, "roll rate |p|", err)) ||
+	    (rc = add(p, pn, f->roll_t_s, w->pcrit_hz, nr, NULL, NULL, C_SPEC_PCRIT, 1.5, 1,
+	              IMUFREQ_PLOT_LINE, "p_crit", err)) ||
+	    (rc = events(p, pn, f, 1, C_SPEC_EVENT, err)))
+		return rc;
+	return IMUFREQ_OK;
+}
+
+static int panel_freq_time(struct imufreq_plot *p, const struct imufreq_plot_flight *f,
+                           struct frame *fr, const struct work *w, struct imufreq_error *err)
+{
+	size_t nf = f->n_frames, pn;
+	struct imufreq_plot_axes ax;
+	time_axes(&ax, fr, "pitch frequency (Hz)");
+	ax.y_min = 0;
+	if (isfinite(fr->f1) && fr->f1 > 0)
+		ax.y_max = FREQ_HEADROOM * fr->f1;
+	int rc;
+	if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
+	    (rc = add(p, pn, f->t_s, f->freq_hz, nf, w->lo, w->hi, C_MEASURED, 1.8, 0,
+	              IMUFREQ_PLOT_LINE,
+	              w->lo ? "measured (band: 1 sigma CRLB)" : "measured", err)) ||
+	    (rc = add(p, pn, f->t_s, f->sim_freq_hz, nf, NULL, NULL, C_SIM, 1.5, 1,
+	              IMUFREQ_PLOT_LINE, "simulation, measured", err)) ||
+	    (rc = add(p, pn, f->t_s, f->theory_hz, nf, NULL, NULL, C_THEORY, 2.0, 0,
+	              IMUFREQ_PLOT_LINE, fr->theory_label, err)) ||
+	    (rc = events(p, pn, f, fr->first_time_panel, C_EVENT, err)))
+		return rc;
+	fr->first_time_panel = 0;
+	return IMUFREQ_OK;
+}
+
+static int panel_freq_mach(struct imufreq_plot *p, const struct imufreq_plot_flight *f,
+                           const struct frame *fr, const struct work *w,
+                           struct imufreq_error *err)
+{
+	size_t nf = f->n_frames, pn;
+	struct imufreq_plot_axes ax;
+	imufreq_plot_axes_init(&ax);
+	ax.xlabel = "Mach number";
+	ax.ylabel = "pitch frequency (Hz)";
+	ax.y_min = 0;
+	if (isfinite(fr->f1) && fr->f1 > 0)
+		ax.y_max = FREQ_HEADROOM * fr->f1;
+	int rc;
+	if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
+	    (rc = add(p, pn, f->mach, f->freq_hz, nf, w->lo, w->hi, C_MEASURED, 3.0, 0,
+	              IMUFREQ_PLOT_SCATTER, "measured (bars: 1 sigma)", err)) ||
+	    (rc = add(p, pn, f->mach, f->sim_freq_hz, nf, NULL, NULL, C_SIM, 3.0, 0,
+	              IMUFREQ_PLOT_SCATTER, "simulation, measured", err)) ||
+	    (rc = add(p, pn, f->mach, f->theory_hz, nf, NULL, NULL, C_THEORY, 2.0, 0,
+	              IMUFREQ_PLOT_LINE, fr->theory_label, err)))
+		return rc;
+	return IMUFREQ_OK;
+}
+
+static int panel_angles(struct imufreq_plot *p, const struct imufreq_plot_flight *f,
+                        struct frame *fr, struct imufreq_error *err)
+{
+	size_t pn;
+	struct imufreq_plot_axes ax;
+	time_axes(&ax, fr, "angle (deg)");
+	ax.weight = 0.8;
+	int rc;
+	if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
+	    (rc = add(p, pn, f->aoa_t_s, f->alpha_deg, f->n_aoa, NULL, NULL, C_MEASURED, 1.2,
+	              0, IMUFREQ_PLOT_LINE, "angle of attack alpha", err)) ||
+	    (rc = add(p, pn, f->aoa_t_s, f->beta_deg, f->n_aoa, NULL, NULL, C_BETA, 1.2, 0,
+	              IMUFREQ_PLOT_LINE, "sideslip beta", err)) ||
+	    (rc = events(p, pn, f, fr->first_time_panel, C_EVENT, err)))
+		return rc;
+	fr->first_time_panel = 0;
+	return IMUFREQ_OK;
+}
+
+static int panel_roll(struct imufreq_plot *p, const struct imufreq_plot_flight *f,
+                      struct frame *fr, const struct work *w, struct imufreq_error *err)
+{
+	size_t nf = f->n_frames, nr = f->n_roll, pn;
+	struct imufreq_plot_axes ax;
+	time_axes(&ax, fr, "roll rate (Hz)");
+	ax.y_min = 0;
+	ax.weight = 0.8;
+	int rc;
+	if ((rc = imufreq_plot_panel_add(p, &ax, &pn, err)) ||
+	    (rc = add(p, pn, f->roll_t_s, w->roll_hz, nr, NULL, NULL, C_MEASURED, 1.5, 0,
+	              IMUFREQ_PLOT_LINE, "roll rate |p|/2pi", err)) ||
+	    (rc = add(p, pn, f->roll_t_s, w->pcrit_hz, nr, NULL, NULL, C_PCRIT, 1.8, 1,
+	              IMUFREQ_PLOT_LINE, "p_crit/2pi (theory)", err)) ||
+	    (rc = add(p, pn, f->t_s, f->freq_hz, nf, NULL, NULL, C_PITCH_GREY, 1.2, 0,
+	              IMUFREQ_PLOT_LINE, "measured pitch frequency", err)) ||
+	    (rc = events(p, pn, f, fr->first_time_panel, C_EVENT, err)))
+		return rc;
+	fr->first_time_panel = 0;
+	return IMUFREQ_OK;
+}
+
+static int build(struct imufreq_plot *p, const struct imufreq_plot_flight *f, unsigned want,
+                 struct work *w, struct imufreq_error *err)
+{
+	struct frame fr;
+	frame_init(&fr, f, want);
+	int rc = IMUFREQ_OK;
+	if ((want & IMUFREQ_FIG_SPECTROGRAM) && (rc = panel_spectrogram(p, f, &fr, w, err)))
+		return rc;
+	if ((want & IMUFREQ_FIG_FREQ_TIME) && (rc = panel_freq_time(p, f, &fr, w, err)))
+		return rc;
+	if ((want & IMUFREQ_FIG_FREQ_MACH) && (rc = panel_freq_mach(p, f, &fr, w, err)))
+		return rc;
+	if ((want & IMUFREQ_FIG_ANGLES) && (rc = panel_angles(p, f, &fr, err)))
+		return rc;
+	if ((want & IMUFREQ_FIG_ROLL) && (rc = panel_roll(p, f, &fr, w, err)))
+		return rc;
 	return IMUFREQ_OK;
 }
 
