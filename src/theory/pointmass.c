@@ -22,6 +22,9 @@ enum phase { PH_RAIL, PH_FREE };
 
 #define G0 9.80665
 #define EVENT_TOL_S 1e-9
+#define ODE_FIRST_STEP_S 1e-3   /* the ODE driver's first trial step */
+#define CA_PROBE_MACH 0.5       /* Mach number at which the file's drag tables are probed */
+#define FALL_BELOW_SITE_M 1.0   /* below the site by this much after the rail: a failure */
 
 struct pm {
 	const struct imufreq_rocket *r;
@@ -277,6 +280,228 @@ static int fill(struct imufreq_trajectory *t, const struct pm *pm, const struct 
 	return IMUFREQ_OK;
 }
 
+/* The rocket file's sections the options need, and the integration's fixed data. */
+static int pm_setup(struct pm *pm, const struct imufreq_rocket *r,
+                    const struct imufreq_point_mass_options *o, struct imufreq_error *err)
+{
+	unsigned has = imufreq_rocket_has(r);
+	if (!(has & IMUFREQ_ROCKET_MASS))
+		return imufreq_error_set(err, IMUFREQ_ENODATA,
+		                         "point-mass trajectory: the rocket file has no mass section");
+	if (o->thrust && !(has & IMUFREQ_ROCKET_MOTOR))
+		return imufreq_error_set(err, IMUFREQ_ENODATA,
+		                         "point-mass trajectory: the rocket file has no motor section");
+	if (!(o->dt_out_s > 0) || !(o->rtol > 0) || !(o->atol > 0) || !(o->t_max_s > 0))
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "point-mass trajectory: dt, tolerances and t_max must be "
+		                         "positive");
+	memset(pm, 0, sizeof *pm);
+	pm->r = r;
+	pm->o = o;
+	imufreq_rocket_reference(r, &pm->ref);
+	imufreq_rocket_launch(r, &pm->site);
+	pm->burn_time = o->thrust ? imufreq_rocket_burn_time(r) : 0.0;
+	struct imufreq_aero_coeffs c0;
+	imufreq_rocket_aero(r, CA_PROBE_MACH, &c0);
+	pm->have_ca_on = isfinite(c0.ca_on);
+	pm->has_aero = (has & IMUFREQ_ROCKET_AERO) != 0;
+	if (o->drag) {
+		if (!(has & IMUFREQ_ROCKET_REFERENCE) || (isnan(c0.ca_off) && isnan(c0.ca_on)))
+			return imufreq_error_set(err, IMUFREQ_ENODATA,
+			                         "point-mass trajectory: drag needs reference and "
+			                         "aero.ca_off (or cd_off)");
+		if (isnan(c0.ca_off))
+			return imufreq_error_set(err, IMUFREQ_ENODATA,
+			                         "point-mass trajectory: aero.ca_off (or cd_off) is "
+			                         "needed for the coast");
+	}
+	double el = pm->site.elevation_rad, az = pm->site.azimuth_rad;
+	pm->rail_u[0] = cos(el) * cos(az);
+	pm->rail_u[1] = cos(el) * sin(az);
+	pm->rail_u[2] = sin(el);
+	return IMUFREQ_OK;
+}
+
+/* The integration as it goes: state, output rows, events found, event-function values. */
+struct run {
+	double y[NY], tcur;
+	struct rows rw;
+	struct {
+		int kind;
+		double t;
+	} evs[IMUFREQ_TRAJ_MAX_EVENTS];
+	size_t nev;
+	int burnout_done;
+	long k; /* output grid index */
+	double fprev[EV_COUNT], fnext[EV_COUNT];
+	int done, restart;
+};
+
+static void add_event(struct run *ru, int kind, double t)
+{
+	if (ru->nev < IMUFREQ_TRAJ_MAX_EVENTS) {
+		ru->evs[ru->nev].kind = kind;
+		ru->evs[ru->nev++].t = t;
+	}
+}
+
+/*
+ * The earliest event in (tprev, tnext] (y at tnext, yprev at tprev): *which is -1 when
+ * there is none, else the event, with its time in *tev and the state there in ybest.
+ */
+static int earliest_event(gsl_odeiv2_driver *d, const struct pm *pm, struct run *ru,
+                          double tprev, const double yprev[], double tnext, int *which,
+                          double *tev, double ybest[], struct imufreq_error *err)
+{
+	const struct imufreq_point_mass_options *o = pm->o;
+	double yev[NY];
+	*which = -1;
+	*tev = tnext;
+	for (int e = 0; e < EV_COUNT; e++) {
+		if (e == EV_RAIL && pm->phase != PH_RAIL)
+			continue;
+		if ((e == EV_APOGEE && (pm->phase == PH_RAIL || !ru->burnout_done)) ||
+		    (e == EV_GROUND && !o->to_ground))
+			continue;
+		double fa = ru->fprev[e], fb = event_fn(pm, e, tnext, ru->y);
+		ru->fnext[e] = fb;
+		if (!(fa < 0 && fb >= 0))
+			continue;
+		ru->restart = 1;
+		double te;
+		int gs = locate(d, pm, e, tprev, yprev, tnext, ru->y, &te, yev);
+		if (gs != GSL_SUCCESS)
+			return imufreq_error_set(err, IMUFREQ_ENUMERIC, "point-mass trajectory: "
+			                         "event search failed: %s", gsl_strerror(gs));
+		if (*which < 0 || te < *tev) {
+			*which = e;
+			*tev = te;
+			memcpy(ybest, yev, NY * sizeof *ybest);
+		}
+	}
+	return IMUFREQ_OK;
+}
+
+static int rows_failed(int st, struct imufreq_error *err)
+{
+	return imufreq_error_set(err, st == IMUFREQ_ELIMIT ? IMUFREQ_ELIMIT : IMUFREQ_ENOMEM,
+	                         "point-mass trajectory: too many points or out of memory");
+}
+
+/* Events found at the new point: burnout, the event, and what they end or change. */
+static void record_events(struct pm *pm, struct run *ru, int which, int at_burnout)
+{
+	const struct imufreq_point_mass_options *o = pm->o;
+	if (at_burnout) {
+		ru->burnout_done = 1;
+		add_event(ru, IMUFREQ_EVENT_BURNOUT, ru->tcur);
+	}
+	if (which >= 0 && ru->nev < IMUFREQ_TRAJ_MAX_EVENTS) {
+		static const int kinds[EV_COUNT] = {IMUFREQ_EVENT_RAIL_EXIT,
+		                                    IMUFREQ_EVENT_MACH1_UP,
+		                                    IMUFREQ_EVENT_MACH1_DOWN, IMUFREQ_EVENT_APOGEE,
+		                                    IMUFREQ_EVENT_OTHER};
+		add_event(ru, kinds[which], ru->tcur);
+		if (which == EV_RAIL)
+			pm->phase = PH_FREE;
+		if ((which == EV_APOGEE && !o->to_ground) || which == EV_GROUND)
+			ru->done = 1;
+	}
+}
+
+/*
+ * One output interval (to the next grid point, or burnout when sooner): integrate, stop
+ * at the earliest event, keep the row. *stop when the next point is past t_max.
+ */
+static int step(gsl_odeiv2_driver *d, struct pm *pm, struct run *ru, int *stop,
+                struct imufreq_error *err)
+{
+	const struct imufreq_point_mass_options *o = pm->o;
+	double tgrid = (double)(ru->k + 1) * o->dt_out_s;
+	double tnext = tgrid;
+	int at_burnout = 0;
+	if (!ru->burnout_done && pm->burn_time <= tgrid) {
+		tnext = pm->burn_time;
+		at_burnout = 1;
+	}
+	if (tnext > o->t_max_s) {
+		*stop = 1;
+		return IMUFREQ_OK;
+	}
+	double yprev[NY];
+	memcpy(yprev, ru->y, sizeof yprev);
+	double tprev = ru->tcur;
+	/* After an event search the driver's state belongs to a trial: restart. */
+	int gs = ru->restart ? advance(d, tprev, tnext, ru->y) : proceed(d, tprev, tnext, ru->y);
+	ru->restart = 0;
+	if (gs != GSL_SUCCESS)
+		return imufreq_error_set(err, IMUFREQ_ENUMERIC, "point-mass trajectory: GSL ODE "
+		                         "driver failed at t = %g s: %s", tprev, gsl_strerror(gs));
+	int which;
+	double tev, ybest[NY];
+	int st = earliest_event(d, pm, ru, tprev, yprev, tnext, &which, &tev, ybest, err);
+	if (st)
+		return st;
+	if (which >= 0) {
+		memcpy(ru->y, ybest, sizeof ru->y);
+		ru->tcur = tev;
+		at_burnout = 0;
+	} else {
+		ru->tcur = tnext;
+	}
+	if (ru->restart || at_burnout) {
+		/* Event values at the new point (the phase may change below). */
+		ru->restart = 1;
+		for (int e = 0; e < EV_COUNT; e++)
+			ru->fnext[e] = event_fn(pm, e, ru->tcur, ru->y);
+	}
+	memcpy(ru->fprev, ru->fnext, sizeof ru->fprev);
+	if ((st = rows_push(&ru->rw, ru->tcur, ru->y)))
+		return rows_failed(st, err);
+	if (ru->tcur == tgrid)
+		ru->k++;
+	record_events(pm, ru, which, at_burnout);
+	/* A rocket that never leaves the pad, or falls back below the site. */
+	if (pm->phase == PH_FREE && ru->y[Y_U] < -FALL_BELOW_SITE_M && !o->to_ground)
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "point-mass trajectory: the "
+		                         "rocket falls below the launch site at t = %g s before "
+		                         "apogee", ru->tcur);
+	return IMUFREQ_OK;
+}
+
+/* The trajectory of the rows and events, with the rocket's mass and aero along it. */
+static int make_trajectory(struct imufreq_trajectory **out, const struct pm *pm,
+                           const struct run *ru, struct imufreq_error *err)
+{
+	const struct imufreq_point_mass_options *o = pm->o;
+	struct imufreq_trajectory *t = NULL;
+	int st = imufreq_trajectory_alloc(&t, ru->rw.n,
+	                                  IMUFREQ_TRAJ_COL_P | IMUFREQ_TRAJ_COL_MASS |
+	                                  IMUFREQ_TRAJ_COL_X_CP | IMUFREQ_TRAJ_COL_CN_ALPHA |
+	                                  IMUFREQ_TRAJ_COL_POSITION | IMUFREQ_TRAJ_COL_FORCES,
+	                                  err);
+	if (st)
+		return st;
+	t->source = IMUFREQ_TRAJ_POINT_MASS;
+	t->t_ignition_s = 0;
+	/* Rail phase: the phase used by evaluate() does not matter for the outputs. */
+	fill(t, pm, &ru->rw);
+	imufreq_trajectory_add_event(t, IMUFREQ_EVENT_IGNITION, 0, "ignition");
+	for (size_t i = 0; i < ru->nev; i++) {
+		static const char *names[] = {"other", "ignition", "liftoff", "rail_exit", "burnout",
+		                              "mach1_up", "mach1_down", "apogee"};
+		imufreq_trajectory_add_event(t, ru->evs[i].kind, ru->evs[i].t,
+		                             ru->evs[i].kind == IMUFREQ_EVENT_OTHER
+		                                 ? "ground" : names[ru->evs[i].kind]);
+	}
+	snprintf(t->notes, sizeof t->notes, "3-DOF point mass, GSL rk8pd, rtol %g, atol %g, "
+	         "output every %g s%s", o->rtol, o->atol, o->dt_out_s,
+	         o->drag && !pm->have_ca_on ? "; no ca_on in the file: ca_off used during the burn"
+	                                    : "");
+	*out = t;
+	return IMUFREQ_OK;
+}
+
 int imufreq_trajectory_point_mass(struct imufreq_trajectory **out,
                                   const struct imufreq_rocket *r,
                                   const struct imufreq_point_mass_options *opt,
@@ -288,202 +513,43 @@ int imufreq_trajectory_point_mass(struct imufreq_trajectory **out,
 		o = *opt;
 	else
 		imufreq_point_mass_options_init(&o);
-	unsigned has = imufreq_rocket_has(r);
-	if (!(has & IMUFREQ_ROCKET_MASS))
-		return imufreq_error_set(err, IMUFREQ_ENODATA,
-		                         "point-mass trajectory: the rocket file has no mass section");
-	if (o.thrust && !(has & IMUFREQ_ROCKET_MOTOR))
-		return imufreq_error_set(err, IMUFREQ_ENODATA,
-		                         "point-mass trajectory: the rocket file has no motor section");
-	if (!(o.dt_out_s > 0) || !(o.rtol > 0) || !(o.atol > 0) || !(o.t_max_s > 0))
-		return imufreq_error_set(err, IMUFREQ_EINVAL,
-		                         "point-mass trajectory: dt, tolerances and t_max must be "
-		                         "positive");
 	struct pm pm;
-	memset(&pm, 0, sizeof pm);
-	pm.r = r;
-	pm.o = &o;
-	imufreq_rocket_reference(r, &pm.ref);
-	imufreq_rocket_launch(r, &pm.site);
-	pm.burn_time = o.thrust ? imufreq_rocket_burn_time(r) : 0.0;
-	struct imufreq_aero_coeffs c0;
-	imufreq_rocket_aero(r, 0.5, &c0);
-	pm.have_ca_on = isfinite(c0.ca_on);
-	pm.has_aero = (has & IMUFREQ_ROCKET_AERO) != 0;
-	if (o.drag) {
-		if (!(has & IMUFREQ_ROCKET_REFERENCE) || (isnan(c0.ca_off) && isnan(c0.ca_on)))
-			return imufreq_error_set(err, IMUFREQ_ENODATA,
-			                         "point-mass trajectory: drag needs reference and "
-			                         "aero.ca_off (or cd_off)");
-		if (isnan(c0.ca_off))
-			return imufreq_error_set(err, IMUFREQ_ENODATA,
-			                         "point-mass trajectory: aero.ca_off (or cd_off) is "
-			                         "needed for the coast");
-	}
-	double el = pm.site.elevation_rad, az = pm.site.azimuth_rad;
-	pm.rail_u[0] = cos(el) * cos(az);
-	pm.rail_u[1] = cos(el) * sin(az);
-	pm.rail_u[2] = sin(el);
-
+	int st = pm_setup(&pm, r, &o, err);
+	if (st)
+		return st;
 	gsl_odeiv2_system sys = {rhs, NULL, NY, &pm};
 	gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd,
-	                                                     1e-3, o.atol, o.rtol);
+	                                                     ODE_FIRST_STEP_S, o.atol, o.rtol);
 	if (d == NULL)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "point-mass trajectory: out of memory");
-	struct rows rw = {0};
-	struct imufreq_trajectory *t = NULL;
-	int st = IMUFREQ_OK;
-	double y[NY] = {0}, yprev[NY];
+	struct run run, *ru = &run;
+	memset(ru, 0, sizeof *ru);
 	for (int i = 0; i < 3; i++)
-		y[Y_VN + i] = o.v0_mps * pm.rail_u[i];
+		ru->y[Y_VN + i] = o.v0_mps * pm.rail_u[i];
 	pm.phase = pm.site.rail_length_m > 0 ? PH_RAIL : PH_FREE;
-	struct {
-		int kind;
-		double t;
-	} evs[IMUFREQ_TRAJ_MAX_EVENTS];
-	size_t nev = 0;
-	if (pm.phase == PH_FREE) {
-		evs[nev].kind = IMUFREQ_EVENT_RAIL_EXIT;
-		evs[nev++].t = 0;
+	if (pm.phase == PH_FREE)
+		add_event(ru, IMUFREQ_EVENT_RAIL_EXIT, 0);
+	ru->burnout_done = !(pm.burn_time > 0);
+	ru->restart = 1;
+	if ((st = rows_push(&ru->rw, 0, ru->y))) {
+		st = rows_failed(st, err);
+		goto fail;
 	}
-	double tcur = 0;
-	int burnout_done = !(pm.burn_time > 0);
-	long k = 0; /* output grid index */
-	if ((st = rows_push(&rw, 0, y)))
-		goto nomem;
-	double fprev[EV_COUNT], fnext[EV_COUNT];
 	for (int e = 0; e < EV_COUNT; e++)
-		fprev[e] = fnext[e] = event_fn(&pm, e, 0, y);
-	int done = 0, restart = 1;
-	while (!done) {
-		double tgrid = (double)(k + 1) * o.dt_out_s;
-		double tnext = tgrid;
-		int at_burnout = 0;
-		if (!burnout_done && pm.burn_time <= tgrid) {
-			tnext = pm.burn_time;
-			at_burnout = 1;
-		}
-		if (tnext > o.t_max_s)
-			break;
-		memcpy(yprev, y, sizeof y);
-		double tprev = tcur;
-		/* After an event search the driver's state belongs to a trial: restart. */
-		int gs = restart ? advance(d, tprev, tnext, y) : proceed(d, tprev, tnext, y);
-		restart = 0;
-		if (gs != GSL_SUCCESS) {
-			st = imufreq_error_set(err, IMUFREQ_ENUMERIC, "point-mass trajectory: GSL ODE "
-			                       "driver failed at t = %g s: %s", tprev, gsl_strerror(gs));
+		ru->fprev[e] = ru->fnext[e] = event_fn(&pm, e, 0, ru->y);
+	int stop = 0;
+	while (!ru->done && !stop)
+		if ((st = step(d, &pm, ru, &stop, err)))
 			goto fail;
-		}
-		/* The earliest event in (tprev, tnext]. */
-		int which = -1;
-		double tev = tnext, yev[NY], ybest[NY];
-		for (int e = 0; e < EV_COUNT; e++) {
-			if (e == EV_RAIL && pm.phase != PH_RAIL)
-				continue;
-			if ((e == EV_APOGEE && (pm.phase == PH_RAIL || !burnout_done)) ||
-			    (e == EV_GROUND && !o.to_ground))
-				continue;
-			double fa = fprev[e], fb = event_fn(&pm, e, tnext, y);
-			fnext[e] = fb;
-			if (!(fa < 0 && fb >= 0))
-				continue;
-			restart = 1;
-			double te;
-			gs = locate(d, &pm, e, tprev, yprev, tnext, y, &te, yev);
-			if (gs != GSL_SUCCESS) {
-				st = imufreq_error_set(err, IMUFREQ_ENUMERIC, "point-mass trajectory: "
-				                       "event search failed: %s", gsl_strerror(gs));
-				goto fail;
-			}
-			if (which < 0 || te < tev) {
-				which = e;
-				tev = te;
-				memcpy(ybest, yev, sizeof ybest);
-			}
-		}
-		if (which >= 0) {
-			memcpy(y, ybest, sizeof y);
-			tcur = tev;
-			at_burnout = 0;
-		} else {
-			tcur = tnext;
-		}
-		if (restart || at_burnout) {
-			/* Event values at the new point (the phase may change below). */
-			restart = 1;
-			for (int e = 0; e < EV_COUNT; e++)
-				fnext[e] = event_fn(&pm, e, tcur, y);
-		}
-		memcpy(fprev, fnext, sizeof fprev);
-		if ((st = rows_push(&rw, tcur, y)))
-			goto nomem;
-		if (tcur == tgrid)
-			k++;
-		if (at_burnout) {
-			burnout_done = 1;
-			if (nev < IMUFREQ_TRAJ_MAX_EVENTS) {
-				evs[nev].kind = IMUFREQ_EVENT_BURNOUT;
-				evs[nev++].t = tcur;
-			}
-		}
-		if (which >= 0 && nev < IMUFREQ_TRAJ_MAX_EVENTS) {
-			static const int kinds[EV_COUNT] = {IMUFREQ_EVENT_RAIL_EXIT,
-			                                    IMUFREQ_EVENT_MACH1_UP,
-			                                    IMUFREQ_EVENT_MACH1_DOWN, IMUFREQ_EVENT_APOGEE,
-			                                    IMUFREQ_EVENT_OTHER};
-			evs[nev].kind = kinds[which];
-			evs[nev++].t = tcur;
-			if (which == EV_RAIL)
-				pm.phase = PH_FREE;
-			if ((which == EV_APOGEE && !o.to_ground) || which == EV_GROUND)
-				done = 1;
-		}
-		/* A rocket that never leaves the pad, or falls back below the site. */
-		if (pm.phase == PH_FREE && y[Y_U] < -1.0 && !o.to_ground) {
-			st = imufreq_error_set(err, IMUFREQ_ENODATA, "point-mass trajectory: the "
-			                       "rocket falls below the launch site at t = %g s before "
-			                       "apogee", tcur);
-			goto fail;
-		}
-	}
-	if (!done && !o.to_ground) {
+	if (!ru->done && !o.to_ground) {
 		st = imufreq_error_set(err, IMUFREQ_ENODATA, "point-mass trajectory: no apogee "
 		                       "within %g s", o.t_max_s);
 		goto fail;
 	}
-	st = imufreq_trajectory_alloc(&t, rw.n, IMUFREQ_TRAJ_COL_P | IMUFREQ_TRAJ_COL_MASS |
-	                                       IMUFREQ_TRAJ_COL_X_CP | IMUFREQ_TRAJ_COL_CN_ALPHA |
-	                                       IMUFREQ_TRAJ_COL_POSITION | IMUFREQ_TRAJ_COL_FORCES,
-	                              err);
-	if (st)
-		goto fail;
-	t->source = IMUFREQ_TRAJ_POINT_MASS;
-	t->t_ignition_s = 0;
-	/* Rail phase: the phase used by evaluate() does not matter for the outputs. */
-	fill(t, &pm, &rw);
-	imufreq_trajectory_add_event(t, IMUFREQ_EVENT_IGNITION, 0, "ignition");
-	for (size_t i = 0; i < nev; i++) {
-		static const char *names[] = {"other", "ignition", "liftoff", "rail_exit", "burnout",
-		                              "mach1_up", "mach1_down", "apogee"};
-		imufreq_trajectory_add_event(t, evs[i].kind, evs[i].t,
-		                             evs[i].kind == IMUFREQ_EVENT_OTHER ? "ground"
-		                                                                : names[evs[i].kind]);
-	}
-	snprintf(t->notes, sizeof t->notes, "3-DOF point mass, GSL rk8pd, rtol %g, atol %g, "
-	         "output every %g s%s", o.rtol, o.atol, o.dt_out_s,
-	         o.drag && !pm.have_ca_on ? "; no ca_on in the file: ca_off used during the burn"
-	                                  : "");
-	*out = t;
-	t = NULL;
-	goto fail; /* common cleanup */
-nomem:
-	st = imufreq_error_set(err, st == IMUFREQ_ELIMIT ? IMUFREQ_ELIMIT : IMUFREQ_ENOMEM,
-	                       "point-mass trajectory: too many points or out of memory");
+	st = make_trajectory(out, &pm, ru, err);
 fail:
-	imufreq_trajectory_free(t);
-	free(rw.t);
-	free(rw.y);
+	free(ru->rw.t);
+	free(ru->rw.y);
 	gsl_odeiv2_driver_free(d);
 	return *out ? IMUFREQ_OK : st;
 }
