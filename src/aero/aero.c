@@ -31,6 +31,14 @@
 #define M_LAG_MIN 1.15 /* first Mach number of the supersonic lag (alphadot) term, at least */
 #define M_ROLL0 0.8   /* roll damping: strip theory to here, slender-body theory from M 1 */
 #define ROLL_FFT 1024 /* samples of the cross-flow boundary in the slender roll solution */
+#define MACH_PAST_BETA_A 0.05  /* supersonic fin formulas start this far past beta A = 1 */
+#define MACH_PAST_SONIC_LE 0.1 /* ... and this far past a sonic leading edge */
+#define WAVE_ITERATIONS 30     /* fixed-point steps of the linear wave-drag onset (converged) */
+#define M_WAVE_MIN 1.05        /* linear thickness wave drag never starts below this Mach */
+#define M_FADE_START 0.8       /* fin LE and wave drag fade in from this Mach (smootherstep) */
+#define ROUND_LE_FADE 0.2      /* ... over this width for a rounded LE */
+#define SQUARE_LE_CP 0.85      /* a square LE's drag, times the stagnation pressure coeff. */
+#define HOERNER_T4 60.0        /* Hoerner's fin form factor 1 + 2 t/c + 60 (t/c)^4 */
 
 /* ---- geometry: names, check (imufreq_aero_geometry_init is the rocket model's) ------- */
 
@@ -469,12 +477,9 @@ static void release(struct prep *p)
 	p->gl = NULL;
 }
 
-static int prepare(struct prep *p, const struct imufreq_aero_geometry *g,
-                   const struct imufreq_aero_conditions *c, struct imufreq_error *err)
+/* The flight conditions a table needs: a moment reference and positive references. */
+static int check_conditions(const struct imufreq_aero_conditions *c, struct imufreq_error *err)
 {
-	int rc = imufreq_aero_geometry_check(g, err);
-	if (rc)
-		return rc;
 	if (!c || !isfinite(c->x_ref_m))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
 		                         "moment reference (CG) x_ref_m: not given");
@@ -484,74 +489,61 @@ static int prepare(struct prep *p, const struct imufreq_aero_geometry *g,
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
 		                         "aero conditions: reference diameter, Reynolds number, "
 		                         "speed of sound and viscosity must be positive");
-	memset(p, 0, sizeof *p);
-	p->g = g;
-	p->len = imufreq_aero_geometry_length(g);
-	p->d_max = imufreq_aero_geometry_max_diameter(g);
-	p->d_ref = c->d_ref_m > 0.0 ? c->d_ref_m : p->d_max;
-	p->s_ref = M_PI * p->d_ref * p->d_ref / 4.0;
-	p->l_ref = p->d_ref;
-	p->busemann = !(g->models & IMUFREQ_AERO_FINS_LINEAR);
-	p->base_paper = (g->models & IMUFREQ_AERO_BASE_PAPER) != 0;
-	p->roughness = g->roughness_m;
-	p->a = c->a_mps;
-	p->nu = c->nu_m2s;
-	p->re_per_m = c->re_per_m;
-	p->d_exit = g->nozzle_exit_d_m;
+	return IMUFREQ_OK;
+}
 
-	gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(NOSE_NODES);
-	p->gl = gsl_integration_glfixed_table_alloc(TIP_NODES);
-	if (!t || !p->gl) {
-		if (t)
-			gsl_integration_glfixed_table_free(t);
-		release(p);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "aero: out of memory");
-	}
-
-	/* Barrowman body terms (refs §4.1): each section with a change of area contributes
-	 * CN_alpha = 2 (A1 - A0) / S_ref at x0 + (l A1 - V) / (A1 - A0). */
-	{
-		double a0 = 0.0, x0 = 0.0, sum = 0.0, mom = 0.0, m2 = 0.0, xc;
-		double a1 = M_PI * pow(0.5 * g->nose.diameter_m, 2);
-		struct profile_fn pf = {g, 0};
-		struct nose_fn nf = {&pf, g->nose.length_m};
-		gsl_function F = {nose_integrand, &nf};
-		double v = gsl_integration_glfixed(&F, 0.0, 1.0, t);
-		double cn = 2.0 * (a1 - a0) / p->s_ref;
-		sum += cn;
-		xc = x0 + (g->nose.length_m * a1 - v) / (a1 - a0);
-		mom += cn * xc;
-		m2 += cn * xc * xc;
-		p->cna_nose = cn;
-		p->xcp_nose = xc;
-		x0 = g->nose.length_m;
-		a0 = a1;
-		double dprev = g->nose.diameter_m;
-		for (size_t i = 0; i < g->n_body; i++) {
-			const struct imufreq_aero_body *b = &g->body[i];
-			double dfore = b->kind == IMUFREQ_AERO_TUBE ? b->d_aft_m : dprev;
-			double l = b->length_m;
-			a0 = M_PI * dfore * dfore / 4.0;
-			a1 = M_PI * b->d_aft_m * b->d_aft_m / 4.0;
-			if (fabs(a1 - a0) > 1e-12 * a1) {
-				double r0 = 0.5 * dfore, r1 = 0.5 * b->d_aft_m;
-				double vs = M_PI * l / 3.0 * (r0 * r0 + r0 * r1 + r1 * r1);
-				cn = 2.0 * (a1 - a0) / p->s_ref;
-				sum += cn;
-				xc = x0 + (l * a1 - vs) / (a1 - a0);
-				mom += cn * xc;
-				m2 += cn * xc * xc;
-			}
-			x0 += l;
-			dprev = b->d_aft_m;
+/*
+ * Barrowman body terms (refs §4.1): each section with a change of area contributes
+ * CN_alpha = 2 (A1 - A0) / S_ref at x0 + (l A1 - V) / (A1 - A0).
+ */
+static void prep_barrowman(struct prep *p, const struct imufreq_aero_geometry *g,
+                           const gsl_integration_glfixed_table *t)
+{
+	double a0 = 0.0, x0 = 0.0, sum = 0.0, mom = 0.0, m2 = 0.0, xc;
+	double a1 = M_PI * pow(0.5 * g->nose.diameter_m, 2);
+	struct profile_fn pf = {g, 0};
+	struct nose_fn nf = {&pf, g->nose.length_m};
+	gsl_function F = {nose_integrand, &nf};
+	double v = gsl_integration_glfixed(&F, 0.0, 1.0, t);
+	double cn = 2.0 * (a1 - a0) / p->s_ref;
+	sum += cn;
+	xc = x0 + (g->nose.length_m * a1 - v) / (a1 - a0);
+	mom += cn * xc;
+	m2 += cn * xc * xc;
+	p->cna_nose = cn;
+	p->xcp_nose = xc;
+	x0 = g->nose.length_m;
+	a0 = a1;
+	double dprev = g->nose.diameter_m;
+	for (size_t i = 0; i < g->n_body; i++) {
+		const struct imufreq_aero_body *b = &g->body[i];
+		double dfore = b->kind == IMUFREQ_AERO_TUBE ? b->d_aft_m : dprev;
+		double l = b->length_m;
+		a0 = M_PI * dfore * dfore / 4.0;
+		a1 = M_PI * b->d_aft_m * b->d_aft_m / 4.0;
+		if (fabs(a1 - a0) > 1e-12 * a1) {
+			double r0 = 0.5 * dfore, r1 = 0.5 * b->d_aft_m;
+			double vs = M_PI * l / 3.0 * (r0 * r0 + r0 * r1 + r1 * r1);
+			cn = 2.0 * (a1 - a0) / p->s_ref;
+			sum += cn;
+			xc = x0 + (l * a1 - vs) / (a1 - a0);
+			mom += cn * xc;
+			m2 += cn * xc * xc;
 		}
-		p->cna_body = sum;
-		p->m2_body = m2;
-		p->xcp_body = fabs(sum) > 1e-12 ? mom / sum : 0.0;
-		p->r_base = 0.5 * dprev;
-		p->s_base = M_PI * p->r_base * p->r_base;
+		x0 += l;
+		dprev = b->d_aft_m;
 	}
+	p->cna_body = sum;
+	p->m2_body = m2;
+	p->xcp_body = fabs(sum) > 1e-12 ? mom / sum : 0.0;
+	p->r_base = 0.5 * dprev;
+	p->s_base = M_PI * p->r_base * p->r_base;
+}
 
+/* Volume and wetted-area integrals, form factor, and the stations of the nose methods. */
+static void prep_profile(struct prep *p, const struct imufreq_aero_geometry *g,
+                         const gsl_integration_glfixed_table *t)
+{
 	p->vol = integrate_profile(g, 0, t);
 	p->vol_x = integrate_profile(g, 1, t);
 	p->wet_body = integrate_profile(g, 2, t);
@@ -595,89 +587,138 @@ static int prepare(struct prep *p, const struct imufreq_aero_geometry *g,
 			for (size_t i = 0; i < NOSE_NODES; i++)
 				p->nose_w[i] /= sw;
 	}
+}
+
+/* Planform quantities and interference factors of fin set i. */
+static void prep_fin_planform(struct prep *p, const struct imufreq_aero_geometry *g, size_t i)
+{
+	const struct imufreq_aero_fins *fs = &g->fins[i];
+	struct finprep *f = &p->f[i];
+	f->n = fs->count;
+	f->cr = fs->root_chord_m;
+	f->ct = fs->tip_chord_m;
+	f->s = fs->span_m;
+	f->t = fs->thickness_m;
+	f->x_le = fs->x_le_m;
+	f->section = fs->section;
+	f->cant = fs->cant_rad;
+	f->r = profile_radius(g, fs->x_le_m + 0.5 * fs->root_chord_m, NULL);
+	double cr = f->cr, ct = f->ct, s = f->s;
+	f->area = 0.5 * s * (cr + ct);
+	/* Mean aerodynamic chord, its span station and its LE offset (Barrowman). */
+	f->cmac = 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct);
+	f->ymac = s * (cr + 2.0 * ct) / (3.0 * (cr + ct));
+	f->xmac = fs->sweep_m * (cr + 2.0 * ct) / (3.0 * (cr + ct));
+	double dmid = fs->sweep_m + 0.5 * ct - 0.5 * cr;
+	f->cos_gc = s / hypot(s, dmid);
+	f->cos_le = s / hypot(s, fs->sweep_m);
+	f->ap = s * s / f->area;
+	f->ar = 2.0 * f->ap; /* the two exposed panels joined */
+	f->theta_mean = fs->section == IMUFREQ_AERO_FIN_WEDGE ? f->t * s / (2.0 * f->area) : 0.0;
+	f->inv_c_int = fabs(cr - ct) > 1e-12 * cr
+	                   ? (ct > 0.0 ? s * log(cr / ct) / (cr - ct) : HUGE_VAL)
+	                   : s / cr;
+	double r = f->r;
+	f->i1 = s * (cr * (r + 0.5 * s) + (ct - cr) * (0.5 * r + s / 3.0));
+	f->gl = p->gl;
+	f->i2 = s / 12.0 *
+	        ((cr + 3.0 * ct) * s * s + 4.0 * (cr + 2.0 * ct) * s * r +
+	         6.0 * (cr + ct) * r * r);
+	double tau = r / (r + s);
+	f->kwb = naca1307_kwb(tau);
+	f->kbw = fmax(0.0, (1.0 + tau) * (1.0 + tau) - f->kwb);
+	f->kinc = naca1307_kinc(tau);
+	f->kd = r > 0.0 ? roll_kd((s + r) / r, ct / cr) : 1.0;
+	static const double ff[] = {1.0, 1.0, 1.0, 1.0, 1.0, 0.948, 0.913, 0.854, 0.81};
+	f->finfin = f->n <= 8 ? ff[f->n] : 0.75;
+}
+
+/* The Mach numbers where the fin set's methods change, and its lag integrals. */
+static void prep_fin_mach(struct prep *p, const struct imufreq_aero_geometry *g, size_t i)
+{
+	const struct imufreq_aero_fins *fs = &g->fins[i];
+	struct finprep *f = &p->f[i];
+	double cr = f->cr, ct = f->ct, s = f->s, r = f->r;
+	/* Supersonic formulas need beta A >= 1 (tip Mach cones inside the panel, CP
+	 * formula away from its pole) and a supersonic leading edge, M cos(sweep) > 1,
+	 * for the 2-D (Ackeret) slope to hold: start them MACH_PAST_BETA_A and
+	 * MACH_PAST_SONIC_LE in Mach past them. */
+	double tan_le = fs->sweep_m / s;
+	f->m_sup = fmax(M_SUP_MIN, fmax(sqrt(1.0 + 1.0 / (f->ar * f->ar)) + MACH_PAST_BETA_A,
+	                                sqrt(1.0 + tan_le * tan_le) + MACH_PAST_SONIC_LE));
+	/* The supersonic lag term (fin_sup, FIN_LAG) needs the tip-loss form to be exact,
+	 * beta A >= 1 (with the same MACH_PAST_BETA_A as m_sup), and a supersonic leading edge; and
+	 * M >= M_LAG_MIN = 1.15 (beta^2 = 0.32): nearer M 1 the first-order lag, growing
+	 * as beta^-3 for long fins, changes faster than a Mach table can follow, and the
+	 * transonic effects that linear theory leaves out bound it. */
+	f->m_lag = fmax(M_LAG_MIN, fmax(sqrt(1.0 + 1.0 / (f->ar * f->ar)) + MACH_PAST_BETA_A,
+	                                sqrt(1.0 + tan_le * tan_le) + MACH_PAST_SONIC_LE));
+	/* Slender-wing theory holds for beta A < 8/pi, where the slender slope pi A/2
+	 * exceeds the linear 4/beta; linear (strip) theory above (Fleeman, Tactical Missile
+	 * Design, 2nd ed., 2006, sec. 2.5). Used for roll damping. */
+	f->m_x = fmax(f->m_sup, sqrt(1.0 + pow(8.0 / (M_PI * f->ar), 2.0)));
+	roll_slender(f->n, r, r + s, &f->i_slender, &f->x_slender);
+	/* Linear (Ackeret) thickness wave drag holds where von Karman's transonic
+	 * similarity parameter chi = (M^2 - 1)/((gamma + 1) M^2 tau)^(2/3) reaches 1
+	 * (tau = t/c_mac; von Karman, "The similarity law of transonic flow", J. Math. Phys.
+	 * 26, 1947), with a supersonic leading edge; M^2 = 1 + ((gamma+1) tau)^(2/3)
+	 * M^(4/3) by fixed-point iteration. */
+	{
+		double k23 = pow((GAMMA + 1.0) * f->t / f->cmac, 2.0 / 3.0), mw = 1.0;
+		for (int it = 0; it < WAVE_ITERATIONS; it++)
+			mw = sqrt(1.0 + k23 * pow(mw, 4.0 / 3.0));
+		f->m_wave = fmax(fmax(mw, M_WAVE_MIN), sqrt(1.0 + tan_le * tan_le) + MACH_PAST_SONIC_LE);
+	}
+	f->sweep = fs->sweep_m;
+	/* Lag integrals of the 2-D loading (FIN_LAG): chord c(y), LE at x0(y) behind the
+	 * root LE; a cubic in y, so the 12-point rule is exact. */
+	f->j1 = f->j2 = 0.0;
+	for (size_t k = 0; k < p->gl->n; k++) {
+		double y, w;
+		gsl_integration_glfixed_point(0.0, s, k, &y, &w, p->gl);
+		double cy = cr + (ct - cr) * y / s, x0 = fs->sweep_m * y / s;
+		f->j1 += w * 0.5 * cy * cy;
+		f->j2 += w * (0.5 * x0 * cy * cy + cy * cy * cy / 3.0);
+	}
+}
+
+static int prepare(struct prep *p, const struct imufreq_aero_geometry *g,
+                   const struct imufreq_aero_conditions *c, struct imufreq_error *err)
+{
+	int rc = imufreq_aero_geometry_check(g, err);
+	if (rc || (rc = check_conditions(c, err)))
+		return rc;
+	memset(p, 0, sizeof *p);
+	p->g = g;
+	p->len = imufreq_aero_geometry_length(g);
+	p->d_max = imufreq_aero_geometry_max_diameter(g);
+	p->d_ref = c->d_ref_m > 0.0 ? c->d_ref_m : p->d_max;
+	p->s_ref = M_PI * p->d_ref * p->d_ref / 4.0;
+	p->l_ref = p->d_ref;
+	p->busemann = !(g->models & IMUFREQ_AERO_FINS_LINEAR);
+	p->base_paper = (g->models & IMUFREQ_AERO_BASE_PAPER) != 0;
+	p->roughness = g->roughness_m;
+	p->a = c->a_mps;
+	p->nu = c->nu_m2s;
+	p->re_per_m = c->re_per_m;
+	p->d_exit = g->nozzle_exit_d_m;
+
+	gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(NOSE_NODES);
+	p->gl = gsl_integration_glfixed_table_alloc(TIP_NODES);
+	if (!t || !p->gl) {
+		if (t)
+			gsl_integration_glfixed_table_free(t);
+		release(p);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "aero: out of memory");
+	}
+	prep_barrowman(p, g, t);
+	prep_profile(p, g, t);
 	gsl_integration_glfixed_table_free(t);
 
 	p->nf = g->n_fins;
 	for (size_t i = 0; i < g->n_fins; i++) {
-		const struct imufreq_aero_fins *fs = &g->fins[i];
-		struct finprep *f = &p->f[i];
-		f->n = fs->count;
-		f->cr = fs->root_chord_m;
-		f->ct = fs->tip_chord_m;
-		f->s = fs->span_m;
-		f->t = fs->thickness_m;
-		f->x_le = fs->x_le_m;
-		f->section = fs->section;
-		f->cant = fs->cant_rad;
-		f->r = profile_radius(g, fs->x_le_m + 0.5 * fs->root_chord_m, NULL);
-		double cr = f->cr, ct = f->ct, s = f->s;
-		f->area = 0.5 * s * (cr + ct);
-		/* Mean aerodynamic chord, its span station and its LE offset (Barrowman). */
-		f->cmac = 2.0 / 3.0 * (cr * cr + cr * ct + ct * ct) / (cr + ct);
-		f->ymac = s * (cr + 2.0 * ct) / (3.0 * (cr + ct));
-		f->xmac = fs->sweep_m * (cr + 2.0 * ct) / (3.0 * (cr + ct));
-		double dmid = fs->sweep_m + 0.5 * ct - 0.5 * cr;
-		f->cos_gc = s / hypot(s, dmid);
-		f->cos_le = s / hypot(s, fs->sweep_m);
-		f->ap = s * s / f->area;
-		f->ar = 2.0 * f->ap; /* the two exposed panels joined */
-		f->theta_mean = fs->section == IMUFREQ_AERO_FIN_WEDGE ? f->t * s / (2.0 * f->area) : 0.0;
-		f->inv_c_int = fabs(cr - ct) > 1e-12 * cr
-		                   ? (ct > 0.0 ? s * log(cr / ct) / (cr - ct) : HUGE_VAL)
-		                   : s / cr;
-		double r = f->r;
-		f->i1 = s * (cr * (r + 0.5 * s) + (ct - cr) * (0.5 * r + s / 3.0));
-		f->gl = p->gl;
-		f->i2 = s / 12.0 *
-		        ((cr + 3.0 * ct) * s * s + 4.0 * (cr + 2.0 * ct) * s * r +
-		         6.0 * (cr + ct) * r * r);
-		double tau = r / (r + s);
-		f->kwb = naca1307_kwb(tau);
-		f->kbw = fmax(0.0, (1.0 + tau) * (1.0 + tau) - f->kwb);
-		f->kinc = naca1307_kinc(tau);
-		f->kd = r > 0.0 ? roll_kd((s + r) / r, ct / cr) : 1.0;
-		static const double ff[] = {1.0, 1.0, 1.0, 1.0, 1.0, 0.948, 0.913, 0.854, 0.81};
-		f->finfin = f->n <= 8 ? ff[f->n] : 0.75;
-		/* Supersonic formulas need beta A >= 1 (tip Mach cones inside the panel, CP
-		 * formula away from its pole) and a supersonic leading edge, M cos(sweep) > 1,
-		 * for the 2-D (Ackeret) slope to hold: start them 0.1 in Mach past both. */
-		double tan_le = fs->sweep_m / s;
-		f->m_sup = fmax(M_SUP_MIN, fmax(sqrt(1.0 + 1.0 / (f->ar * f->ar)) + 0.05,
-		                                sqrt(1.0 + tan_le * tan_le) + 0.1));
-		/* The supersonic lag term (fin_sup, FIN_LAG) needs the tip-loss form to be exact,
-		 * beta A >= 1 (with the same 0.05 as m_sup), and a supersonic leading edge; and
-		 * M >= M_LAG_MIN = 1.15 (beta^2 = 0.32): nearer M 1 the first-order lag, growing
-		 * as beta^-3 for long fins, changes faster than a Mach table can follow, and the
-		 * transonic effects that linear theory leaves out bound it. */
-		f->m_lag = fmax(M_LAG_MIN, fmax(sqrt(1.0 + 1.0 / (f->ar * f->ar)) + 0.05,
-		                                sqrt(1.0 + tan_le * tan_le) + 0.1));
-		/* Slender-wing theory holds for beta A < 8/pi, where the slender slope pi A/2
-		 * exceeds the linear 4/beta; linear (strip) theory above (Fleeman, Tactical Missile
-		 * Design, 2nd ed., 2006, sec. 2.5). Used for roll damping. */
-		f->m_x = fmax(f->m_sup, sqrt(1.0 + pow(8.0 / (M_PI * f->ar), 2.0)));
-		roll_slender(f->n, r, r + s, &f->i_slender, &f->x_slender);
-		/* Linear (Ackeret) thickness wave drag holds where von Karman's transonic
-		 * similarity parameter chi = (M^2 - 1)/((gamma + 1) M^2 tau)^(2/3) reaches 1
-		 * (tau = t/c_mac; von Karman, "The similarity law of transonic flow", J. Math. Phys.
-		 * 26, 1947), with a supersonic leading edge; M^2 = 1 + ((gamma+1) tau)^(2/3)
-		 * M^(4/3) by fixed-point iteration. */
-		{
-			double k23 = pow((GAMMA + 1.0) * f->t / f->cmac, 2.0 / 3.0), mw = 1.0;
-			for (int it = 0; it < 30; it++)
-				mw = sqrt(1.0 + k23 * pow(mw, 4.0 / 3.0));
-			f->m_wave = fmax(fmax(mw, 1.05), sqrt(1.0 + tan_le * tan_le) + 0.1);
-		}
-		f->sweep = fs->sweep_m;
-		/* Lag integrals of the 2-D loading (FIN_LAG): chord c(y), LE at x0(y) behind the
-		 * root LE; a cubic in y, so the 12-point rule is exact. */
-		f->j1 = f->j2 = 0.0;
-		for (size_t k = 0; k < p->gl->n; k++) {
-			double y, w;
-			gsl_integration_glfixed_point(0.0, s, k, &y, &w, p->gl);
-			double cy = cr + (ct - cr) * y / s, x0 = fs->sweep_m * y / s;
-			f->j1 += w * 0.5 * cy * cy;
-			f->j2 += w * (0.5 * x0 * cy * cy + cy * cy * cy / 3.0);
-		}
+		prep_fin_planform(p, g, i);
+		prep_fin_mach(p, g, i);
 	}
 	return IMUFREQ_OK;
 }
@@ -1328,10 +1369,106 @@ static void carryover_sup(const struct finprep *f, double beta, double l_aft, do
 
 /* ---- one Mach number ----------------------------------------------------------------- */
 
+/* Sums over the fin sets, started from the body's values where the body has one. */
+struct fin_sums {
+	double cna, mom;             /* CN_alpha and its moment about the nose tip */
+	double cnq, cmq, cnad, cmad; /* rate and unsteady derivatives about x_ref */
+	double clp, cld, cl0;        /* roll */
+	double fric, press;          /* friction and pressure drag */
+};
+
+/* Normal force, damping, unsteady and roll terms and friction of fin set f at Mach m. */
+static void fin_terms(const struct prep *p, const struct finprep *f, double m, double x_ref,
+                      double ff_fade, struct fin_sums *sum)
+{
+	double S = p->s_ref, l = p->l_ref;
+	double a = fin_blended(f, m, p->busemann, FIN_LIFT);
+	double frac = fin_blended(f, m, p->busemann, FIN_CP);
+	double xf = f->x_le + f->xmac + frac * f->cmac;
+	/* Normal force of N fins averaged over roll (exact for N >= 3): N/2 panels,
+	 * with the fin-in-body and body-from-fin factors of NACA 1307. */
+	double kbw = f->kbw, xb = xf;
+	if (m > 1.0) {
+		double fr, dxb;
+		carryover_sup(f, sqrt(m * m - 1.0), p->len - f->x_le - f->cr, &fr, &dxb);
+		kbw *= fr;
+		xb = xf + dxb;
+	}
+	double cna1 = 0.5 * f->n * a * f->area / S * f->finfin;
+	double cna_w = cna1 * f->kwb, cna_b = cna1 * kbw, cna = cna_w + cna_b;
+	sum->cna += cna;
+	sum->mom += cna_w * xf + cna_b * xb;
+	double arm = (xf - x_ref) / l, armb = (xb - x_ref) / l;
+	sum->cnq += 2.0 * (cna_w * arm + cna_b * armb);
+	sum->cmq += -2.0 * (cna_w * arm * arm + cna_b * armb * armb);
+	/* Added mass of the fins normal to the pitch plane (paper Eq. 8), at the MAC
+	 * mid-chord: CN_alphadot = n pi c_mac^2 b / (S l), n = N/2 averaged over roll.
+	 * Added mass is an incompressible-flow result; faded out through the transonic
+	 * blend, where the supersonic unsteady load below takes over (refs §4.4's
+	 * "Cm_alphadot,fin ~ 0" is the quasi-steady view, which misses that lag). */
+	double wam = 1.0 - smootherstep((m - M_SUB) / (f->m_sup - M_SUB));
+	double cnad_f = wam * 0.5 * f->n * M_PI * f->cmac * f->cmac * f->s / (S * l);
+	double xa = f->x_le + f->xmac + 0.5 * f->cmac;
+	sum->cnad += cnad_f;
+	sum->cmad += -cnad_f * (xa - x_ref) / l;
+	/* Supersonic lag of the fin load (fin_sup, FIN_LAG): the load of alpha-dot is
+	 * -(alphadot/(beta^2 V)) G, so per (alphadot l/(2V)) CN_alphadot = -(2/l) n_e L1
+	 * and Cm_alphadot = (2/l^2) n_e (L2 + L1 (x_le - x_ref)), n_e the panels' share
+	 * (N/2) A_fin/S with the same interference as their load: K_W(B) on the panels,
+	 * the carried-over K_B(W) shifted like its load. */
+	double lag1 = fin_blended(f, m, p->busemann, FIN_LAG1);
+	if (lag1 != 0.0) {
+		double lag2 = fin_blended(f, m, p->busemann, FIN_LAG2);
+		double ne = 0.5 * f->n * f->area / S * f->finfin;
+		double xl = f->x_le - x_ref;
+		sum->cnad += -2.0 / l * ne * lag1 * (f->kwb + kbw);
+		sum->cmad += 2.0 / (l * l) * ne *
+		        (f->kwb * (lag2 + lag1 * xl) + kbw * (lag2 + lag1 * (xl + (xb - xf))));
+	}
+	/* Roll: strip theory with the panel slope (refs §4.5). */
+	double a1 = fin_blended(f, m, p->busemann, FIN_ROLL1);
+	double a2 = fin_blended(f, m, p->busemann, FIN_ROLL2);
+	sum->clp += -2.0 * f->n * a2 * cos(f->cant) * f->i2 / (S * l * l); /* K_d in a2 */
+	double cld_i = f->n * a1 * f->i1 / (S * l) * f->kinc;
+	sum->cld += cld_i;
+	sum->cl0 += cld_i * f->cant;
+	/* Friction on both sides; Hoerner's thickness form factor, faded out through
+	 * the transonic range where thickness drag becomes wave drag. */
+	double tc = f->t / f->cmac;
+	double ff = 1.0 + ff_fade * (2.0 * tc + HOERNER_T4 * tc * tc * tc * tc);
+	sum->fric += f->n * cf_turbulent(p, m, f->cmac) * ff * 2.0 * f->area / S;
+}
+
+/* Pressure drag of fin set f's sections (one fin, times S_ref). */
+static double fin_pressure(const struct finprep *f, double m, double cdb_fin_te)
+{
+	double edge = f->t * f->s; /* LE or TE face area of one fin */
+	double pd = 0.0;
+	if (f->section != IMUFREQ_AERO_FIN_DOUBLE_WEDGE)
+		pd += cdb_fin_te * edge; /* blunt trailing edge */
+	/* Blunt leading edges by the independence (crossflow) principle: the drag of
+	 * the unswept edge at the normal Mach number M cos(sweep), times cos^2(sweep). */
+	double mn = m * f->cos_le, c2le = f->cos_le * f->cos_le;
+	if (f->section == IMUFREQ_AERO_FIN_FLAT) /* square */
+		pd += SQUARE_LE_CP * cp_stagnation(mn) * c2le * edge;
+	if (f->section == IMUFREQ_AERO_FIN_ROUNDED) /* Newtonian half cylinder */
+		pd += 2.0 / 3.0 * cp_stagnation(mn) * smootherstep((mn - M_FADE_START) / ROUND_LE_FADE) * c2le * edge;
+	if (f->section == IMUFREQ_AERO_FIN_WEDGE || f->section == IMUFREQ_AERO_FIN_DOUBLE_WEDGE) {
+		/* Ackeret thickness wave drag, (2/beta) sum over both surfaces of
+		 * int theta^2 dx: t^2 int dy/c / beta (wedge), 4 t^2 int dy/c / beta
+		 * (double wedge), from m_wave (transonic similarity chi = 1) on; below,
+		 * its m_wave value faded in by a smootherstep from M_FADE_START. */
+		double ms = fmax(m, f->m_wave);
+		double k = f->section == IMUFREQ_AERO_FIN_WEDGE ? 1.0 : 4.0;
+		double w = k * f->t * f->t * f->inv_c_int / sqrt(ms * ms - 1.0);
+		pd += w * smootherstep((m - M_FADE_START) / (f->m_wave - M_FADE_START));
+	}
+	return pd;
+}
+
 static void compute_one(const struct prep *p, double m, double x_ref,
                         struct imufreq_aero_result *o)
 {
-	const struct imufreq_aero_geometry *g = p->g;
 	double S = p->s_ref, l = p->l_ref;
 	memset(o, 0, sizeof *o);
 	o->mach = m;
@@ -1367,93 +1504,22 @@ static void compute_one(const struct prep *p, double m, double x_ref,
 		cnq += 2.0 * a1 / l;
 		cmq += -2.0 * a2 / (l * l);
 	}
-	double cna_f = 0.0, mom_f = 0.0, clp = 0.0, cld = 0.0, cl0 = 0.0, fins_p = 0.0;
-	double ca_fric_f = 0.0;
+	struct fin_sums a = {.cnq = cnq, .cmq = cmq, .cnad = cnad, .cmad = cmad};
 	double db = 2.0 * p->r_base / p->d_max;
 	double cdb_unit = cd_base_unit(p, m, db);
 	double cdb_fin_te = cd_base_fin(p, m);
 	double ff_fade = 1.0 - smootherstep((m - M_SUB) / (M_SUP_MIN - M_SUB));
 	for (size_t i = 0; i < p->nf; i++) {
 		const struct finprep *f = &p->f[i];
-		double a = fin_blended(f, m, p->busemann, FIN_LIFT);
-		double frac = fin_blended(f, m, p->busemann, FIN_CP);
-		double xf = f->x_le + f->xmac + frac * f->cmac;
-		/* Normal force of N fins averaged over roll (exact for N >= 3): N/2 panels,
-		 * with the fin-in-body and body-from-fin factors of NACA 1307. */
-		double kbw = f->kbw, xb = xf;
-		if (m > 1.0) {
-			double fr, dxb;
-			carryover_sup(f, sqrt(m * m - 1.0), p->len - f->x_le - f->cr, &fr, &dxb);
-			kbw *= fr;
-			xb = xf + dxb;
-		}
-		double cna1 = 0.5 * f->n * a * f->area / S * f->finfin;
-		double cna_w = cna1 * f->kwb, cna_b = cna1 * kbw, cna = cna_w + cna_b;
-		cna_f += cna;
-		mom_f += cna_w * xf + cna_b * xb;
-		double arm = (xf - x_ref) / l, armb = (xb - x_ref) / l;
-		cnq += 2.0 * (cna_w * arm + cna_b * armb);
-		cmq += -2.0 * (cna_w * arm * arm + cna_b * armb * armb);
-		/* Added mass of the fins normal to the pitch plane (paper Eq. 8), at the MAC
-		 * mid-chord: CN_alphadot = n pi c_mac^2 b / (S l), n = N/2 averaged over roll.
-		 * Added mass is an incompressible-flow result; faded out through the transonic
-		 * blend, where the supersonic unsteady load below takes over (refs §4.4's
-		 * "Cm_alphadot,fin ~ 0" is the quasi-steady view, which misses that lag). */
-		double wam = 1.0 - smootherstep((m - M_SUB) / (f->m_sup - M_SUB));
-		double cnad_f = wam * 0.5 * f->n * M_PI * f->cmac * f->cmac * f->s / (S * l);
-		double xa = f->x_le + f->xmac + 0.5 * f->cmac;
-		cnad += cnad_f;
-		cmad += -cnad_f * (xa - x_ref) / l;
-		/* Supersonic lag of the fin load (fin_sup, FIN_LAG): the load of alpha-dot is
-		 * -(alphadot/(beta^2 V)) G, so per (alphadot l/(2V)) CN_alphadot = -(2/l) n_e L1
-		 * and Cm_alphadot = (2/l^2) n_e (L2 + L1 (x_le - x_ref)), n_e the panels' share
-		 * (N/2) A_fin/S with the same interference as their load: K_W(B) on the panels,
-		 * the carried-over K_B(W) shifted like its load. */
-		double lag1 = fin_blended(f, m, p->busemann, FIN_LAG1);
-		if (lag1 != 0.0) {
-			double lag2 = fin_blended(f, m, p->busemann, FIN_LAG2);
-			double ne = 0.5 * f->n * f->area / S * f->finfin;
-			double xl = f->x_le - x_ref;
-			cnad += -2.0 / l * ne * lag1 * (f->kwb + kbw);
-			cmad += 2.0 / (l * l) * ne *
-			        (f->kwb * (lag2 + lag1 * xl) + kbw * (lag2 + lag1 * (xl + (xb - xf))));
-		}
-		/* Roll: strip theory with the panel slope (refs §4.5). */
-		double a1 = fin_blended(f, m, p->busemann, FIN_ROLL1);
-		double a2 = fin_blended(f, m, p->busemann, FIN_ROLL2);
-		clp += -2.0 * f->n * a2 * cos(f->cant) * f->i2 / (S * l * l); /* K_d in a2 */
-		double cld_i = f->n * a1 * f->i1 / (S * l) * f->kinc;
-		cld += cld_i;
-		cl0 += cld_i * f->cant;
-		/* Friction on both sides; Hoerner's thickness form factor, faded out through
-		 * the transonic range where thickness drag becomes wave drag. */
-		double tc = f->t / f->cmac;
-		double ff = 1.0 + ff_fade * (2.0 * tc + 60.0 * tc * tc * tc * tc);
-		ca_fric_f += f->n * cf_turbulent(p, m, f->cmac) * ff * 2.0 * f->area / S;
-		/* Pressure drag of the sections. */
-		double edge = f->t * f->s; /* LE or TE face area of one fin */
-		double pd = 0.0;
-		if (f->section != IMUFREQ_AERO_FIN_DOUBLE_WEDGE)
-			pd += cdb_fin_te * edge; /* blunt trailing edge */
-		/* Blunt leading edges by the independence (crossflow) principle: the drag of
-		 * the unswept edge at the normal Mach number M cos(sweep), times cos^2(sweep). */
-		double mn = m * f->cos_le, c2le = f->cos_le * f->cos_le;
-		if (f->section == IMUFREQ_AERO_FIN_FLAT) /* square: 0.85 q_pitot */
-			pd += 0.85 * cp_stagnation(mn) * c2le * edge;
-		if (f->section == IMUFREQ_AERO_FIN_ROUNDED) /* Newtonian half cylinder */
-			pd += 2.0 / 3.0 * cp_stagnation(mn) * smootherstep((mn - 0.8) / 0.2) * c2le * edge;
-		if (f->section == IMUFREQ_AERO_FIN_WEDGE || f->section == IMUFREQ_AERO_FIN_DOUBLE_WEDGE) {
-			/* Ackeret thickness wave drag, (2/beta) sum over both surfaces of
-			 * int theta^2 dx: t^2 int dy/c / beta (wedge), 4 t^2 int dy/c / beta
-			 * (double wedge), from m_wave (transonic similarity chi = 1) on; below,
-			 * its m_wave value faded in by a smootherstep from M 0.8. */
-			double ms = fmax(m, f->m_wave);
-			double k = f->section == IMUFREQ_AERO_FIN_WEDGE ? 1.0 : 4.0;
-			double w = k * f->t * f->t * f->inv_c_int / sqrt(ms * ms - 1.0);
-			pd += w * smootherstep((m - 0.8) / (f->m_wave - 0.8));
-		}
-		fins_p += f->n * pd / S;
+		fin_terms(p, f, m, x_ref, ff_fade, &a);
+		a.press += f->n * fin_pressure(f, m, cdb_fin_te) / S;
 	}
+	double cna_f = a.cna, mom_f = a.mom, fins_p = a.press, ca_fric_f = a.fric;
+	cnq = a.cnq;
+	cmq = a.cmq;
+	cnad = a.cnad;
+	cmad = a.cmad;
+	double clp = a.clp, cld = a.cld, cl0 = a.cl0;
 	o->cn_alpha_fins = cna_f;
 	o->x_cp_fins_m = cna_f > 0.0 ? mom_f / cna_f : 0.0;
 	o->cn_alpha = o->cn_alpha_body + cna_f;
@@ -1479,7 +1545,6 @@ static void compute_one(const struct prep *p, double m, double x_ref,
 	double common = o->ca_friction + o->ca_wave_nose + o->ca_fins_pressure;
 	o->ca_off = common + o->ca_base_off;
 	o->ca_on = common + o->ca_base_on;
-	(void)g;
 }
 
 static int check_mach(double m, struct imufreq_error *err)
