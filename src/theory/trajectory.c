@@ -22,6 +22,8 @@
  * A point-mass trajectory to the ground at --dt 0.001 is well under it. */
 #define TRAJ_MAX_BYTES ((size_t)128 << 20)
 #define TRAJ_MAX_COLS 512
+#define TRAJ_QUOTE_MAX 40        /* bytes of an offending field quoted in a message */
+#define ROCKETPY_SOLUTION_COLS 14 /* t, x, y, z, vx, vy, vz, e0-e3, w1-w3 */
 #define RAIR 287.053   /* J/(kg K): USSA76 gas constant over molar mass */
 /* OpenRocket: CN_alpha = CN / alpha only where |alpha| exceeds this (imufreq-rocket(5)). */
 #define CN_MIN_AOA_RAD (IMUFREQ_TRAJ_CN_MIN_AOA_DEG * 3.14159265358979323846 / 180.0)
@@ -450,30 +452,50 @@ static int parse_or_event(const char *s, size_t len, struct imufreq_trajectory *
 	return 1;
 }
 
-int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, size_t len,
-                             const char *name, double site_altitude_m,
-                             struct imufreq_error *err)
+/* Everything the steps of imufreq_trajectory_parse share. */
+struct tparse {
+	struct ctx c;
+	const char *text;
+	size_t len;
+	double site_altitude_m;
+	struct line *lines; /* non-blank lines */
+	size_t nlines;
+	const char **f;     /* fields of the line being read (TRAJ_MAX_COLS) */
+	size_t *fl;
+	double *row;
+	const char **hf;    /* fields of the header, for messages */
+	size_t *hfl, nhf;
+	size_t hdr, first_data; /* header line, first data line (nlines: none) */
+	int has_or_events;
+	enum fmt fmt;
+	const char *hs;     /* the header without its comment mark */
+	size_t hl;
+	char sep;
+	size_t nh, expect_fields;
+	struct cols k;
+	int rocketpy_solution, rocketpy_ground;
+	struct imufreq_trajectory *t;
+	double *press, *temp, *sos; /* per row, for derive() */
+	size_t n_same_time;
+};
+
+/* The non-blank lines, trailing blanks and CR cut. */
+static int split_lines(struct tparse *P)
 {
-	*out = NULL;
-	struct ctx c = {name ? name : "trajectory", err};
-	int st = IMUFREQ_OK;
-	/* Lines. */
-	size_t nlines = 0, cap = 0;
-	struct line *lines = NULL;
-	const char *p = text, *end = text + len;
+	size_t cap = 0;
+	const char *p = P->text, *end = P->text + P->len;
 	long no = 0;
 	while (p < end) {
 		const char *eol = memchr(p, '\n', (size_t)(end - p));
 		const char *le = eol ? eol : end;
 		no++;
-		if (nlines == cap) {
+		if (P->nlines == cap) {
 			size_t nc = cap ? cap * 2 : 1024;
-			struct line *nl = realloc(lines, nc * sizeof *nl);
-			if (nl == NULL) {
-				free(lines);
-				return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", c.name);
-			}
-			lines = nl;
+			struct line *nl = realloc(P->lines, nc * sizeof *nl);
+			if (nl == NULL)
+				return imufreq_error_set(P->c.err, IMUFREQ_ENOMEM, "%s: out of memory",
+				                         P->c.name);
+			P->lines = nl;
 			cap = nc;
 		}
 		size_t ll = (size_t)(le - p);
@@ -482,32 +504,26 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
 		/* Blank lines are skipped everywhere below: not storing them keeps a file of
 		 * newlines from costing 24 bytes per byte. */
 		if (ll > 0)
-			lines[nlines++] = (struct line){p, ll, no};
+			P->lines[P->nlines++] = (struct line){p, ll, no};
 		p = eol ? eol + 1 : end;
 	}
-	const char **f = malloc(TRAJ_MAX_COLS * sizeof *f);
-	size_t *fl = malloc(TRAJ_MAX_COLS * sizeof *fl);
-	double *row = malloc(TRAJ_MAX_COLS * sizeof *row);
-	struct imufreq_trajectory *t = NULL;
-	double *press = NULL, *temp = NULL, *sos = NULL;
-	const char **hf = NULL;
-	size_t *hfl = NULL;
-	if (!f || !fl || !row) {
-		st = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", c.name);
-		goto done;
-	}
-	/* Header and format. */
-	size_t hdr = nlines, first_data = nlines;
-	int has_or_events = 0;
-	enum fmt fmt = F_IMUFREQ;
+	return IMUFREQ_OK;
+}
+
+/* The header line ("time_s,..." or a "# Time (...)" comment) and the first data line. */
+static int find_header(struct tparse *P)
+{
+	size_t nlines = P->nlines;
+	P->hdr = P->first_data = nlines;
+	P->fmt = F_IMUFREQ;
 	for (size_t i = 0; i < nlines; i++) {
-		const struct line *l = &lines[i];
+		const struct line *l = &P->lines[i];
 		if (l->len == 0)
 			continue;
 		if (l->s[0] == '#' || l->s[0] == '%') {
 			if (l->len > 8 && contains(l->s, l->len, "Event ") &&
 			    contains(l->s, l->len, " occurred at t="))
-				has_or_events = 1;
+				P->has_or_events = 1;
 			const char *q = l->s + 1;
 			size_t ql = l->len - 1;
 			while (ql && *q == ' ') {
@@ -515,24 +531,28 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
 				ql--;
 			}
 			if (ql >= 4 && strncasecmp(q, "Time", 4) == 0 && memchr(q, '(', ql))
-				hdr = i;
+				P->hdr = i;
 			continue;
 		}
-		if (l->len >= 6 && strncmp(l->s, "time_s", 6) == 0 && hdr == nlines) {
-			hdr = i;
-			fmt = F_IMUFREQ;
-			first_data = i + 1;
+		if (l->len >= 6 && strncmp(l->s, "time_s", 6) == 0 && P->hdr == nlines) {
+			P->hdr = i;
+			P->fmt = F_IMUFREQ;
+			P->first_data = i + 1;
 			break;
 		}
-		first_data = i;
+		P->first_data = i;
 		break;
 	}
-	if (hdr == nlines) {
-		st = fail(&c, 0, "not a trajectory: no \"time_s,...\" header (imufreq), "
-		          "\"# Time (s),...\" header (OpenRocket, RocketPy)");
-		goto done;
-	}
-	const struct line *H = &lines[hdr];
+	if (P->hdr == nlines)
+		return fail(&P->c, 0, "not a trajectory: no \"time_s,...\" header (imufreq), "
+		            "\"# Time (s),...\" header (OpenRocket, RocketPy)");
+	return IMUFREQ_OK;
+}
+
+/* The format from the header, its separator, and its fields. */
+static int split_header(struct tparse *P)
+{
+	const struct line *H = &P->lines[P->hdr];
 	const char *hs = H->s;
 	size_t hl = H->len;
 	if (hs[0] == '#' || hs[0] == '%') {
@@ -542,333 +562,430 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
 			hs++;
 			hl--;
 		}
-		fmt = (has_or_events || contains(hs, hl, "Total velocity") ||
-		       contains(hs, hl, "Altitude (")) ? F_OPENROCKET : F_ROCKETPY;
+		P->fmt = (P->has_or_events || contains(hs, hl, "Total velocity") ||
+		          contains(hs, hl, "Altitude (")) ? F_OPENROCKET : F_ROCKETPY;
 	}
-	char sep = ',';
-	if (fmt == F_OPENROCKET && !memchr(hs, ',', hl))
-		sep = memchr(hs, ';', hl) ? ';' : '\t';
-	size_t nh = split(hs, hl, sep, f, fl, TRAJ_MAX_COLS);
-	if (nh > TRAJ_MAX_COLS) {
-		st = imufreq_error_set(err, IMUFREQ_ELIMIT, "%s:%ld: more than %d columns", c.name,
-		                       H->no, TRAJ_MAX_COLS);
-		goto done;
-	}
-	struct cols k;
-	memset(&k, 0, sizeof k);
-	size_t expect_fields = nh;
-	int rocketpy_solution = 0, rocketpy_ground = 0;
-	hf = malloc(TRAJ_MAX_COLS * sizeof *hf);
-	hfl = malloc(TRAJ_MAX_COLS * sizeof *hfl);
-	if (!hf || !hfl) {
-		st = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", c.name);
-		goto done;
-	}
-	size_t nhf = split(hs, hl, fmt == F_ROCKETPY ? ',' : sep, hf, hfl, TRAJ_MAX_COLS);
-	if (fmt == F_IMUFREQ) {
-		struct want w[] = {
-			{"time_s", Q_NONE, &k.t}, {"alt_m", Q_NONE, &k.alt}, {"v_mps", Q_NONE, &k.v},
-			{"mach", Q_NONE, &k.mach}, {"qbar_pa", Q_NONE, &k.qbar},
-			{"rho_kgm3", Q_NONE, &k.rho}, {"p_rad_s", Q_NONE, &k.p},
-			{"mass_kg", Q_NONE, &k.mass}, {"ix_kgm2", Q_NONE, &k.ix},
-			{"iy_kgm2", Q_NONE, &k.iy}, {"x_cg_m", Q_NONE, &k.xcg},
-			{"x_cp_m", Q_NONE, &k.xcp}, {"cn_alpha", Q_NONE, &k.cn},
-			{"north_m", Q_NONE, &k.north}, {"east_m", Q_NONE, &k.east},
-			{"vz_mps", Q_NONE, &k.vz}, {"thrust_n", Q_NONE, &k.thrust},
-			{"drag_n", Q_NONE, &k.drag},
-		};
-		if ((st = map_columns(&c, H->no, f, fl, nh, w, sizeof w / sizeof w[0])))
-			goto done;
-		k.alt_agl.idx = k.press.idx = k.temp.idx = k.sos.idx = k.cnf.idx = k.aoa.idx = -1;
-		k.vx.idx = k.vy.idx = k.aref.idx = -1;
-		if (k.alt.idx < 0 || k.v.idx < 0) {
-			st = fail(&c, H->no, "imufreq trajectory needs the columns time_s, alt_m and "
-			          "v_mps");
-			goto done;
-		}
-	} else if (fmt == F_OPENROCKET) {
-		struct want w[] = {
-			{"Time", Q_TIME, &k.t}, {"Altitude", Q_LENGTH, &k.alt_agl},
-			{"Total velocity", Q_SPEED, &k.v}, {"Mach number", Q_NONE, &k.mach},
-			{"Roll rate", Q_RATE, &k.p}, {"Mass", Q_MASS, &k.mass},
-			{"Rotational moment of inertia", Q_INERTIA, &k.ix},
-			{"Longitudinal moment of inertia", Q_INERTIA, &k.iy},
-			{"CG location", Q_LENGTH, &k.xcg}, {"CP location", Q_LENGTH, &k.xcp},
-			{"Position North of launch", Q_LENGTH, &k.north},
-			{"Position East of launch", Q_LENGTH, &k.east},
-			{"Vertical velocity", Q_SPEED, &k.vz}, {"Thrust", Q_FORCE, &k.thrust},
-			{"Drag force", Q_FORCE, &k.drag}, {"Air pressure", Q_PRESSURE, &k.press},
-			{"Air temperature", Q_TEMPERATURE, &k.temp},
-			{"Speed of sound", Q_SPEED, &k.sos},
-			{"Normal force coefficient", Q_NONE, &k.cnf},
-			{"Angle of attack", Q_ANGLE, &k.aoa}, {"Reference area", Q_AREA, &k.aref},
-		};
-		if ((st = map_columns(&c, H->no, f, fl, nh, w, sizeof w / sizeof w[0])))
-			goto done;
-		k.alt.idx = k.qbar.idx = k.rho.idx = k.cn.idx = k.vx.idx = k.vy.idx = -1;
-		if (k.t.idx < 0 || k.alt_agl.idx < 0 || (k.v.idx < 0 && k.mach.idx < 0)) {
-			st = fail(&c, H->no, "OpenRocket export needs the columns Time, Altitude and "
-			          "Total velocity or Mach number");
-			goto done;
-		}
-	} else {
-		/* RocketPy: the default export_data writes Flight.solution (14 columns: t, x, y,
-		 * z, vx, vy, vz, e0-e3, w1-w3) under a header that names only 11 (it omits the
-		 * velocities). Detected by that exact header and 14-field rows. */
-		size_t firstn = 0;
-		if (first_data < nlines)
-			firstn = split(lines[first_data].s, lines[first_data].len, ',', f, fl,
-			               TRAJ_MAX_COLS);
-		int default_hdr = hl == strlen(rocketpy_default_header) &&
-		                  memcmp(hs, rocketpy_default_header, hl) == 0;
-		if (default_hdr && firstn == 14) {
-			rocketpy_solution = 1;
-			expect_fields = 14;
-			k.t = (struct col){0, 1, 0};
-			k.alt = (struct col){3, 1, 0};
-			k.east = (struct col){1, 1, 0};
-			k.north = (struct col){2, 1, 0};
-			k.vx = (struct col){4, 1, 0};
-			k.vy = (struct col){5, 1, 0};
-			k.vz = (struct col){6, 1, 0};
-			k.p = (struct col){13, 1, 0};
-			k.v.idx = k.mach.idx = k.qbar.idx = k.rho.idx = k.alt_agl.idx = -1;
-			k.mass.idx = k.ix.idx = k.iy.idx = k.xcg.idx = k.xcp.idx = k.cn.idx = -1;
-			k.thrust.idx = k.drag.idx = k.press.idx = k.temp.idx = k.sos.idx = -1;
-			k.cnf.idx = k.aoa.idx = k.aref.idx = -1;
-		} else {
-			nh = split(hs, hl, ',', f, fl, TRAJ_MAX_COLS);
-			struct want w[] = {
-				{"Time", Q_TIME, &k.t}, {"Z", Q_LENGTH, &k.alt},
-				{"Altitude AGL", Q_LENGTH, &k.alt_agl}, {"X", Q_LENGTH, &k.east},
-				{"Y", Q_LENGTH, &k.north}, {"Vx", Q_SPEED, &k.vx}, {"Vy", Q_SPEED, &k.vy},
-				{"Vz", Q_SPEED, &k.vz}, {"Free Stream Speed", Q_SPEED, &k.v},
-				{"Speed - Velocity Magnitude", Q_SPEED, &k.ground},
-				{"Mach Number", Q_NONE, &k.mach}, {"Density", Q_DENSITY, &k.rho},
-				{"Dynamic Pressure", Q_PRESSURE, &k.qbar}, {"W3", Q_RATE, &k.p},
-				{"\xcf\x89" "3", Q_RATE, &k.p}, {"Pressure", Q_PRESSURE, &k.press},
-				{"Speed of Sound", Q_SPEED, &k.sos},
-				{"Angle of Attack", Q_ANGLE, &k.aoa},
-			};
-			if ((st = map_columns(&c, H->no, f, fl, nh, w, sizeof w / sizeof w[0])))
-				goto done;
-			/* Ground speed when no free-stream speed is exported. */
-			int used_ground = k.v.idx < 0 && k.ground.idx >= 0;
-			if (used_ground)
-				k.v = k.ground;
-			rocketpy_ground = used_ground || (k.v.idx < 0);
-			k.mass.idx = k.ix.idx = k.iy.idx = k.xcg.idx = k.xcp.idx = k.cn.idx = -1;
-			k.thrust.idx = k.drag.idx = k.temp.idx = k.cnf.idx = k.aref.idx = -1;
-			if (first_data < nlines && firstn != nh) {
-				st = fail(&c, lines[first_data].no,
-				          "%zu fields but the header names %zu columns (RocketPy's "
-				          "default export writes 14 solution columns under an 11-name "
-				          "header; this file matches neither)", firstn, nh);
-				goto done;
-			}
-			if (k.t.idx < 0 || (k.alt.idx < 0 && k.alt_agl.idx < 0) ||
-			    (k.v.idx < 0 && k.vx.idx < 0 && k.mach.idx < 0)) {
-				st = fail(&c, H->no, "RocketPy export needs time, z (or altitude) and a "
-				          "speed (free_stream_speed, speed, or vx/vy/vz)");
-				goto done;
-			}
-		}
-	}
-	/* Count data rows. */
+	P->hs = hs;
+	P->hl = hl;
+	P->sep = ',';
+	if (P->fmt == F_OPENROCKET && !memchr(hs, ',', hl))
+		P->sep = memchr(hs, ';', hl) ? ';' : '\t';
+	P->nh = split(hs, hl, P->sep, P->f, P->fl, TRAJ_MAX_COLS);
+	if (P->nh > TRAJ_MAX_COLS)
+		return imufreq_error_set(P->c.err, IMUFREQ_ELIMIT, "%s:%ld: more than %d columns",
+		                         P->c.name, H->no, TRAJ_MAX_COLS);
+	memset(&P->k, 0, sizeof P->k);
+	P->expect_fields = P->nh;
+	P->hf = malloc(TRAJ_MAX_COLS * sizeof *P->hf);
+	P->hfl = malloc(TRAJ_MAX_COLS * sizeof *P->hfl);
+	if (!P->hf || !P->hfl)
+		return imufreq_error_set(P->c.err, IMUFREQ_ENOMEM, "%s: out of memory", P->c.name);
+	P->nhf = split(hs, hl, P->fmt == F_ROCKETPY ? ',' : P->sep, P->hf, P->hfl, TRAJ_MAX_COLS);
+	return IMUFREQ_OK;
+}
+
+static int map_imufreq(struct tparse *P)
+{
+	struct cols *k = &P->k;
+	long no = P->lines[P->hdr].no;
+	struct want w[] = {
+		{"time_s", Q_NONE, &k->t}, {"alt_m", Q_NONE, &k->alt}, {"v_mps", Q_NONE, &k->v},
+		{"mach", Q_NONE, &k->mach}, {"qbar_pa", Q_NONE, &k->qbar},
+		{"rho_kgm3", Q_NONE, &k->rho}, {"p_rad_s", Q_NONE, &k->p},
+		{"mass_kg", Q_NONE, &k->mass}, {"ix_kgm2", Q_NONE, &k->ix},
+		{"iy_kgm2", Q_NONE, &k->iy}, {"x_cg_m", Q_NONE, &k->xcg},
+		{"x_cp_m", Q_NONE, &k->xcp}, {"cn_alpha", Q_NONE, &k->cn},
+		{"north_m", Q_NONE, &k->north}, {"east_m", Q_NONE, &k->east},
+		{"vz_mps", Q_NONE, &k->vz}, {"thrust_n", Q_NONE, &k->thrust},
+		{"drag_n", Q_NONE, &k->drag},
+	};
+	int st = map_columns(&P->c, no, P->f, P->fl, P->nh, w, sizeof w / sizeof w[0]);
+	if (st)
+		return st;
+	k->alt_agl.idx = k->press.idx = k->temp.idx = k->sos.idx = k->cnf.idx = k->aoa.idx = -1;
+	k->vx.idx = k->vy.idx = k->aref.idx = -1;
+	if (k->alt.idx < 0 || k->v.idx < 0)
+		return fail(&P->c, no, "imufreq trajectory needs the columns time_s, alt_m and "
+		            "v_mps");
+	return IMUFREQ_OK;
+}
+
+static int map_openrocket(struct tparse *P)
+{
+	struct cols *k = &P->k;
+	long no = P->lines[P->hdr].no;
+	struct want w[] = {
+		{"Time", Q_TIME, &k->t}, {"Altitude", Q_LENGTH, &k->alt_agl},
+		{"Total velocity", Q_SPEED, &k->v}, {"Mach number", Q_NONE, &k->mach},
+		{"Roll rate", Q_RATE, &k->p}, {"Mass", Q_MASS, &k->mass},
+		{"Rotational moment of inertia", Q_INERTIA, &k->ix},
+		{"Longitudinal moment of inertia", Q_INERTIA, &k->iy},
+		{"CG location", Q_LENGTH, &k->xcg}, {"CP location", Q_LENGTH, &k->xcp},
+		{"Position North of launch", Q_LENGTH, &k->north},
+		{"Position East of launch", Q_LENGTH, &k->east},
+		{"Vertical velocity", Q_SPEED, &k->vz}, {"Thrust", Q_FORCE, &k->thrust},
+		{"Drag force", Q_FORCE, &k->drag}, {"Air pressure", Q_PRESSURE, &k->press},
+		{"Air temperature", Q_TEMPERATURE, &k->temp},
+		{"Speed of sound", Q_SPEED, &k->sos},
+		{"Normal force coefficient", Q_NONE, &k->cnf},
+		{"Angle of attack", Q_ANGLE, &k->aoa}, {"Reference area", Q_AREA, &k->aref},
+	};
+	int st = map_columns(&P->c, no, P->f, P->fl, P->nh, w, sizeof w / sizeof w[0]);
+	if (st)
+		return st;
+	k->alt.idx = k->qbar.idx = k->rho.idx = k->cn.idx = k->vx.idx = k->vy.idx = -1;
+	if (k->t.idx < 0 || k->alt_agl.idx < 0 || (k->v.idx < 0 && k->mach.idx < 0))
+		return fail(&P->c, no, "OpenRocket export needs the columns Time, Altitude and "
+		            "Total velocity or Mach number");
+	return IMUFREQ_OK;
+}
+
+/* RocketPy's default export: Flight.solution's 14 columns at fixed places. */
+static void rocketpy_solution_columns(struct cols *k)
+{
+	k->t = (struct col){0, 1, 0};
+	k->alt = (struct col){3, 1, 0};
+	k->east = (struct col){1, 1, 0};
+	k->north = (struct col){2, 1, 0};
+	k->vx = (struct col){4, 1, 0};
+	k->vy = (struct col){5, 1, 0};
+	k->vz = (struct col){6, 1, 0};
+	k->p = (struct col){13, 1, 0};
+	k->v.idx = k->mach.idx = k->qbar.idx = k->rho.idx = k->alt_agl.idx = -1;
+	k->mass.idx = k->ix.idx = k->iy.idx = k->xcg.idx = k->xcp.idx = k->cn.idx = -1;
+	k->thrust.idx = k->drag.idx = k->press.idx = k->temp.idx = k->sos.idx = -1;
+	k->cnf.idx = k->aoa.idx = k->aref.idx = -1;
+}
+
+/* RocketPy export_data with named columns, after the header split at commas. */
+static int map_rocketpy_named(struct tparse *P, size_t firstn)
+{
+	struct cols *k = &P->k;
+	long no = P->lines[P->hdr].no;
+	P->nh = split(P->hs, P->hl, ',', P->f, P->fl, TRAJ_MAX_COLS);
+	struct want w[] = {
+		{"Time", Q_TIME, &k->t}, {"Z", Q_LENGTH, &k->alt},
+		{"Altitude AGL", Q_LENGTH, &k->alt_agl}, {"X", Q_LENGTH, &k->east},
+		{"Y", Q_LENGTH, &k->north}, {"Vx", Q_SPEED, &k->vx}, {"Vy", Q_SPEED, &k->vy},
+		{"Vz", Q_SPEED, &k->vz}, {"Free Stream Speed", Q_SPEED, &k->v},
+		{"Speed - Velocity Magnitude", Q_SPEED, &k->ground},
+		{"Mach Number", Q_NONE, &k->mach}, {"Density", Q_DENSITY, &k->rho},
+		{"Dynamic Pressure", Q_PRESSURE, &k->qbar}, {"W3", Q_RATE, &k->p},
+		{"\xcf\x89" "3", Q_RATE, &k->p}, {"Pressure", Q_PRESSURE, &k->press},
+		{"Speed of Sound", Q_SPEED, &k->sos},
+		{"Angle of Attack", Q_ANGLE, &k->aoa},
+	};
+	int st = map_columns(&P->c, no, P->f, P->fl, P->nh, w, sizeof w / sizeof w[0]);
+	if (st)
+		return st;
+	/* Ground speed when no free-stream speed is exported. */
+	int used_ground = k->v.idx < 0 && k->ground.idx >= 0;
+	if (used_ground)
+		k->v = k->ground;
+	P->rocketpy_ground = used_ground || (k->v.idx < 0);
+	k->mass.idx = k->ix.idx = k->iy.idx = k->xcg.idx = k->xcp.idx = k->cn.idx = -1;
+	k->thrust.idx = k->drag.idx = k->temp.idx = k->cnf.idx = k->aref.idx = -1;
+	if (P->first_data < P->nlines && firstn != P->nh)
+		return fail(&P->c, P->lines[P->first_data].no,
+		            "%zu fields but the header names %zu columns (RocketPy's "
+		            "default export writes 14 solution columns under an 11-name "
+		            "header; this file matches neither)", firstn, P->nh);
+	if (k->t.idx < 0 || (k->alt.idx < 0 && k->alt_agl.idx < 0) ||
+	    (k->v.idx < 0 && k->vx.idx < 0 && k->mach.idx < 0))
+		return fail(&P->c, no, "RocketPy export needs time, z (or altitude) and a "
+		            "speed (free_stream_speed, speed, or vx/vy/vz)");
+	return IMUFREQ_OK;
+}
+
+/*
+ * RocketPy: the default export_data writes Flight.solution (14 columns: t, x, y, z, vx,
+ * vy, vz, e0-e3, w1-w3) under a header that names only 11 (it omits the velocities).
+ * Detected by that exact header and 14-field rows.
+ */
+static int map_rocketpy(struct tparse *P)
+{
+	size_t firstn = 0;
+	if (P->first_data < P->nlines)
+		firstn = split(P->lines[P->first_data].s, P->lines[P->first_data].len, ',', P->f,
+		               P->fl, TRAJ_MAX_COLS);
+	int default_hdr = P->hl == strlen(rocketpy_default_header) &&
+	                  memcmp(P->hs, rocketpy_default_header, P->hl) == 0;
+	if (!(default_hdr && firstn == ROCKETPY_SOLUTION_COLS))
+		return map_rocketpy_named(P, firstn);
+	P->rocketpy_solution = 1;
+	P->expect_fields = ROCKETPY_SOLUTION_COLS;
+	rocketpy_solution_columns(&P->k);
+	return IMUFREQ_OK;
+}
+
+/* The trajectory with the optional columns the source has, and the per-row scratch. */
+static int alloc_result(struct tparse *P)
+{
+	const struct cols *k = &P->k;
 	size_t nrows = 0;
-	for (size_t i = hdr + 1; i < nlines; i++)
-		if (lines[i].len > 0 && lines[i].s[0] != '#' && lines[i].s[0] != '%')
+	for (size_t i = P->hdr + 1; i < P->nlines; i++)
+		if (P->lines[i].len > 0 && P->lines[i].s[0] != '#' && P->lines[i].s[0] != '%')
 			nrows++;
-	if (nrows == 0) {
-		st = imufreq_error_set(err, IMUFREQ_ENODATA, "%s: no data rows", c.name);
-		goto done;
-	}
+	if (nrows == 0)
+		return imufreq_error_set(P->c.err, IMUFREQ_ENODATA, "%s: no data rows", P->c.name);
 	unsigned want_cols = 0;
-	if (k.p.idx >= 0)
+	if (k->p.idx >= 0)
 		want_cols |= IMUFREQ_TRAJ_COL_P;
-	if (k.mass.idx >= 0 || k.ix.idx >= 0 || k.iy.idx >= 0 || k.xcg.idx >= 0)
+	if (k->mass.idx >= 0 || k->ix.idx >= 0 || k->iy.idx >= 0 || k->xcg.idx >= 0)
 		want_cols |= IMUFREQ_TRAJ_COL_MASS;
-	if (k.xcp.idx >= 0)
+	if (k->xcp.idx >= 0)
 		want_cols |= IMUFREQ_TRAJ_COL_X_CP;
-	if (k.cn.idx >= 0 || (k.cnf.idx >= 0 && k.aoa.idx >= 0))
+	if (k->cn.idx >= 0 || (k->cnf.idx >= 0 && k->aoa.idx >= 0))
 		want_cols |= IMUFREQ_TRAJ_COL_CN_ALPHA;
-	if (k.north.idx >= 0 || k.east.idx >= 0 || k.vz.idx >= 0)
+	if (k->north.idx >= 0 || k->east.idx >= 0 || k->vz.idx >= 0)
 		want_cols |= IMUFREQ_TRAJ_COL_POSITION;
-	if (k.thrust.idx >= 0 || k.drag.idx >= 0)
+	if (k->thrust.idx >= 0 || k->drag.idx >= 0)
 		want_cols |= IMUFREQ_TRAJ_COL_FORCES;
-	if ((st = imufreq_trajectory_alloc(&t, nrows, want_cols, err))) {
-		imufreq_error_prefix(err, "%s: ", c.name);
-		goto done;
-	}
-	t->source = fmt == F_IMUFREQ ? IMUFREQ_TRAJ_IMUFREQ
-	                             : fmt == F_OPENROCKET ? IMUFREQ_TRAJ_OPENROCKET
-	                                                   : IMUFREQ_TRAJ_ROCKETPY;
-	press = nan_array(nrows);
-	temp = nan_array(nrows);
-	sos = nan_array(nrows);
-	if (!press || !temp || !sos) {
-		st = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", c.name);
-		goto done;
-	}
-	/* Comment lines: events. */
-	for (size_t i = 0; i < nlines; i++) {
-		const struct line *l = &lines[i];
+	int st = imufreq_trajectory_alloc(&P->t, nrows, want_cols, P->c.err);
+	if (st)
+		return imufreq_error_prefix(P->c.err, "%s: ", P->c.name);
+	P->t->source = P->fmt == F_IMUFREQ ? IMUFREQ_TRAJ_IMUFREQ
+	               : P->fmt == F_OPENROCKET ? IMUFREQ_TRAJ_OPENROCKET
+	                                        : IMUFREQ_TRAJ_ROCKETPY;
+	P->press = nan_array(nrows);
+	P->temp = nan_array(nrows);
+	P->sos = nan_array(nrows);
+	if (!P->press || !P->temp || !P->sos)
+		return imufreq_error_set(P->c.err, IMUFREQ_ENOMEM, "%s: out of memory", P->c.name);
+	return IMUFREQ_OK;
+}
+
+/* Comment lines: OpenRocket's events, imufreq's "# event NAME TIME_S". */
+static int read_events(struct tparse *P)
+{
+	for (size_t i = 0; i < P->nlines; i++) {
+		const struct line *l = &P->lines[i];
 		if (l->len < 2 || (l->s[0] != '#' && l->s[0] != '%'))
 			continue;
-		if (fmt == F_OPENROCKET) {
-			parse_or_event(l->s, l->len, t);
-		} else if (fmt == F_IMUFREQ && l->len > 8 && strncmp(l->s, "# event ", 8) == 0) {
+		if (P->fmt == F_OPENROCKET) {
+			parse_or_event(l->s, l->len, P->t);
+		} else if (P->fmt == F_IMUFREQ && l->len > 8 && strncmp(l->s, "# event ", 8) == 0) {
 			char buf[128], ename[32];
 			size_t n = l->len < sizeof buf ? l->len : sizeof buf - 1;
 			memcpy(buf, l->s, n);
 			buf[n] = '\0';
 			double ts;
-			if (sscanf(buf + 8, "%31s %lf", ename, &ts) != 2 || !isfinite(ts)) {
-				st = fail(&c, l->no, "expected \"# event NAME TIME_S\"");
-				goto done;
-			}
-			imufreq_trajectory_add_event(t, imufreq_trajectory_event_kind(ename), ts, ename);
+			if (sscanf(buf + 8, "%31s %lf", ename, &ts) != 2 || !isfinite(ts))
+				return fail(&P->c, l->no, "expected \"# event NAME TIME_S\"");
+			imufreq_trajectory_add_event(P->t, imufreq_trajectory_event_kind(ename), ts, ename);
 		}
 	}
-	/* Rows. */
-	size_t r = 0, n_same_time = 0;
-	for (size_t i = hdr + 1; i < nlines; i++) {
-		const struct line *l = &lines[i];
+	return IMUFREQ_OK;
+}
+
+/* The numbers of data line l into P->row, with the column's name in messages. */
+static int parse_row(struct tparse *P, const struct line *l)
+{
+	size_t n = split(l->s, l->len, P->sep, P->f, P->fl, TRAJ_MAX_COLS);
+	if (n != P->expect_fields)
+		return fail(&P->c, l->no, "%zu fields, the header has %zu", n, P->expect_fields);
+	for (size_t j = 0; j < n; j++)
+		if (parse_field(P->f[j], P->fl[j], &P->row[j]) != 0) {
+			char nm[128], un[64];
+			if (j < P->nhf && !P->rocketpy_solution)
+				name_unit(P->hf[j], P->hfl[j], nm, sizeof nm, un, sizeof un);
+			else
+				snprintf(nm, sizeof nm, "column %zu", j + 1);
+			return fail(&P->c, l->no, "%s: \"%.*s\" is not a number", nm,
+			            (int)(P->fl[j] > TRAJ_QUOTE_MAX ? TRAJ_QUOTE_MAX : P->fl[j]), P->f[j]);
+		}
+	return IMUFREQ_OK;
+}
+
+/* The optional columns of row r (present in t when the source has them). */
+static void store_optional(struct tparse *P, size_t r)
+{
+	struct imufreq_trajectory *t = P->t;
+	const struct cols *k = &P->k;
+	const double *row = P->row;
+	if (t->p_rad_s)
+		t->p_rad_s[r] = get(&k->p, row);
+	if (t->mass_kg) {
+		t->mass_kg[r] = get(&k->mass, row);
+		t->ix_kgm2[r] = get(&k->ix, row);
+		t->iy_kgm2[r] = get(&k->iy, row);
+		t->x_cg_m[r] = get(&k->xcg, row);
+	}
+	if (t->x_cp_m)
+		t->x_cp_m[r] = get(&k->xcp, row);
+	if (t->cn_alpha) {
+		if (k->cn.idx >= 0) {
+			t->cn_alpha[r] = get(&k->cn, row);
+		} else {
+			double a = get(&k->aoa, row), cn = get(&k->cnf, row);
+			t->cn_alpha[r] = fabs(a) > CN_MIN_AOA_RAD ? cn / a : (double)NAN;
+		}
+	}
+	if (t->north_m) {
+		t->north_m[r] = get(&k->north, row);
+		t->east_m[r] = get(&k->east, row);
+		t->vz_mps[r] = get(&k->vz, row);
+	}
+	if (t->thrust_n) {
+		t->thrust_n[r] = get(&k->thrust, row);
+		t->drag_n[r] = get(&k->drag, row);
+	}
+	if (P->fmt == F_OPENROCKET && k->aref.idx >= 0 && isnan(t->s_ref_m2)) {
+		double a = get(&k->aref, row);
+		if (isfinite(a) && a > 0)
+			t->s_ref_m2 = a;
+	}
+}
+
+/* Data line l into row r: time (finite, never backwards), then every column. */
+static int read_row(struct tparse *P, const struct line *l, size_t r)
+{
+	struct imufreq_trajectory *t = P->t;
+	const struct cols *k = &P->k;
+	const double *row = P->row;
+	int st = parse_row(P, l);
+	if (st)
+		return st;
+	double tt = get(&k->t, row);
+	if (!isfinite(tt))
+		return fail(&P->c, l->no, "time is not a finite number");
+	if (r > 0 && tt < t->time_s[r - 1])
+		return fail(&P->c, l->no, "time %.9g goes backwards (previous %.9g)", tt,
+		            t->time_s[r - 1]);
+	/* OpenRocket prints 5 significant digits, so late rows can share a time. */
+	if (r > 0 && tt == t->time_s[r - 1])
+		P->n_same_time++;
+	t->time_s[r] = tt;
+	double alt = get(&k->alt, row);
+	if (isnan(alt) && k->alt_agl.idx >= 0)
+		alt = get(&k->alt_agl, row) + P->site_altitude_m;
+	t->alt_m[r] = alt;
+	t->v_mps[r] = get(&k->v, row);
+	if (k->vx.idx >= 0 && isnan(t->v_mps[r]))
+		t->v_mps[r] = sqrt(pow(get(&k->vx, row), 2) + pow(get(&k->vy, row), 2) +
+		                   pow(get(&k->vz, row), 2));
+	t->mach[r] = get(&k->mach, row);
+	t->qbar_pa[r] = get(&k->qbar, row);
+	t->rho_kgm3[r] = get(&k->rho, row);
+	P->press[r] = get(&k->press, row);
+	P->temp[r] = get(&k->temp, row);
+	P->sos[r] = get(&k->sos, row);
+	store_optional(P, r);
+	return IMUFREQ_OK;
+}
+
+static int read_rows(struct tparse *P)
+{
+	size_t r = 0;
+	for (size_t i = P->hdr + 1; i < P->nlines; i++) {
+		const struct line *l = &P->lines[i];
 		if (l->len == 0 || l->s[0] == '#' || l->s[0] == '%')
 			continue;
-		size_t n = split(l->s, l->len, sep, f, fl, TRAJ_MAX_COLS);
-		if (n != expect_fields) {
-			st = fail(&c, l->no, "%zu fields, the header has %zu", n, expect_fields);
-			goto done;
-		}
-		for (size_t j = 0; j < n; j++)
-			if (parse_field(f[j], fl[j], &row[j]) != 0) {
-				char nm[128], un[64];
-				if (j < nhf && !rocketpy_solution)
-					name_unit(hf[j], hfl[j], nm, sizeof nm, un, sizeof un);
-				else
-					snprintf(nm, sizeof nm, "column %zu", j + 1);
-				st = fail(&c, l->no, "%s: \"%.*s\" is not a number", nm,
-				          (int)(fl[j] > 40 ? 40 : fl[j]), f[j]);
-				goto done;
-			}
-		double tt = get(&k.t, row);
-		if (!isfinite(tt)) {
-			st = fail(&c, l->no, "time is not a finite number");
-			goto done;
-		}
-		if (r > 0 && tt < t->time_s[r - 1]) {
-			st = fail(&c, l->no, "time %.9g goes backwards (previous %.9g)", tt,
-			          t->time_s[r - 1]);
-			goto done;
-		}
-		/* OpenRocket prints 5 significant digits, so late rows can share a time. */
-		if (r > 0 && tt == t->time_s[r - 1])
-			n_same_time++;
-		t->time_s[r] = tt;
-		double alt = get(&k.alt, row);
-		if (isnan(alt) && k.alt_agl.idx >= 0)
-			alt = get(&k.alt_agl, row) + site_altitude_m;
-		t->alt_m[r] = alt;
-		t->v_mps[r] = get(&k.v, row);
-		if (k.vx.idx >= 0 && isnan(t->v_mps[r]))
-			t->v_mps[r] = sqrt(pow(get(&k.vx, row), 2) + pow(get(&k.vy, row), 2) +
-			                   pow(get(&k.vz, row), 2));
-		t->mach[r] = get(&k.mach, row);
-		t->qbar_pa[r] = get(&k.qbar, row);
-		t->rho_kgm3[r] = get(&k.rho, row);
-		press[r] = get(&k.press, row);
-		temp[r] = get(&k.temp, row);
-		sos[r] = get(&k.sos, row);
-		if (t->p_rad_s)
-			t->p_rad_s[r] = get(&k.p, row);
-		if (t->mass_kg) {
-			t->mass_kg[r] = get(&k.mass, row);
-			t->ix_kgm2[r] = get(&k.ix, row);
-			t->iy_kgm2[r] = get(&k.iy, row);
-			t->x_cg_m[r] = get(&k.xcg, row);
-		}
-		if (t->x_cp_m)
-			t->x_cp_m[r] = get(&k.xcp, row);
-		if (t->cn_alpha) {
-			if (k.cn.idx >= 0) {
-				t->cn_alpha[r] = get(&k.cn, row);
-			} else {
-				double a = get(&k.aoa, row), cn = get(&k.cnf, row);
-				t->cn_alpha[r] = fabs(a) > CN_MIN_AOA_RAD ? cn / a : (double)NAN;
-			}
-		}
-		if (t->north_m) {
-			t->north_m[r] = get(&k.north, row);
-			t->east_m[r] = get(&k.east, row);
-			t->vz_mps[r] = get(&k.vz, row);
-		}
-		if (t->thrust_n) {
-			t->thrust_n[r] = get(&k.thrust, row);
-			t->drag_n[r] = get(&k.drag, row);
-		}
-		if (fmt == F_OPENROCKET && k.aref.idx >= 0 && isnan(t->s_ref_m2)) {
-			double a = get(&k.aref, row);
-			if (isfinite(a) && a > 0)
-				t->s_ref_m2 = a;
-		}
+		int st = read_row(P, l, r);
+		if (st)
+			return st;
 		r++;
 	}
+	return IMUFREQ_OK;
+}
+
+/* What the format's columns imply for the others, and the notes that say so. */
+static void finish(struct tparse *P)
+{
+	struct imufreq_trajectory *t = P->t;
+	const struct cols *k = &P->k;
+	double site_altitude_m = P->site_altitude_m;
 	/* OpenRocket: airspeed from Mach and speed of sound (Total velocity is over ground). */
-	if (fmt == F_OPENROCKET && k.mach.idx >= 0 && k.sos.idx >= 0) {
+	if (P->fmt == F_OPENROCKET && k->mach.idx >= 0 && k->sos.idx >= 0) {
 		for (size_t i = 0; i < t->n; i++)
-			if (isfinite(t->mach[i]) && isfinite(sos[i]))
-				t->v_mps[i] = t->mach[i] * sos[i];
+			if (isfinite(t->mach[i]) && isfinite(P->sos[i]))
+				t->v_mps[i] = t->mach[i] * P->sos[i];
 		add_note(t, "airspeed = Mach number x speed of sound (Total velocity is over ground)");
 	}
-	if (n_same_time)
+	if (P->n_same_time)
 		add_note(t, "%zu rows repeat the previous row's time (printed precision)",
-		         n_same_time);
+		         P->n_same_time);
 	/* A last row without end of line is kept; a cut inside its last field cannot be told
 	 * from a writer that omits the final newline, so the user is told. */
-	if (len > 0 && text[len - 1] != '\n' && nlines > 0 && lines[nlines - 1].s[0] != '#' &&
-	    lines[nlines - 1].s[0] != '%')
+	const struct line *last = &P->lines[P->nlines - 1];
+	if (P->len > 0 && P->text[P->len - 1] != '\n' && last->s[0] != '#' && last->s[0] != '%')
 		add_note(t, "line %ld has no end of line: kept, but if the file was cut there its "
-		         "last value may be short", lines[nlines - 1].no);
+		         "last value may be short", last->no);
 	int used_atm = 0;
-	derive(t, press, temp, sos, &used_atm);
-	if (fmt == F_OPENROCKET) {
-		if (k.press.idx >= 0 && k.temp.idx >= 0)
+	derive(t, P->press, P->temp, P->sos, &used_atm);
+	if (P->fmt == F_OPENROCKET) {
+		if (k->press.idx >= 0 && k->temp.idx >= 0)
 			add_note(t, "density = air pressure / (R air temperature) from the export");
 		if (site_altitude_m != 0)
 			add_note(t, "altitude above the site + %g m", site_altitude_m);
 		double ign = imufreq_trajectory_event_time(t, IMUFREQ_EVENT_IGNITION);
 		t->t_ignition_s = isfinite(ign) ? ign : 0.0;
-		if (t->cn_alpha && k.cn.idx < 0)
+		if (t->cn_alpha && k->cn.idx < 0)
 			add_note(t, "CN_alpha estimated as normal force coefficient / angle of attack "
 			         "where |alpha| > %g deg (reference area %s)",
 			         IMUFREQ_TRAJ_CN_MIN_AOA_DEG, isfinite(t->s_ref_m2) ? "from the export" : "unknown");
 	}
-	if (fmt == F_ROCKETPY) {
-		if (rocketpy_solution)
+	if (P->fmt == F_ROCKETPY) {
+		if (P->rocketpy_solution)
 			add_note(t, "RocketPy default export: the header names 11 columns but rows have "
 			         "14; read as Flight.solution (t, x, y, z, vx, vy, vz, e0-e3, w1-w3)");
-		if (rocketpy_ground || rocketpy_solution)
+		if (P->rocketpy_ground || P->rocketpy_solution)
 			add_note(t, "airspeed = speed over ground (the export has no free-stream speed)");
-		if (k.alt.idx < 0 && site_altitude_m != 0)
+		if (k->alt.idx < 0 && site_altitude_m != 0)
 			add_note(t, "altitude AGL + %g m", site_altitude_m);
 	}
 	if (used_atm)
 		add_note(t, "density and/or speed of sound from USSA76 at the altitude");
-	*out = t;
-	t = NULL;
+}
+
+int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, size_t len,
+                             const char *name, double site_altitude_m,
+                             struct imufreq_error *err)
+{
+	*out = NULL;
+	struct tparse P;
+	memset(&P, 0, sizeof P);
+	P.c = (struct ctx){name ? name : "trajectory", err};
+	P.text = text;
+	P.len = len;
+	P.site_altitude_m = site_altitude_m;
+	int st = split_lines(&P);
+	if (st) {
+		free(P.lines);
+		return st;
+	}
+	P.f = malloc(TRAJ_MAX_COLS * sizeof *P.f);
+	P.fl = malloc(TRAJ_MAX_COLS * sizeof *P.fl);
+	P.row = malloc(TRAJ_MAX_COLS * sizeof *P.row);
+	if (!P.f || !P.fl || !P.row) {
+		st = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", P.c.name);
+		goto done;
+	}
+	if ((st = find_header(&P)) || (st = split_header(&P)))
+		goto done;
+	if (P.fmt == F_IMUFREQ)
+		st = map_imufreq(&P);
+	else if (P.fmt == F_OPENROCKET)
+		st = map_openrocket(&P);
+	else
+		st = map_rocketpy(&P);
+	if (st || (st = alloc_result(&P)) || (st = read_events(&P)) || (st = read_rows(&P)))
+		goto done;
+	finish(&P);
+	*out = P.t;
+	P.t = NULL;
 	st = IMUFREQ_OK;
 done:
-	free(hf);
-	free(hfl);
-	imufreq_trajectory_free(t);
-	free(press);
-	free(temp);
-	free(sos);
-	free(f);
-	free(fl);
-	free(row);
-	free(lines);
+	free(P.hf);
+	free(P.hfl);
+	imufreq_trajectory_free(P.t);
+	free(P.press);
+	free(P.temp);
+	free(P.sos);
+	free(P.f);
+	free(P.fl);
+	free(P.row);
+	free(P.lines);
 	return st;
 }
 
