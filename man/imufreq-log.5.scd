@@ -28,7 +28,10 @@ Every number is printed with 15 significant digits when that reads back to the s
 double, else 17, so that reading the file gives the same samples bit for bit. A gyro
 value is written as the deg/s number _d_ for which _d_ × (π/180) (one rounded
 multiplication, as the reader converts) is exactly the stored rad/s value; such a _d_
-always exists when the log came from a deg/s column.
+always exists when the log came from a deg/s column. Several deg/s numbers can round to
+one rad/s value: *imufreq convert* keeps the numbers of a deg/s column (CSV) or of an
+imfb channel stored in deg/s, and writes those, so that CSV -> imfb -> CSV gives every
+number back bit for bit, gyro columns included.
 
 ## imufreq binary format
 
@@ -69,8 +72,14 @@ C times a channel:
 The body must be consumed exactly. Exactly one channel is *time*; a channel name may
 appear once; a channel whose name imufreq does not know is skipped with a warning.
 imufreq writes every channel as f64 with scale 1 and offset 0 (then no arithmetic is
-applied and NaN payloads and -0 survive), and the log's metadata except *format* (the
-reader sets it to *imfb*) and *source_lines* (line numbers of the text file it came from).
+applied and NaN payloads and -0 survive), except an angular rate that *imufreq convert*
+read from deg/s numbers: those numbers, with scale π/180 (the double 3.14159265358979323846
+/ 180) and offset -0, so that raw × scale + offset is the rad/s sample the CSV reader
+makes (-0 included) and writing CSV again gives the deg/s numbers back. This is version 1
+as it always was (scale and offset have been part of it from the start): older imufreq
+reads such files to the same samples, and files written before read as before. imufreq
+also writes the log's metadata except *format* (the reader sets it to *imfb*) and
+*source_lines* (line numbers of the text file it came from).
 
 *Data block* (repeated; blocks are numbered from 0)
 ```

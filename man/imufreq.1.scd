@@ -159,7 +159,8 @@ some-logger | imufreq inspect --unit time=ms,accel=g -
 
 Read a log in any format imufreq reads and write it as imufreq's CSV or binary format
 (*imufreq-log*(5)). Converting a CSV to *.imfb* and back gives every sample back bit for
-bit, NaN positions included; a foreign binary log read through *--layout* converts too.
+bit, NaN positions included, and the deg/s numbers of gyro columns as the file had them
+(*imufreq-log*(5)); a foreign binary log read through *--layout* converts too.
 Warnings of the reader (a truncated last block or message) are printed on standard error
 and the whole part is converted. The output is written whole or not at all; _OUT_ *-*
 is standard output. *convert* takes the LOG INPUT OPTIONS, so a log whose columns imufreq

@@ -55,21 +55,38 @@ sed 's/^/# /' "$T/err" | head -5
 "$IMUFREQ" convert "$T/rt.csv" "$T/rt2.imfb" 2>/dev/null; ok $? "CSV -> imfb again"
 cmp -s "$T/rt1.imfb" "$T/rt2.imfb"; ok $? "the two imfb files are byte-identical (every sample bit for bit)"
 "$IMUFREQ" convert "$T/rt2.imfb" "$T/rt2.csv"; cmp -s "$T/rt.csv" "$T/rt2.csv"; ok $? "and the two CSV files too"
-python3 - "$T/in.csv" "$T/rt.csv" <<'PY'; ok $? "CSV values equal the original ones exactly (gyro: same rad/s), NaN where they were"
-import csv, math, sys
+python3 - "$T/in.csv" "$T/rt.csv" <<'PY'; ok $? "CSV values equal the original ones bit for bit, deg/s gyro numbers included (issue 14), NaN where they were"
+import csv, struct, sys
 a = list(csv.reader(open(sys.argv[1])))
 b = list(csv.reader(open(sys.argv[2])))
 assert a[0] == b[0], (a[0], b[0])
 assert len(a) == len(b) == 3001
-k = math.pi / 180
+bits = lambda v: struct.pack("<d", float(v))
+bad = 0
 for ra, rb in zip(a[1:], b[1:]):
     for j, (x, y) in enumerate(zip(ra, rb)):
         if x == "":
             assert y == "", (x, y)
-        elif a[0][j].endswith("_dps"):
-            assert float(x) * k == float(y) * k, (x, y)
-        else:
-            assert float(x) == float(y), (a[0][j], x, y)
+        elif bits(x) != bits(y):
+            bad += 1
+            print("#", a[0][j], x, y)
+assert bad == 0, "%d values changed" % bad
+PY
+# Some of the random deg/s numbers share their rad/s sample with another deg/s number:
+# only the numbers kept from the source make the round trip exact for them.
+python3 - "$T/in.csv" <<'PY'; ok $? "the random gyro values include deg/s numbers another one rounds to the same rad/s"
+import csv, math, struct, sys
+k = math.pi / 180
+n = 0
+for r in list(csv.reader(open(sys.argv[1])))[1:]:
+    for x in r[4:7]:
+        if x:
+            d = float(x)
+            up = struct.unpack("<d", struct.pack("<q", struct.unpack("<q", struct.pack("<d", d))[0] + 1))[0]
+            dn = struct.unpack("<d", struct.pack("<q", struct.unpack("<q", struct.pack("<d", d))[0] - 1))[0]
+            n += (up * k == d * k) or (dn * k == d * k)
+print("# %d gyro values have a deg/s neighbour with the same rad/s sample" % n)
+assert n > 0
 PY
 "$IMUFREQ" convert --to imfb "$T/in.csv" - | "$IMUFREQ" convert --format imfb - "$T/pipe.csv" 2>/dev/null
 cmp -s "$T/rt.csv" "$T/pipe.csv"; ok $? "through a pipe: imfb on stdout, read from stdin"

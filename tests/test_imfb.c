@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "imufreq/imfb.h"
+#include "imufreq/log.h"
 #include "imufreq/logwrite.h"
 #include "imufreq/series.h"
 #include "tap.h"
@@ -411,12 +412,96 @@ static void test_bad_time(void)
 	imufreq_series_free(s);
 }
 
+/*
+ * Issue 14: deg/s gyro numbers through CSV -> imfb -> CSV. Random deg/s values of which
+ * some share their rad/s sample with a neighbouring double: the source numbers are kept
+ * (keep_source), stored with scale pi/180, and written back as they were.
+ */
+static void test_source_values(void)
+{
+	struct imufreq_error err = {0};
+	char *csv = malloc(64 * 1024);
+	size_t len = (size_t)snprintf(csv, 64, "time_s,ax_mps2,gx_dps,gy_dps,gz_dps\n");
+	uint64_t x = 0x2385DEADBEEF2385u;
+	double deg[3 * 500];
+	size_t shared = 0;
+	for (int i = 0; i < 500; i++) {
+		len += (size_t)snprintf(csv + len, 64, "%d.5,9.80665", i);
+		for (int k = 0; k < 3; k++) {
+			x ^= x << 13;
+			x ^= x >> 7;
+			x ^= x << 17;
+			double d = ((double)(x >> 11) / 9007199254740992.0 - 0.5) * 800.0;
+			deg[3 * i + k] = d;
+			shared += nextafter(d, HUGE_VAL) * IMUFREQ_DEG_TO_RAD == d * IMUFREQ_DEG_TO_RAD ||
+			          nextafter(d, -HUGE_VAL) * IMUFREQ_DEG_TO_RAD == d * IMUFREQ_DEG_TO_RAD;
+			len += (size_t)snprintf(csv + len, 40, ",%.17g", d);
+		}
+		csv[len++] = '\n';
+	}
+	struct imufreq_log_options o;
+	imufreq_log_options_init(&o);
+	o.keep_source = 1;
+	struct imufreq_series *s = NULL, *r = NULL;
+	int rc = imufreq_log_read_buffer(csv, len, "r.csv", &o, &s, &err);
+	tap_ok(rc == 0 && imufreq_series_source_scale(s, IMUFREQ_CH_GY) == IMUFREQ_DEG_TO_RAD,
+	       "CSV read keeps the deg/s numbers (%zu of 1500 share their rad/s sample) %s",
+	       shared, err.msg);
+	if (rc) {
+		free(csv);
+		return;
+	}
+	size_t n;
+	uint8_t *b = to_memory(s, 128, &n);
+	rc = b ? imufreq_log_read_buffer(b, n, "r.imfb", &o, &r, &err) : -1;
+	int bad = 0;
+	for (int k = 0; rc == 0 && k < 3; k++) {
+		const double *src = imufreq_series_source_values(r, IMUFREQ_CH_GX + k);
+		const double *a = imufreq_series_data(s, IMUFREQ_CH_GX + k);
+		const double *c = imufreq_series_data(r, IMUFREQ_CH_GX + k);
+		for (int i = 0; i < 500; i++)
+			bad += !src || !same(src[i], deg[3 * i + k]) || !same(a[i], c[i]);
+	}
+	tap_ok(rc == 0 && bad == 0 && shared > 0,
+	       "imfb keeps them: deg/s numbers and rad/s samples bit for bit (%d bad) %s", bad,
+	       err.msg);
+	/* The CSV written from the imfb has the source's numbers. */
+	FILE *fp = tmpfile();
+	bad = rc || !fp || imufreq_log_write_csv(fp, r, &err) != 0;
+	if (fp) {
+		rewind(fp);
+		char line[256];
+		bad |= !fgets(line, sizeof line, fp);
+		for (int i = 0; !bad && i < 500 && fgets(line, sizeof line, fp); i++) {
+			double t, ax, g[3];
+			bad |= sscanf(line, "%lf,%lf,%lf,%lf,%lf", &t, &ax, &g[0], &g[1], &g[2]) != 5;
+			for (int k = 0; k < 3; k++)
+				bad |= !same(g[k], deg[3 * i + k]);
+		}
+		fclose(fp);
+	}
+	tap_ok(!bad, "CSV from that imfb: every deg/s number as the source had it");
+	imufreq_series_free(r);
+	r = NULL;
+	/* Without keep_source (an analysis) only the rad/s samples are kept. */
+	o.keep_source = 0;
+	rc = b ? imufreq_log_read_buffer(b, n, "r.imfb", &o, &r, &err) : -1;
+	tap_ok(rc == 0 && !imufreq_series_source_values(r, IMUFREQ_CH_GX) &&
+	       same(imufreq_series_data(r, IMUFREQ_CH_GX)[7], imufreq_series_data(s, IMUFREQ_CH_GX)[7]),
+	       "without keep_source: the same rad/s samples, no source numbers");
+	imufreq_series_free(r);
+	imufreq_series_free(s);
+	free(b);
+	free(csv);
+}
+
 int main(void)
 {
 	test_crc();
 	test_roundtrip();
 	test_errors();
 	test_bad_time();
+	test_source_values();
 	test_csv_writer();
 	return tap_done();
 }

@@ -67,6 +67,13 @@ struct imufreq_log_options {
 	 * "" for none. With a layout, format is ignored.
 	 */
 	char layout[IMUFREQ_LOG_PATH_MAX];
+	/*
+	 * 1: keep the numbers of deg/s angular-rate columns (CSV) and of imfb channels stored
+	 * with a scale beside the rad/s samples (imufreq_series_keep_source), so that writing
+	 * the log again gives them back bit for bit (imufreq convert). 0 (default): only the
+	 * SI samples, which is all an analysis needs. Dropped by a rotation (axes, mount).
+	 */
+	int keep_source;
 };
 
 IMUFREQ_API void imufreq_log_options_init(struct imufreq_log_options *o);

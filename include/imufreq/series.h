@@ -119,6 +119,31 @@ IMUFREQ_API struct imufreq_channel_info *imufreq_series_info_mut(struct imufreq_
                                                      enum imufreq_channel ch);
 
 /*
+ * Source values: beside a channel's SI samples, the numbers the source gave, in its unit,
+ * when the SI value is one rounded multiplication of them (SI = source * scale - 0.0, as
+ * the readers convert). Writers then give the source's numbers back exactly (a deg/s rate
+ * that several deg/s numbers round to: imufreq convert keeps the one the file had).
+ * Optional and off by default (imufreq_log_options.keep_source); kept per channel.
+ *
+ * imufreq_series_keep_source: keep them for ch from now on (scale finite and not 0;
+ * before the first row). The array grows with the series; its contents are the caller's
+ * to write, like those of imufreq_series_extend. IMUFREQ_EINVAL, IMUFREQ_ENOMEM.
+ * imufreq_series_source_values: the array (rows long), or NULL when not kept.
+ * imufreq_series_source_scale: its scale, or 0 when not kept.
+ * imufreq_series_drop_source: forget them (after a change of the SI values that the
+ * source numbers do not follow, such as a rotation of the axes).
+ */
+IMUFREQ_API int imufreq_series_keep_source(struct imufreq_series *s, enum imufreq_channel ch,
+                                           double scale, struct imufreq_error *err);
+IMUFREQ_API const double *imufreq_series_source_values(const struct imufreq_series *s,
+                                                       enum imufreq_channel ch);
+IMUFREQ_API double *imufreq_series_source_values_mut(struct imufreq_series *s,
+                                                     enum imufreq_channel ch);
+IMUFREQ_API double imufreq_series_source_scale(const struct imufreq_series *s,
+                                               enum imufreq_channel ch);
+IMUFREQ_API void imufreq_series_drop_source(struct imufreq_series *s, enum imufreq_channel ch);
+
+/*
  * Warnings a reader or stage attaches to the data (still usable, but the user must know):
  * "flight.csv:812: time goes backwards by 0.010 s". The first IMUFREQ_SERIES_MAX_WARNINGS
  * are kept; all are counted. line <= 0 means no line.

@@ -71,6 +71,7 @@ int cmd_convert(int argc, char **argv)
 	enum out_format fmt = FMT_NONE;
 	struct imufreq_log_options lo;
 	imufreq_log_options_init(&lo);
+	lo.keep_source = 1; /* the numbers of the source back, bit for bit */
 	int c;
 	while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
 		int h = cli_logopts_handle(&lo, c, optarg, "convert");

@@ -21,6 +21,8 @@ struct imufreq_series {
 	size_t rows, cap;
 	double *time;
 	double *data[IMUFREQ_CH_COUNT];
+	double *src[IMUFREQ_CH_COUNT];      /* source values (imufreq_series_keep_source) */
+	double src_scale[IMUFREQ_CH_COUNT]; /* 0: none kept */
 	int present[IMUFREQ_CH_COUNT];
 	struct imufreq_channel_info info[IMUFREQ_CH_COUNT];
 	char *column[IMUFREQ_CH_COUNT];
@@ -104,6 +106,7 @@ void imufreq_series_free(struct imufreq_series *s)
 	free(s->time);
 	for (int i = 0; i < IMUFREQ_CH_COUNT; i++) {
 		free(s->data[i]);
+		free(s->src[i]);
 		free(s->column[i]);
 		free(s->unit[i]);
 	}
@@ -152,7 +155,7 @@ static size_t max_rows(const struct imufreq_series *s)
 {
 	size_t arrays = 1;
 	for (int i = 0; i < IMUFREQ_CH_COUNT; i++)
-		arrays += s->present[i] ? 1 : 0;
+		arrays += (s->present[i] ? 1 : 0) + (s->src[i] ? 1 : 0);
 	return IMUFREQ_SERIES_MAX_BYTES / (arrays * sizeof(double));
 }
 
@@ -190,6 +193,14 @@ int imufreq_series_reserve(struct imufreq_series *s, size_t rows, struct imufreq
 			                         "%s: out of memory for %zu samples", s->source, rows);
 		s->data[i] = d;
 		imufreq_mem_hint_huge(d, rows * sizeof *d);
+		if (s->src[i]) {
+			double *o = realloc(s->src[i], rows * sizeof *o);
+			if (!o)
+				return imufreq_error_set(err, IMUFREQ_ENOMEM,
+				                         "%s: out of memory for %zu samples", s->source,
+				                         rows);
+			s->src[i] = o;
+		}
 	}
 	s->cap = rows;
 	return IMUFREQ_OK;
@@ -206,8 +217,11 @@ int imufreq_series_push(struct imufreq_series *s, double t, const double *v,
 	size_t i = s->rows++;
 	s->time[i] = t;
 	for (int c = 0; c < IMUFREQ_CH_COUNT; c++)
-		if (s->present[c])
+		if (s->present[c]) {
 			s->data[c][i] = v ? v[c] : IMUFREQ_MISSING;
+			if (s->src[c])
+				s->src[c][i] = IMUFREQ_MISSING; /* the reader writes the source value */
+		}
 	return IMUFREQ_OK;
 }
 
@@ -222,6 +236,48 @@ int imufreq_series_extend(struct imufreq_series *s, size_t n, struct imufreq_err
 	}
 	s->rows += n;
 	return IMUFREQ_OK;
+}
+
+int imufreq_series_keep_source(struct imufreq_series *s, enum imufreq_channel ch,
+                               double scale, struct imufreq_error *err)
+{
+	if (!imufreq_series_has(s, ch) || !isfinite(scale) || scale == 0.0 || s->rows > 0)
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "%s: source values of channel %d: bad arguments", s->source,
+		                         (int)ch);
+	if (!s->src[ch]) {
+		double *o = malloc((s->cap ? s->cap : 1) * sizeof *o);
+		if (!o)
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+		s->src[ch] = o;
+	}
+	s->src_scale[ch] = scale;
+	return IMUFREQ_OK;
+}
+
+const double *imufreq_series_source_values(const struct imufreq_series *s,
+                                           enum imufreq_channel ch)
+{
+	return imufreq_series_has(s, ch) ? s->src[ch] : NULL;
+}
+
+double *imufreq_series_source_values_mut(struct imufreq_series *s, enum imufreq_channel ch)
+{
+	return imufreq_series_has(s, ch) ? s->src[ch] : NULL;
+}
+
+double imufreq_series_source_scale(const struct imufreq_series *s, enum imufreq_channel ch)
+{
+	return imufreq_series_has(s, ch) && s->src[ch] ? s->src_scale[ch] : 0.0;
+}
+
+void imufreq_series_drop_source(struct imufreq_series *s, enum imufreq_channel ch)
+{
+	if ((unsigned)ch >= IMUFREQ_CH_COUNT)
+		return;
+	free(s->src[ch]);
+	s->src[ch] = NULL;
+	s->src_scale[ch] = 0.0;
 }
 
 void imufreq_series_truncate(struct imufreq_series *s, size_t rows)

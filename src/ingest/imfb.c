@@ -15,6 +15,7 @@
 
 #include "bytes.h"
 #include "imufreq/imfb.h"
+#include "imufreq/log.h"
 #include "ingest_internal.h"
 
 /* CRC-32 is zlib's: one implementation, vectorised where the machine allows it. */
@@ -435,6 +436,9 @@ static int make_series(struct reader *r, char *(*meta)[2], unsigned n_meta,
                        struct imufreq_error *err)
 {
 	const char *nm = r->src.name;
+	/* Channels stored in deg/s with their scale keep those numbers (imufreq_log_read drops
+	 * them unless asked to keep them). */
+	struct imufreq_log_options keep = {.keep_source = 1};
 	r->s = imufreq_series_alloc(nm);
 	if (!r->s)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", nm);
@@ -444,6 +448,8 @@ static int make_series(struct reader *r, char *(*meta)[2], unsigned n_meta,
 		if (ch->target >= 0) {
 			rc = imufreq_series_add_channel(r->s, ch->target, ch->column[0] ? ch->column : NULL,
 			                                ch->source_unit[0] ? ch->source_unit : NULL, err);
+			if (!rc && ch->type == T_F64)
+				rc = ingest_keep_source(r->s, ch->target, ch->scale, ch->offset, &keep, err);
 			if (rc)
 				return rc;
 		} else if (ch->target == -1) {
@@ -583,6 +589,17 @@ static int check_time(const struct reader *r, size_t first, size_t n, struct imu
 	return IMUFREQ_OK;
 }
 
+/* The raw numbers of an f64 channel, before its scale (source values). */
+static void decode_raw_f64(double *dst, const uint8_t *p, size_t n)
+{
+	if (IMUFREQ_HOST_LE) {
+		memcpy(dst, p, n * 8);
+		return;
+	}
+	for (size_t i = 0; i < n; i++)
+		dst[i] = double_from_bits(get_le64(p + 8 * i));
+}
+
 static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
                         struct imufreq_error *err)
 {
@@ -593,10 +610,14 @@ static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
 	for (unsigned c = 0; c < r->n_ch; c++) {
 		const struct chan *ch = &r->ch[c];
 		const uint8_t *p = payload + ch->byte_off * n;
-		if (ch->target == -2)
+		if (ch->target == -2) {
 			decode_column(imufreq_series_time_mut(r->s) + rows, p, n, ch);
-		else if (ch->target >= 0)
+		} else if (ch->target >= 0) {
 			decode_column(imufreq_series_data_mut(r->s, ch->target) + rows, p, n, ch);
+			double *src = imufreq_series_source_values_mut(r->s, ch->target);
+			if (src)
+				decode_raw_f64(src + rows, p, n);
+		}
 	}
 	return check_time(r, rows, n, err);
 }
@@ -908,6 +929,25 @@ static void ob_str(struct obuf *b, const char *s)
 		memcpy(q, s, len);
 }
 
+/*
+ * The scale channel c is written with: its source values' scale when the series keeps
+ * them and they still give its samples exactly (raw * scale - 0.0, NaN for NaN), else 1
+ * (the SI samples themselves).
+ */
+static double source_scale(const struct imufreq_series *s, int c)
+{
+	const double *src = imufreq_series_source_values(s, c), *si = imufreq_series_data(s, c);
+	double sc = imufreq_series_source_scale(s, c);
+	if (!src || !isfinite(sc) || sc == 0.0 || sc == 1.0)
+		return 1.0;
+	for (size_t i = 0, n = imufreq_series_rows(s); i < n; i++) {
+		double x = src[i] * sc + -0.0;
+		if (isnan(si[i]) ? !isnan(src[i]) : memcmp(&x, &si[i], sizeof x) != 0)
+			return 1.0;
+	}
+	return sc;
+}
+
 static int skip_meta(const char *key)
 {
 	return strcmp(key, "format") == 0 || strcmp(key, "source_lines") == 0;
@@ -941,10 +981,16 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 		n_meta = META_MAX;
 
 	ob_room(&h, 16); /* fixed part, filled below */
+	double scale[IMUFREQ_CH_COUNT + 1];
+	scale[nc] = 1.0;
 	cols[nc++] = imufreq_series_time(s);
 	for (int c = 0; c < IMUFREQ_CH_COUNT; c++)
-		if (imufreq_series_has(s, c))
-			cols[nc++] = imufreq_series_data(s, c);
+		if (imufreq_series_has(s, c)) {
+			double sc = source_scale(s, c);
+			scale[nc] = sc;
+			cols[nc++] = sc != 1.0 ? imufreq_series_source_values(s, c)
+			                       : imufreq_series_data(s, c);
+		}
 	ob_u32(&h, (uint32_t)nc);
 	ob_u32(&h, (uint32_t)B);
 	ob_u64(&h, (uint64_t)rows);
@@ -956,9 +1002,10 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 		ob_str(&h, imufreq_series_meta_value(s, i));
 		k++;
 	}
-	for (int c = -1; c < IMUFREQ_CH_COUNT; c++) {
+	for (int c = -1, k = 0; c < IMUFREQ_CH_COUNT; c++) {
 		if (c >= 0 && !imufreq_series_has(s, c))
 			continue;
+		double sc = scale[k++];
 		const struct imufreq_channel_info *info = c >= 0 ? imufreq_series_info(s, c) : NULL;
 		ob_str(&h, c < 0 ? "time" : imufreq_channel_name(c));
 		ob_str(&h, c < 0 ? "s" : imufreq_channel_unit(c));
@@ -967,8 +1014,10 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 		ob_u8(&h, T_F64);
 		ob_u8(&h, 0);
 		ob_u16(&h, 0);
-		ob_u64(&h, bits_from_double(1.0));
-		ob_u64(&h, bits_from_double(0.0));
+		/* A scaled channel's offset is -0: raw * scale + -0 is raw * scale, -0 included,
+		 * as the CSV reader converts. */
+		ob_u64(&h, bits_from_double(sc));
+		ob_u64(&h, bits_from_double(sc != 1.0 ? -0.0 : 0.0));
 	}
 	if (h.oom) {
 		free(h.p);

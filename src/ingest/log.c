@@ -302,6 +302,9 @@ static int log_apply_rotation(struct imufreq_series *s, const struct imufreq_log
 				identity = 0;
 	if (identity)
 		return IMUFREQ_OK;
+	/* The rotated samples are no longer one multiplication of the source's numbers. */
+	for (int ch = 0; ch < IMUFREQ_CH_COUNT; ch++)
+		imufreq_series_drop_source(s, ch);
 	static const int firsts[3] = {IMUFREQ_CH_AX, IMUFREQ_CH_GX, IMUFREQ_CH_MX};
 	static const char *const what[3] = {"accelerometer", "gyro", "magnetometer"};
 	size_t rows = imufreq_series_rows(s);
@@ -421,6 +424,9 @@ int imufreq_log_read_buffer(const void *data, size_t len, const char *name,
 static int finish_read(const struct imufreq_log_options *o, struct imufreq_series **out,
                        struct imufreq_error *err)
 {
+	if (!o->keep_source)
+		for (int ch = 0; ch < IMUFREQ_CH_COUNT; ch++)
+			imufreq_series_drop_source(*out, ch);
 	int rc = log_apply_rotation(*out, o, err);
 	if (!rc)
 		rc = imufreq_log_check(*out, o->gap_factor, o->saturation_run, err);

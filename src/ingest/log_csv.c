@@ -30,6 +30,7 @@
 #include "fastnum.h"
 #include "imufreq/log.h"
 #include "log_internal.h"
+#include "ingest_internal.h"
 
 #define G0 9.80665
 #define CHUNK ((size_t)1 << 20)
@@ -87,6 +88,7 @@ struct reader {
 	int nstates;
 	/* the row being built, by role: channels, then time (raw), thrust, drag, mass */
 	double v[LOG_ROLE_COUNT];
+	double raw[LOG_ROLE_COUNT]; /* the same before the unit's scale (source values) */
 	/* time */
 	double tscale;
 	double wrap_offset, prev_raw, last_step;
@@ -640,6 +642,9 @@ static int setup_columns(struct reader *r)
 		if (i >= 0) {
 			rc = imufreq_series_add_channel(r->s, ch, r->cols[i].name, r->cols[i].unit,
 			                                r->err);
+			if (!rc)
+				rc = ingest_keep_source(r->s, ch, r->cols[i].scale, r->cols[i].offset, r->o,
+				                        r->err);
 			if (rc)
 				return rc;
 		}
@@ -730,11 +735,13 @@ static void row_begin(struct reader *r)
 static inline void store_finite(struct reader *r, const struct col *c, double x)
 {
 	r->v[c->role] = x * c->scale + c->offset;
+	r->raw[c->role] = x;
 }
 
 static inline void store(struct reader *r, const struct col *c, double x)
 {
 	r->v[c->role] = isfinite(x) ? x * c->scale + c->offset : IMUFREQ_MISSING;
+	r->raw[c->role] = x;
 }
 
 static int store_state_text(struct reader *r, const struct col *c, const char *text,
@@ -856,6 +863,8 @@ static int row_end(struct reader *r, long line)
 	rc = imufreq_series_push(r->s, t, r->v, r->err);
 	if (rc)
 		return rc;
+	if (r->o->keep_source)
+		ingest_store_source(r->s, r->raw, r->v);
 	maybe_reserve(r, imufreq_series_rows(r->s));
 	return IMUFREQ_OK;
 }

@@ -111,6 +111,7 @@ int imufreq_log_write_csv(FILE *fp, const struct imufreq_series *s, struct imufr
 {
 	const char *src = imufreq_series_source(s);
 	const double *col[IMUFREQ_CH_COUNT];
+	const double *deg[IMUFREQ_CH_COUNT]; /* a gyro channel's deg/s source values, or NULL */
 	int is_gyro[IMUFREQ_CH_COUNT];
 	size_t nc = 0;
 	if (fputs("time_s", fp) == EOF)
@@ -123,6 +124,9 @@ int imufreq_log_write_csv(FILE *fp, const struct imufreq_series *s, struct imufr
 			goto io;
 		col[nc] = imufreq_series_data(s, ch);
 		is_gyro[nc] = ch == IMUFREQ_CH_GX || ch == IMUFREQ_CH_GY || ch == IMUFREQ_CH_GZ;
+		deg[nc] = is_gyro[nc] && imufreq_series_source_scale(s, ch) == IMUFREQ_DEG_TO_RAD
+		                  ? imufreq_series_source_values(s, ch)
+		                  : NULL;
 		nc++;
 	}
 	if (fputc('\n', fp) == EOF)
@@ -134,7 +138,9 @@ int imufreq_log_write_csv(FILE *fp, const struct imufreq_series *s, struct imufr
 		size_t len = (size_t)imufreq_log_format_double(line, 40, t[i]);
 		for (size_t c = 0; c < nc; c++) {
 			double v = col[c][i];
-			if (is_gyro[c])
+			if (deg[c] && same_bits(deg[c][i] * IMUFREQ_DEG_TO_RAD + -0.0, v))
+				v = deg[c][i]; /* the source's own number */
+			else if (is_gyro[c])
 				v = rad_to_written_deg(v);
 			line[len++] = ',';
 			len += (size_t)imufreq_log_format_double(line + len, 40, v);
