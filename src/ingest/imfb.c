@@ -33,6 +33,12 @@ unsigned long imufreq_crc32(unsigned long crc_in, const void *data, size_t n)
 #define BLOCK_HEAD 16u
 #define END_BLOCK 20u
 #define ROWS_UNKNOWN UINT64_MAX
+#define FILE_HEAD 16u             /* magic, version, flags, header length */
+#define CRC_LEN 4u                /* a CRC-32 after the header body and each block */
+/* A stream is read in steps of at least READ_STEP (doubling with what arrived), into a
+ * buffer that starts at READ_BUF_START bytes: memory follows the bytes present. */
+#define READ_STEP ((size_t)1 << 20)
+#define READ_BUF_START 4096u
 
 enum type {
 	T_U8 = 1, T_I8, T_U16, T_I16, T_U32, T_I32, T_U64, T_I64, T_F32, T_F64, T_COUNT
@@ -94,11 +100,11 @@ static int src_get(struct src *s, size_t n, const uint8_t **p, size_t *got,
 	size_t have = 0;
 	while (have < n) {
 		size_t chunk = n - have;
-		size_t step = have > ((size_t)1 << 20) ? have : ((size_t)1 << 20);
+		size_t step = have > READ_STEP ? have : READ_STEP;
 		if (chunk > step)
 			chunk = step;
 		if (have + chunk > s->cap) {
-			size_t ncap = s->cap ? s->cap : 4096;
+			size_t ncap = s->cap ? s->cap : READ_BUF_START;
 			while (ncap < have + chunk)
 				ncap = ncap > SIZE_MAX / 2 ? have + chunk : ncap * 2;
 			uint8_t *b = realloc(s->buf, ncap);
@@ -326,7 +332,7 @@ static int check_fixed(const struct src *in, const uint8_t *p, size_t got, uint3
 	if (got < IMUFREQ_IMFB_MAGIC_LEN || !imufreq_imfb_probe(p, got))
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 0: not an imufreq binary log (bad magic)", in->name);
-	if (got < 16)
+	if (got < FILE_HEAD)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %zu: file ends inside the 16-byte file header",
 		                         in->name, got);
@@ -348,27 +354,28 @@ static int check_fixed(const struct src *in, const uint8_t *p, size_t got, uint3
 }
 
 /* The header body and its CRC (over the fixed bytes too): *body holds hlen bytes. */
-static int read_body(struct src *in, const uint8_t fixed[16], uint32_t hlen,
+static int read_body(struct src *in, const uint8_t fixed[FILE_HEAD], uint32_t hlen,
                      const uint8_t **body, struct imufreq_error *err)
 {
 	const uint8_t *p;
 	size_t got;
-	int rc = src_get(in, (size_t)hlen + 4, &p, &got, err);
+	int rc = src_get(in, (size_t)hlen + CRC_LEN, &p, &got, err);
 	if (rc)
 		return rc;
-	if (got < (size_t)hlen + 4)
+	if (got < (size_t)hlen + CRC_LEN)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %llu: file ends inside the header (%lu of %lu "
 		                         "header bytes present)",
 		                         in->name, (unsigned long long)in->off,
-		                         (unsigned long)(16 + got), (unsigned long)(16 + hlen + 4));
-	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, fixed, 16), p, hlen);
+		                         (unsigned long)(FILE_HEAD + got),
+		                         (unsigned long)(FILE_HEAD + hlen + CRC_LEN));
+	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, fixed, FILE_HEAD), p, hlen);
 	uint32_t stored = get_le32(p + hlen);
 	if (crc != stored)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: header (bytes 0-%lu): checksum mismatch (stored "
 		                         "0x%08lx, computed 0x%08lx): the header is damaged",
-		                         in->name, (unsigned long)(16 + hlen + 3),
+		                         in->name, (unsigned long)(FILE_HEAD + hlen + CRC_LEN - 1),
 		                         (unsigned long)stored, (unsigned long)crc);
 	*body = p;
 	return IMUFREQ_OK;
@@ -470,16 +477,16 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 	struct src *in = &r->src;
 	const uint8_t *p;
 	size_t got;
-	uint8_t fixed[16];
+	uint8_t fixed[FILE_HEAD];
 	uint32_t hlen = 0;
-	int rc = src_get(in, 16, &p, &got, err);
+	int rc = src_get(in, FILE_HEAD, &p, &got, err);
 	if (rc || (rc = check_fixed(in, p, got, &hlen, err)))
 		return rc;
-	memcpy(fixed, p, 16);
+	memcpy(fixed, p, FILE_HEAD);
 	if ((rc = read_body(in, fixed, hlen, &p, err)))
 		return rc;
 
-	struct cursor c = {.p = p, .n = hlen, .base = 16, .name = in->name, .err = err};
+	struct cursor c = {.p = p, .n = hlen, .base = FILE_HEAD, .name = in->name, .err = err};
 	uint32_t n_ch = 0;
 	unsigned n_meta = 0;
 	if ((rc = read_counts(r, &c, &n_ch, &n_meta, err)))
@@ -980,7 +987,7 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 	if (n_meta > META_MAX)
 		n_meta = META_MAX;
 
-	ob_room(&h, 16); /* fixed part, filled below */
+	ob_room(&h, FILE_HEAD); /* fixed part, filled below */
 	double scale[IMUFREQ_CH_COUNT + 1];
 	scale[nc] = 1.0;
 	cols[nc++] = imufreq_series_time(s);
@@ -1026,7 +1033,7 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 	memcpy(h.p, IMUFREQ_IMFB_MAGIC, IMUFREQ_IMFB_MAGIC_LEN);
 	put_le16(h.p + 8, IMUFREQ_IMFB_VERSION);
 	put_le16(h.p + 10, 0);
-	put_le32(h.p + 12, (uint32_t)(h.n - 16));
+	put_le32(h.p + 12, (uint32_t)(h.n - FILE_HEAD));
 	ob_u32(&h, (uint32_t)imufreq_crc32(0, h.p, h.n));
 	if (h.oom) {
 		free(h.p);
