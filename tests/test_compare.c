@@ -14,6 +14,7 @@
 
 #include <unistd.h>
 
+#include "imufreq/aero.h"
 #include "imufreq/compare.h"
 #include "imufreq/log.h"
 #include "imufreq/rocket.h"
@@ -380,7 +381,7 @@ static void test_jackpot_rocket(void)
 	snprintf(path, sizeof path, "%s/tests/data/jackpot4-rocket.json", src ? src : ".");
 	struct imufreq_rocket *rk = NULL;
 	struct imufreq_error err = {0};
-	int rc = imufreq_rocket_load(&rk, path, &err);
+	int rc = imufreq_aero_rocket_load(&rk, path, &err);
 	tap_ok(rc == 0, "jackpot4-rocket.json loads (%s)", err.msg);
 	if (rc)
 		return;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "imufreq/imfb.h"
+#include "imufreq/log.h"
 #include "imufreq/logwrite.h"
 #include "imufreq/series.h"
 #include "tap.h"
@@ -271,9 +272,12 @@ static void test_errors(void)
 
 	/*
 	 * Truncation at every byte offset: either an error naming the byte offset (inside the
-	 * header) or success with exactly the whole blocks and a warning saying what was cut.
+	 * header, or before block 0 is whole: no rows to read) or success with exactly the
+	 * whole blocks and a warning saying what was cut.
 	 */
-	int bad = 0;
+	int bad = 0, bad0 = 0;
+	char at0[64];
+	snprintf(at0, sizeof at0, "t.imfb: byte %zu: file cut ", block0);
 	for (size_t len = 0; len < n; len++) {
 		struct imufreq_series *q = NULL;
 		rc = read_buf(b, len, &q, &err);
@@ -285,6 +289,15 @@ static void test_errors(void)
 			continue;
 		}
 		size_t whole = (len - block0) / blk;
+		if (whole == 0) {
+			if (rc != IMUFREQ_EFORMAT || q || strncmp(err.msg, at0, strlen(at0)) != 0 ||
+			    !strstr(err.msg, "block 0")) {
+				if (!bad0++)
+					tap_diag("len %zu: rc %d %s", len, rc, err.msg);
+			}
+			imufreq_series_free(q);
+			continue;
+		}
 		size_t want_rows = whole * 100 > 300 ? 300 : whole * 100;
 		if (rc != 0 || imufreq_series_rows(q) != want_rows || !series_equal(s, q, want_rows) ||
 		    imufreq_series_warning_count(q) != 1 || !strstr(imufreq_series_warning(q, 0), "cut")) {
@@ -296,6 +309,8 @@ static void test_errors(void)
 	}
 	tap_ok(bad == 0, "truncated at each of %zu byte offsets: error with offset or whole blocks "
 	       "+ warning (%d bad)", n, bad);
+	tap_ok(bad0 == 0, "cut before block 0 is whole (%zu offsets): refused, naming the file "
+	       "and byte %zu (%d bad)", blk, block0, bad0);
 	free(b);
 	imufreq_series_free(s);
 }
@@ -370,11 +385,123 @@ static void test_csv_writer(void)
 	imufreq_series_free(s);
 }
 
+/* A NaN or infinite time in a block is refused (the CSV reader drops such rows). */
+static void test_bad_time(void)
+{
+	struct imufreq_error err = {0};
+	struct imufreq_series *s = make_series(300, 0), *r = NULL;
+	imufreq_series_time_mut(s)[150] = (double)NAN;
+	size_t n;
+	uint8_t *b = to_memory(s, 100, &n);
+	uint32_t h = (uint32_t)b[12] | (uint32_t)b[13] << 8;
+	/* header, then block 0: 16-byte head, 100 rows of 10 f64 channels, CRC */
+	size_t block1 = 16 + h + 4 + 16 + 100 * 10 * 8 + 4;
+	char want[96];
+	snprintf(want, sizeof want, "t.imfb: byte %zu: block 1: row 150: time is NaN", block1);
+	int rc = read_buf(b, n, &r, &err);
+	tap_ok(rc == IMUFREQ_EFORMAT && r == NULL && strncmp(err.msg, want, strlen(want)) == 0,
+	       "NaN time refused with block, row and byte offset: %s", err.msg);
+	free(b);
+	imufreq_series_time_mut(s)[150] = 12.5;
+	imufreq_series_time_mut(s)[0] = -(double)INFINITY;
+	b = to_memory(s, 100, &n);
+	rc = read_buf(b, n, &r, &err);
+	tap_ok(rc == IMUFREQ_EFORMAT && r == NULL && strstr(err.msg, "block 0: row 0: time is infinite"),
+	       "infinite time refused: %s", err.msg);
+	free(b);
+	imufreq_series_free(s);
+}
+
+/*
+ * Issue 14: deg/s gyro numbers through CSV -> imfb -> CSV. Random deg/s values of which
+ * some share their rad/s sample with a neighbouring double: the source numbers are kept
+ * (keep_source), stored with scale pi/180, and written back as they were.
+ */
+static void test_source_values(void)
+{
+	struct imufreq_error err = {0};
+	char *csv = malloc(64 * 1024);
+	size_t len = (size_t)snprintf(csv, 64, "time_s,ax_mps2,gx_dps,gy_dps,gz_dps\n");
+	uint64_t x = 0x2385DEADBEEF2385u;
+	double deg[3 * 500];
+	size_t shared = 0;
+	for (int i = 0; i < 500; i++) {
+		len += (size_t)snprintf(csv + len, 64, "%d.5,9.80665", i);
+		for (int k = 0; k < 3; k++) {
+			x ^= x << 13;
+			x ^= x >> 7;
+			x ^= x << 17;
+			double d = ((double)(x >> 11) / 9007199254740992.0 - 0.5) * 800.0;
+			deg[3 * i + k] = d;
+			shared += nextafter(d, HUGE_VAL) * IMUFREQ_DEG_TO_RAD == d * IMUFREQ_DEG_TO_RAD ||
+			          nextafter(d, -HUGE_VAL) * IMUFREQ_DEG_TO_RAD == d * IMUFREQ_DEG_TO_RAD;
+			len += (size_t)snprintf(csv + len, 40, ",%.17g", d);
+		}
+		csv[len++] = '\n';
+	}
+	struct imufreq_log_options o;
+	imufreq_log_options_init(&o);
+	o.keep_source = 1;
+	struct imufreq_series *s = NULL, *r = NULL;
+	int rc = imufreq_log_read_buffer(csv, len, "r.csv", &o, &s, &err);
+	tap_ok(rc == 0 && imufreq_series_source_scale(s, IMUFREQ_CH_GY) == IMUFREQ_DEG_TO_RAD,
+	       "CSV read keeps the deg/s numbers (%zu of 1500 share their rad/s sample) %s",
+	       shared, err.msg);
+	if (rc) {
+		free(csv);
+		return;
+	}
+	size_t n;
+	uint8_t *b = to_memory(s, 128, &n);
+	rc = b ? imufreq_log_read_buffer(b, n, "r.imfb", &o, &r, &err) : -1;
+	int bad = 0;
+	for (int k = 0; rc == 0 && k < 3; k++) {
+		const double *src = imufreq_series_source_values(r, IMUFREQ_CH_GX + k);
+		const double *a = imufreq_series_data(s, IMUFREQ_CH_GX + k);
+		const double *c = imufreq_series_data(r, IMUFREQ_CH_GX + k);
+		for (int i = 0; i < 500; i++)
+			bad += !src || !same(src[i], deg[3 * i + k]) || !same(a[i], c[i]);
+	}
+	tap_ok(rc == 0 && bad == 0 && shared > 0,
+	       "imfb keeps them: deg/s numbers and rad/s samples bit for bit (%d bad) %s", bad,
+	       err.msg);
+	/* The CSV written from the imfb has the source's numbers. */
+	FILE *fp = tmpfile();
+	bad = rc || !fp || imufreq_log_write_csv(fp, r, &err) != 0;
+	if (fp) {
+		rewind(fp);
+		char line[256];
+		bad |= !fgets(line, sizeof line, fp);
+		for (int i = 0; !bad && i < 500 && fgets(line, sizeof line, fp); i++) {
+			double t, ax, g[3];
+			bad |= sscanf(line, "%lf,%lf,%lf,%lf,%lf", &t, &ax, &g[0], &g[1], &g[2]) != 5;
+			for (int k = 0; k < 3; k++)
+				bad |= !same(g[k], deg[3 * i + k]);
+		}
+		fclose(fp);
+	}
+	tap_ok(!bad, "CSV from that imfb: every deg/s number as the source had it");
+	imufreq_series_free(r);
+	r = NULL;
+	/* Without keep_source (an analysis) only the rad/s samples are kept. */
+	o.keep_source = 0;
+	rc = b ? imufreq_log_read_buffer(b, n, "r.imfb", &o, &r, &err) : -1;
+	tap_ok(rc == 0 && !imufreq_series_source_values(r, IMUFREQ_CH_GX) &&
+	       same(imufreq_series_data(r, IMUFREQ_CH_GX)[7], imufreq_series_data(s, IMUFREQ_CH_GX)[7]),
+	       "without keep_source: the same rad/s samples, no source numbers");
+	imufreq_series_free(r);
+	imufreq_series_free(s);
+	free(b);
+	free(csv);
+}
+
 int main(void)
 {
 	test_crc();
 	test_roundtrip();
 	test_errors();
+	test_bad_time();
+	test_source_values();
 	test_csv_writer();
 	return tap_done();
 }

@@ -19,6 +19,7 @@
 #include "cli/analyzeopts.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
+#include "imufreq/aero.h"
 #include "imufreq/analyze.h"
 #include "imufreq/log.h"
 #include "imufreq/plot.h"
@@ -410,7 +411,7 @@ int cmd_analyze(int argc, char **argv)
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *rocket = NULL;
 	if (o.rocket) {
-		if (imufreq_rocket_load(&rocket, o.rocket, &err))
+		if (imufreq_aero_rocket_load(&rocket, o.rocket, &err))
 			return cli_fail(&err);
 		o.ao.est.rocket = rocket;
 	}

@@ -14,6 +14,7 @@
 #include <gsl/gsl_math.h>
 
 #include "compare_internal.h"
+#include "imufreq/aero.h"
 #include "imufreq/atmosphere.h"
 #include "imufreq/compare.h"
 #include "imufreq/log.h"
@@ -455,7 +456,7 @@ static int load_rocket(const struct imufreq_compare_options *o, struct imufreq_c
 {
 	c->rocket = o->rocket;
 	if (!c->rocket) {
-		int rc = imufreq_rocket_load(&c->own_rocket, o->rocket_path, err);
+		int rc = imufreq_aero_rocket_load(&c->own_rocket, o->rocket_path, err);
 		if (rc)
 			return rc;
 		c->rocket = c->own_rocket;

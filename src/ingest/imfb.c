@@ -11,40 +11,17 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
 #include "bytes.h"
 #include "imufreq/imfb.h"
+#include "imufreq/log.h"
+#include "ingest_internal.h"
 
-/*
- * CRC-32 by slicing-by-16: the slicing-by-8 of Kounavis and Berry ("A systematic
- * approach to building high performance software-based CRC generators", 2005) taken to
- * 16 bytes a step. zlib's crc32() computes the same value; a private copy keeps
- * libimufreq free of a dependency for 40 lines, and slicing keeps the checksum at
- * several GB/s so that it does not bound the reader's speed.
- */
-#include "crc32_table.h"
-
+/* CRC-32 is zlib's: one implementation, vectorised where the machine allows it. */
 unsigned long imufreq_crc32(unsigned long crc_in, const void *data, size_t n)
 {
-	const uint8_t *p = data;
-	uint32_t crc = ~(uint32_t)crc_in;
-	while (n >= 16) {
-		uint32_t a = crc ^ get_le32(p), b = get_le32(p + 4), c = get_le32(p + 8),
-		         d = get_le32(p + 12);
-		crc = crc32_table[15][a & 0xff] ^ crc32_table[14][(a >> 8) & 0xff] ^
-		      crc32_table[13][(a >> 16) & 0xff] ^ crc32_table[12][a >> 24] ^
-		      crc32_table[11][b & 0xff] ^ crc32_table[10][(b >> 8) & 0xff] ^
-		      crc32_table[9][(b >> 16) & 0xff] ^ crc32_table[8][b >> 24] ^
-		      crc32_table[7][c & 0xff] ^ crc32_table[6][(c >> 8) & 0xff] ^
-		      crc32_table[5][(c >> 16) & 0xff] ^ crc32_table[4][c >> 24] ^
-		      crc32_table[3][d & 0xff] ^ crc32_table[2][(d >> 8) & 0xff] ^
-		      crc32_table[1][(d >> 16) & 0xff] ^ crc32_table[0][d >> 24];
-		p += 16;
-		n -= 16;
-	}
-	while (n--)
-		crc = crc32_table[0][(crc ^ *p++) & 0xff] ^ (crc >> 8);
-	return ~crc;
+	return crc32_z(crc_in, data, n);
 }
 
 /* Limits (imufreq-log(5) lists them). */
@@ -56,6 +33,12 @@ unsigned long imufreq_crc32(unsigned long crc_in, const void *data, size_t n)
 #define BLOCK_HEAD 16u
 #define END_BLOCK 20u
 #define ROWS_UNKNOWN UINT64_MAX
+#define FILE_HEAD 16u             /* magic, version, flags, header length */
+#define CRC_LEN 4u                /* a CRC-32 after the header body and each block */
+/* A stream is read in steps of at least READ_STEP (doubling with what arrived), into a
+ * buffer that starts at READ_BUF_START bytes: memory follows the bytes present. */
+#define READ_STEP ((size_t)1 << 20)
+#define READ_BUF_START 4096u
 
 enum type {
 	T_U8 = 1, T_I8, T_U16, T_I16, T_U32, T_I32, T_U64, T_I64, T_F32, T_F64, T_COUNT
@@ -117,11 +100,11 @@ static int src_get(struct src *s, size_t n, const uint8_t **p, size_t *got,
 	size_t have = 0;
 	while (have < n) {
 		size_t chunk = n - have;
-		size_t step = have > ((size_t)1 << 20) ? have : ((size_t)1 << 20);
+		size_t step = have > READ_STEP ? have : READ_STEP;
 		if (chunk > step)
 			chunk = step;
 		if (have + chunk > s->cap) {
-			size_t ncap = s->cap ? s->cap : 4096;
+			size_t ncap = s->cap ? s->cap : READ_BUF_START;
 			while (ncap < have + chunk)
 				ncap = ncap > SIZE_MAX / 2 ? have + chunk : ncap * 2;
 			uint8_t *b = realloc(s->buf, ncap);
@@ -267,6 +250,8 @@ struct reader {
 	uint64_t announced;
 	size_t row_bytes;
 	struct imufreq_series *s;
+	uint64_t block_at;     /* byte offset of the block being decoded, for messages */
+	uint32_t block_index;
 };
 
 static void reader_release(struct reader *r)
@@ -336,15 +321,10 @@ static int parse_channel(struct reader *r, struct cursor *c, unsigned i, int *se
 	return IMUFREQ_OK;
 }
 
-static int read_header(struct reader *r, struct imufreq_error *err)
+/* The 16 fixed bytes: magic, version, flags, header length (returned in *hlen). */
+static int check_fixed(const struct src *in, const uint8_t *p, size_t got, uint32_t *hlen,
+                       struct imufreq_error *err)
 {
-	struct src *in = &r->src;
-	const uint8_t *p;
-	size_t got;
-	uint8_t fixed[16];
-	int rc = src_get(in, 16, &p, &got, err);
-	if (rc)
-		return rc;
 	if (got > 0 && got < IMUFREQ_IMFB_MAGIC_LEN && memcmp(p, IMUFREQ_IMFB_MAGIC, got) == 0)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %zu: file ends inside the magic number", in->name,
@@ -352,13 +332,12 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 	if (got < IMUFREQ_IMFB_MAGIC_LEN || !imufreq_imfb_probe(p, got))
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 0: not an imufreq binary log (bad magic)", in->name);
-	if (got < 16)
+	if (got < FILE_HEAD)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %zu: file ends inside the 16-byte file header",
 		                         in->name, got);
-	memcpy(fixed, p, 16);
-	unsigned version = get_le16(fixed + 8), flags = get_le16(fixed + 10);
-	uint32_t hlen = get_le32(fixed + 12);
+	unsigned version = get_le16(p + 8), flags = get_le16(p + 10);
+	*hlen = get_le32(p + 12);
 	if (version != IMUFREQ_IMFB_VERSION)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 8: format version %u is not supported (this "
@@ -367,48 +346,151 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 	if (flags)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte 10: unknown header flags 0x%04x", in->name, flags);
-	if (hlen > HEADER_MAX)
+	if (*hlen > HEADER_MAX)
 		return imufreq_error_set(err, IMUFREQ_ELIMIT,
 		                         "%s: byte 12: header length %lu exceeds the limit of %u bytes",
-		                         in->name, (unsigned long)hlen, HEADER_MAX);
-	if ((rc = src_get(in, (size_t)hlen + 4, &p, &got, err)))
+		                         in->name, (unsigned long)*hlen, HEADER_MAX);
+	return IMUFREQ_OK;
+}
+
+/* The header body and its CRC (over the fixed bytes too): *body holds hlen bytes. */
+static int read_body(struct src *in, const uint8_t fixed[FILE_HEAD], uint32_t hlen,
+                     const uint8_t **body, struct imufreq_error *err)
+{
+	const uint8_t *p;
+	size_t got;
+	int rc = src_get(in, (size_t)hlen + CRC_LEN, &p, &got, err);
+	if (rc)
 		return rc;
-	if (got < (size_t)hlen + 4)
+	if (got < (size_t)hlen + CRC_LEN)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: byte %llu: file ends inside the header (%lu of %lu "
 		                         "header bytes present)",
 		                         in->name, (unsigned long long)in->off,
-		                         (unsigned long)(16 + got), (unsigned long)(16 + hlen + 4));
-	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, fixed, 16), p, hlen);
+		                         (unsigned long)(FILE_HEAD + got),
+		                         (unsigned long)(FILE_HEAD + hlen + CRC_LEN));
+	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, fixed, FILE_HEAD), p, hlen);
 	uint32_t stored = get_le32(p + hlen);
 	if (crc != stored)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT,
 		                         "%s: header (bytes 0-%lu): checksum mismatch (stored "
 		                         "0x%08lx, computed 0x%08lx): the header is damaged",
-		                         in->name, (unsigned long)(16 + hlen + 3),
+		                         in->name, (unsigned long)(FILE_HEAD + hlen + CRC_LEN - 1),
 		                         (unsigned long)stored, (unsigned long)crc);
+	*body = p;
+	return IMUFREQ_OK;
+}
 
-	struct cursor c = {.p = p, .n = hlen, .base = 16, .name = in->name, .err = err};
-	uint32_t n_ch = 0, brows = 0;
-	unsigned n_meta = 0;
-	if ((rc = cur_u32(&c, "channel count", &n_ch)) ||
-	    (rc = cur_u32(&c, "block rows", &brows)) ||
-	    (rc = cur_u64(&c, "row count", &r->announced)) ||
-	    (rc = cur_u16(&c, "metadata count", &n_meta)))
+/* The counts at the start of the body: channels, rows per block, rows, metadata. */
+static int read_counts(struct reader *r, struct cursor *c, uint32_t *n_ch, unsigned *n_meta,
+                       struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	uint32_t brows = 0;
+	int rc;
+	if ((rc = cur_u32(c, "channel count", n_ch)) ||
+	    (rc = cur_u32(c, "block rows", &brows)) ||
+	    (rc = cur_u64(c, "row count", &r->announced)) ||
+	    (rc = cur_u16(c, "metadata count", n_meta)))
 		return rc;
-	if (n_ch == 0 || n_ch > CHANNELS_MAX)
-		return imufreq_error_set(err, n_ch ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
-		                         "%s: byte 16: %lu channels (must be 1 to %u)", in->name,
-		                         (unsigned long)n_ch, CHANNELS_MAX);
+	if (*n_ch == 0 || *n_ch > CHANNELS_MAX)
+		return imufreq_error_set(err, *n_ch ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
+		                         "%s: byte 16: %lu channels (must be 1 to %u)", nm,
+		                         (unsigned long)*n_ch, CHANNELS_MAX);
 	if (brows == 0 || brows > BLOCK_ROWS_MAX)
 		return imufreq_error_set(err, brows ? IMUFREQ_ELIMIT : IMUFREQ_EFORMAT,
-		                         "%s: byte 20: %lu rows per block (must be 1 to %u)", in->name,
+		                         "%s: byte 20: %lu rows per block (must be 1 to %u)", nm,
 		                         (unsigned long)brows, BLOCK_ROWS_MAX);
-	if (n_meta > META_MAX)
+	if (*n_meta > META_MAX)
 		return imufreq_error_set(err, IMUFREQ_ELIMIT,
-		                         "%s: byte 32: %u metadata entries (limit %u)", in->name,
-		                         n_meta, META_MAX);
+		                         "%s: byte 32: %u metadata entries (limit %u)", nm, *n_meta,
+		                         META_MAX);
 	r->block_rows = brows;
+	return IMUFREQ_OK;
+}
+
+/* The channel table: exactly the rest of the body, with one 'time' channel. */
+static int read_channels(struct reader *r, struct cursor *c, uint32_t n_ch,
+                         struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	r->ch = calloc(n_ch, sizeof *r->ch);
+	if (!r->ch)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", nm);
+	r->n_ch = n_ch;
+	int seen[IMUFREQ_CH_COUNT + 1] = {0};
+	int rc;
+	for (unsigned i = 0; i < n_ch; i++)
+		if ((rc = parse_channel(r, c, i, seen, err)))
+			return rc;
+	if (c->pos != c->n)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: %lu unexpected bytes at the end of the header",
+		                         nm, (unsigned long long)(c->base + c->pos),
+		                         (unsigned long)(c->n - c->pos));
+	if (!seen[IMUFREQ_CH_COUNT])
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: the channel table has no 'time'",
+		                         nm);
+	for (unsigned i = 0; i < n_ch; i++) {
+		r->ch[i].byte_off = r->row_bytes;
+		r->row_bytes += type_size[r->ch[i].type]; /* <= 256 * 8: no overflow */
+	}
+	return IMUFREQ_OK;
+}
+
+/* The series the blocks fill: its channels, then the file's metadata. */
+static int make_series(struct reader *r, char *(*meta)[2], unsigned n_meta,
+                       struct imufreq_error *err)
+{
+	const char *nm = r->src.name;
+	/* Channels stored in deg/s with their scale keep those numbers (imufreq_log_read drops
+	 * them unless asked to keep them). */
+	struct imufreq_log_options keep = {.keep_source = 1};
+	r->s = imufreq_series_alloc(nm);
+	if (!r->s)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", nm);
+	int rc;
+	for (unsigned i = 0; i < r->n_ch; i++) {
+		struct chan *ch = &r->ch[i];
+		if (ch->target >= 0) {
+			rc = imufreq_series_add_channel(r->s, ch->target, ch->column[0] ? ch->column : NULL,
+			                                ch->source_unit[0] ? ch->source_unit : NULL, err);
+			if (!rc && ch->type == T_F64)
+				rc = ingest_keep_source(r->s, ch->target, ch->scale, ch->offset, &keep, err);
+			if (rc)
+				return rc;
+		} else if (ch->target == -1) {
+			imufreq_series_warn(r->s, 0, "channel '%s' is not an imufreq channel; ignored",
+			                    ch->name);
+		}
+	}
+	if ((rc = imufreq_series_set_meta(r->s, "format", "imfb", err)))
+		return rc;
+	for (unsigned i = 0; i < n_meta; i++)
+		if ((rc = imufreq_series_set_meta(r->s, meta[i][0], meta[i][1], err)))
+			return rc;
+	return IMUFREQ_OK;
+}
+
+static int read_header(struct reader *r, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const uint8_t *p;
+	size_t got;
+	uint8_t fixed[FILE_HEAD];
+	uint32_t hlen = 0;
+	int rc = src_get(in, FILE_HEAD, &p, &got, err);
+	if (rc || (rc = check_fixed(in, p, got, &hlen, err)))
+		return rc;
+	memcpy(fixed, p, FILE_HEAD);
+	if ((rc = read_body(in, fixed, hlen, &p, err)))
+		return rc;
+
+	struct cursor c = {.p = p, .n = hlen, .base = FILE_HEAD, .name = in->name, .err = err};
+	uint32_t n_ch = 0;
+	unsigned n_meta = 0;
+	if ((rc = read_counts(r, &c, &n_ch, &n_meta, err)))
+		return rc;
 	/* Metadata goes straight into the series, which needs its channels first: keep it. */
 	char *(*meta)[2] = n_meta ? calloc(n_meta, sizeof *meta) : NULL;
 	if (n_meta && !meta)
@@ -422,56 +504,9 @@ static int read_header(struct reader *r, struct imufreq_error *err)
 			goto out;
 		}
 	}
-	r->ch = calloc(n_ch, sizeof *r->ch);
-	if (!r->ch) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", in->name);
+	if ((rc = read_channels(r, &c, n_ch, err)))
 		goto out;
-	}
-	r->n_ch = n_ch;
-	int seen[IMUFREQ_CH_COUNT + 1] = {0};
-	for (unsigned i = 0; i < n_ch; i++)
-		if ((rc = parse_channel(r, &c, i, seen, err)))
-			goto out;
-	if (c.pos != c.n) {
-		rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
-		                       "%s: byte %llu: %lu unexpected bytes at the end of the header",
-		                       in->name, (unsigned long long)(c.base + c.pos),
-		                       (unsigned long)(c.n - c.pos));
-		goto out;
-	}
-	if (!seen[IMUFREQ_CH_COUNT]) {
-		rc = imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: the channel table has no 'time'",
-		                       in->name);
-		goto out;
-	}
-	for (unsigned i = 0; i < n_ch; i++) {
-		r->ch[i].byte_off = r->row_bytes;
-		r->row_bytes += type_size[r->ch[i].type]; /* <= 256 * 8: no overflow */
-	}
-
-	r->s = imufreq_series_alloc(in->name);
-	if (!r->s) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory", in->name);
-		goto out;
-	}
-	for (unsigned i = 0; i < n_ch; i++) {
-		struct chan *ch = &r->ch[i];
-		if (ch->target >= 0) {
-			rc = imufreq_series_add_channel(r->s, ch->target, ch->column[0] ? ch->column : NULL,
-			                                ch->source_unit[0] ? ch->source_unit : NULL, err);
-			if (rc)
-				goto out;
-		} else if (ch->target == -1) {
-			imufreq_series_warn(r->s, 0, "channel '%s' is not an imufreq channel; ignored",
-			                    ch->name);
-		}
-	}
-	if ((rc = imufreq_series_set_meta(r->s, "format", "imfb", err)))
-		goto out;
-	for (unsigned i = 0; i < n_meta; i++)
-		if ((rc = imufreq_series_set_meta(r->s, meta[i][0], meta[i][1], err)))
-			goto out;
-	rc = IMUFREQ_OK;
+	rc = make_series(r, meta, n_meta, err);
 out:
 	for (unsigned i = 0; i < n_read; i++) {
 		free(meta[i][0]);
@@ -542,6 +577,36 @@ static void decode_column(double *dst, const uint8_t *p, size_t n, const struct 
 			dst[i] = dst[i] * ch->scale + ch->offset;
 }
 
+/*
+ * Every row needs a finite time, as in the CSV reader (which drops a row without one). A
+ * binary file has no row to drop: a NaN or infinite time is damage, refused with the
+ * row and the byte offset of its block.
+ */
+static int check_time(const struct reader *r, size_t first, size_t n, struct imufreq_error *err)
+{
+	const double *t = imufreq_series_time(r->s) + first;
+	for (size_t i = 0; i < n; i++)
+		if (!isfinite(t[i]))
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: block %lu: row %zu: time is %s (every "
+			                         "row needs a finite time)",
+			                         r->src.name, (unsigned long long)r->block_at,
+			                         (unsigned long)r->block_index, first + i,
+			                         isnan(t[i]) ? "NaN" : "infinite");
+	return IMUFREQ_OK;
+}
+
+/* The raw numbers of an f64 channel, before its scale (source values). */
+static void decode_raw_f64(double *dst, const uint8_t *p, size_t n)
+{
+	if (IMUFREQ_HOST_LE) {
+		memcpy(dst, p, n * 8);
+		return;
+	}
+	for (size_t i = 0; i < n; i++)
+		dst[i] = double_from_bits(get_le64(p + 8 * i));
+}
+
 static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
                         struct imufreq_error *err)
 {
@@ -552,20 +617,122 @@ static int decode_block(struct reader *r, const uint8_t *payload, size_t n,
 	for (unsigned c = 0; c < r->n_ch; c++) {
 		const struct chan *ch = &r->ch[c];
 		const uint8_t *p = payload + ch->byte_off * n;
-		if (ch->target == -2)
+		if (ch->target == -2) {
 			decode_column(imufreq_series_time_mut(r->s) + rows, p, n, ch);
-		else if (ch->target >= 0)
+		} else if (ch->target >= 0) {
 			decode_column(imufreq_series_data_mut(r->s, ch->target) + rows, p, n, ch);
+			double *src = imufreq_series_source_values_mut(r->s, ch->target);
+			if (src)
+				decode_raw_f64(src + rows, p, n);
+		}
 	}
+	return check_time(r, rows, n, err);
+}
+
+/*
+ * The end block at byte at (head already read): its CRC, its row count, nothing after it.
+ * A file cut inside it keeps the rows before, with a warning, unless there are none.
+ */
+static int read_end_block(struct reader *r, const uint8_t head[BLOCK_HEAD], uint64_t at,
+                          uint32_t k, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const char *nm = in->name;
+	size_t rows = imufreq_series_rows(r->s);
+	const uint8_t *p;
+	size_t got;
+	int rc = src_get(in, END_BLOCK - BLOCK_HEAD, &p, &got, err);
+	if (rc)
+		return rc;
+	if (got < END_BLOCK - BLOCK_HEAD && k == 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: file cut inside the end block, "
+		                         "after no data block: no rows to read",
+		                         nm, (unsigned long long)at);
+	if (got < END_BLOCK - BLOCK_HEAD) {
+		imufreq_series_warn(r->s, 0, "byte %llu: file cut inside the end block",
+		                    (unsigned long long)at);
+		return IMUFREQ_OK;
+	}
+	uint32_t crc = (uint32_t)imufreq_crc32(0, head, BLOCK_HEAD);
+	uint32_t stored = get_le32(p);
+	if (crc != stored)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: end block: checksum mismatch "
+		                         "(stored 0x%08lx, computed 0x%08lx)",
+		                         nm, (unsigned long long)at, (unsigned long)stored,
+		                         (unsigned long)crc);
+	uint64_t total = get_le64(head + 8);
+	if (total != rows)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: end block counts %llu rows, the "
+		                         "blocks hold %zu",
+		                         nm, (unsigned long long)at, (unsigned long long)total, rows);
+	uint64_t end = in->off;
+	if ((rc = src_get(in, 1, &p, &got, err)))
+		return rc;
+	if (got)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: byte %llu: data after the end block",
+		                         nm, (unsigned long long)end);
+	if (r->announced != ROWS_UNKNOWN && r->announced != rows)
+		imufreq_series_warn(r->s, 0, "header announces %llu rows, file has %zu",
+		                    (unsigned long long)r->announced, rows);
 	return IMUFREQ_OK;
+}
+
+/*
+ * The payload of data block k (n rows) at byte at: a file cut inside it keeps the blocks
+ * before, with a warning (*cut set), unless it is block 0; a whole one is checked and
+ * decoded.
+ */
+static int read_payload(struct reader *r, const uint8_t head[BLOCK_HEAD], uint64_t at,
+                        uint32_t k, uint32_t n, int *cut, struct imufreq_error *err)
+{
+	struct src *in = &r->src;
+	const char *nm = in->name;
+	size_t rows = imufreq_series_rows(r->s);
+	const uint8_t *p;
+	size_t got;
+	/* n <= 2^20 and row_bytes <= 2048: the product fits in 32 bits plus change. */
+	size_t need = (size_t)n * r->row_bytes + 4;
+	int rc = src_get(in, need, &p, &got, err);
+	if (rc)
+		return rc;
+	if (got < need && k == 0)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: file cut inside block 0 (%zu of %zu "
+		                         "bytes present): no whole block to read",
+		                         nm, (unsigned long long)at, got + BLOCK_HEAD,
+		                         need + BLOCK_HEAD);
+	if (got < need) {
+		imufreq_series_warn(r->s, 0,
+		                    "byte %llu: file cut inside block %lu (%zu of %zu bytes "
+		                    "present): its %lu rows were not read; read %zu rows from "
+		                    "%lu whole blocks",
+		                    (unsigned long long)at, (unsigned long)k, got + BLOCK_HEAD,
+		                    need + BLOCK_HEAD, (unsigned long)n, rows, (unsigned long)k);
+		*cut = 1;
+		return IMUFREQ_OK;
+	}
+	uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, head, BLOCK_HEAD), p, need - 4);
+	uint32_t stored = get_le32(p + need - 4);
+	if (crc != stored)
+		return imufreq_error_set(err, IMUFREQ_EFORMAT,
+		                         "%s: byte %llu: block %lu (rows %zu-%zu): checksum "
+		                         "mismatch (stored 0x%08lx, computed 0x%08lx): the block "
+		                         "is damaged",
+		                         nm, (unsigned long long)at, (unsigned long)k, rows,
+		                         rows + n - 1, (unsigned long)stored, (unsigned long)crc);
+	r->block_at = at;
+	r->block_index = k;
+	return decode_block(r, p, n, err);
 }
 
 static int read_blocks(struct reader *r, struct imufreq_error *err)
 {
 	struct src *in = &r->src;
 	const char *nm = in->name;
-	uint32_t k = 0;
-	for (;; k++) {
+	for (uint32_t k = 0;; k++) {
 		uint64_t at = in->off;
 		size_t rows = imufreq_series_rows(r->s);
 		const uint8_t *p;
@@ -574,6 +741,11 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 		int rc = src_get(in, BLOCK_HEAD, &p, &got, err);
 		if (rc)
 			return rc;
+		if (got == 0 && k == 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: file cut before block 0 (no data "
+			                         "block, no end block): no rows to read",
+			                         nm, (unsigned long long)at);
 		if (got == 0) {
 			imufreq_series_warn(r->s, 0,
 			                    "byte %llu: file cut before block %lu (no end block): "
@@ -587,6 +759,11 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "%s: byte %llu: block %lu: bad block marker (damaged "
 			                         "or not a block boundary)",
 			                         nm, (unsigned long long)at, (unsigned long)k);
+		if (got < BLOCK_HEAD && k == 0)
+			return imufreq_error_set(err, IMUFREQ_EFORMAT,
+			                         "%s: byte %llu: file cut inside the head of block 0 "
+			                         "(%zu of %u bytes): no whole block to read",
+			                         nm, (unsigned long long)at, got, BLOCK_HEAD);
 		if (got < BLOCK_HEAD) {
 			imufreq_series_warn(r->s, 0,
 			                    "byte %llu: file cut inside the head of block %lu (%zu of "
@@ -603,41 +780,8 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "missing or damaged)",
 			                         nm, (unsigned long long)at, (unsigned long)k,
 			                         (unsigned long)index);
-		if (memcmp(head, "IMEN", 4) == 0) {
-			if ((rc = src_get(in, END_BLOCK - BLOCK_HEAD, &p, &got, err)))
-				return rc;
-			if (got < END_BLOCK - BLOCK_HEAD) {
-				imufreq_series_warn(r->s, 0, "byte %llu: file cut inside the end block",
-				                    (unsigned long long)at);
-				return IMUFREQ_OK;
-			}
-			uint32_t crc = (uint32_t)imufreq_crc32(0, head, BLOCK_HEAD);
-			uint32_t stored = get_le32(p);
-			if (crc != stored)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: end block: checksum mismatch "
-				                         "(stored 0x%08lx, computed 0x%08lx)",
-				                         nm, (unsigned long long)at, (unsigned long)stored,
-				                         (unsigned long)crc);
-			uint64_t total = get_le64(head + 8);
-			if (total != rows)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: end block counts %llu rows, the "
-				                         "blocks hold %zu",
-				                         nm, (unsigned long long)at,
-				                         (unsigned long long)total, rows);
-			uint64_t end = in->off;
-			if ((rc = src_get(in, 1, &p, &got, err)))
-				return rc;
-			if (got)
-				return imufreq_error_set(err, IMUFREQ_EFORMAT,
-				                         "%s: byte %llu: data after the end block", nm,
-				                         (unsigned long long)end);
-			if (r->announced != ROWS_UNKNOWN && r->announced != rows)
-				imufreq_series_warn(r->s, 0, "header announces %llu rows, file has %zu",
-				                    (unsigned long long)r->announced, rows);
-			return IMUFREQ_OK;
-		}
+		if (memcmp(head, "IMEN", 4) == 0)
+			return read_end_block(r, head, at, k, err);
 		uint32_t n = get_le32(head + 8), reserved = get_le32(head + 12);
 		if (n == 0 || n > r->block_rows || reserved)
 			return imufreq_error_set(err, IMUFREQ_EFORMAT,
@@ -645,45 +789,10 @@ static int read_blocks(struct reader *r, struct imufreq_error *err)
 			                         "reserved 0)",
 			                         nm, (unsigned long long)at, (unsigned long)k,
 			                         (unsigned long)n, (unsigned long)r->block_rows);
-		/* n <= 2^20 and row_bytes <= 2048: the product fits in 32 bits plus change. */
-		size_t need = (size_t)n * r->row_bytes + 4;
-		if ((rc = src_get(in, need, &p, &got, err)))
-			return rc;
-		if (got < need) {
-			imufreq_series_warn(r->s, 0,
-			                    "byte %llu: file cut inside block %lu (%zu of %zu bytes "
-			                    "present): its %lu rows were not read; read %zu rows from "
-			                    "%lu whole blocks",
-			                    (unsigned long long)at, (unsigned long)k, got + BLOCK_HEAD,
-			                    need + BLOCK_HEAD, (unsigned long)n, rows, (unsigned long)k);
-			return IMUFREQ_OK;
-		}
-		uint32_t crc = (uint32_t)imufreq_crc32(imufreq_crc32(0, head, BLOCK_HEAD), p, need - 4);
-		uint32_t stored = get_le32(p + need - 4);
-		if (crc != stored)
-			return imufreq_error_set(err, IMUFREQ_EFORMAT,
-			                         "%s: byte %llu: block %lu (rows %zu-%zu): checksum "
-			                         "mismatch (stored 0x%08lx, computed 0x%08lx): the block "
-			                         "is damaged",
-			                         nm, (unsigned long long)at, (unsigned long)k, rows,
-			                         rows + n - 1, (unsigned long)stored, (unsigned long)crc);
-		if ((rc = decode_block(r, p, n, err)))
+		int cut = 0;
+		if ((rc = read_payload(r, head, at, k, n, &cut, err)) || cut)
 			return rc;
 	}
-}
-
-/*
- * imufreq_series_warn() drops a warning it has no memory for; a reader must not then
- * return a log that looks whole. Call after reading.
- */
-static int warnings_intact(const struct imufreq_series *s, struct imufreq_error *err)
-{
-	size_t all = imufreq_series_warning_count(s);
-	size_t want = all < IMUFREQ_SERIES_MAX_WARNINGS ? all : IMUFREQ_SERIES_MAX_WARNINGS;
-	if (imufreq_series_warnings_kept(s) < want)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory",
-		                         imufreq_series_source(s));
-	return IMUFREQ_OK;
 }
 
 static void count_missing(struct imufreq_series *s)
@@ -718,7 +827,7 @@ static int read_all(struct reader *r, struct imufreq_series **out, struct imufre
 		rc = read_blocks(r, err);
 	}
 	if (!rc)
-		rc = warnings_intact(r->s, err);
+		rc = ingest_warnings_intact(r->s, err);
 	if (!rc) {
 		count_missing(r->s);
 		*out = r->s;
@@ -827,6 +936,25 @@ static void ob_str(struct obuf *b, const char *s)
 		memcpy(q, s, len);
 }
 
+/*
+ * The scale channel c is written with: its source values' scale when the series keeps
+ * them and they still give its samples exactly (raw * scale - 0.0, NaN for NaN), else 1
+ * (the SI samples themselves).
+ */
+static double source_scale(const struct imufreq_series *s, int c)
+{
+	const double *src = imufreq_series_source_values(s, c), *si = imufreq_series_data(s, c);
+	double sc = imufreq_series_source_scale(s, c);
+	if (!src || !isfinite(sc) || sc == 0.0 || sc == 1.0)
+		return 1.0;
+	for (size_t i = 0, n = imufreq_series_rows(s); i < n; i++) {
+		double x = src[i] * sc + -0.0;
+		if (isnan(si[i]) ? !isnan(src[i]) : memcmp(&x, &si[i], sizeof x) != 0)
+			return 1.0;
+	}
+	return sc;
+}
+
 static int skip_meta(const char *key)
 {
 	return strcmp(key, "format") == 0 || strcmp(key, "source_lines") == 0;
@@ -859,11 +987,17 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 	if (n_meta > META_MAX)
 		n_meta = META_MAX;
 
-	ob_room(&h, 16); /* fixed part, filled below */
+	ob_room(&h, FILE_HEAD); /* fixed part, filled below */
+	double scale[IMUFREQ_CH_COUNT + 1];
+	scale[nc] = 1.0;
 	cols[nc++] = imufreq_series_time(s);
 	for (int c = 0; c < IMUFREQ_CH_COUNT; c++)
-		if (imufreq_series_has(s, c))
-			cols[nc++] = imufreq_series_data(s, c);
+		if (imufreq_series_has(s, c)) {
+			double sc = source_scale(s, c);
+			scale[nc] = sc;
+			cols[nc++] = sc != 1.0 ? imufreq_series_source_values(s, c)
+			                       : imufreq_series_data(s, c);
+		}
 	ob_u32(&h, (uint32_t)nc);
 	ob_u32(&h, (uint32_t)B);
 	ob_u64(&h, (uint64_t)rows);
@@ -875,9 +1009,10 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 		ob_str(&h, imufreq_series_meta_value(s, i));
 		k++;
 	}
-	for (int c = -1; c < IMUFREQ_CH_COUNT; c++) {
+	for (int c = -1, k = 0; c < IMUFREQ_CH_COUNT; c++) {
 		if (c >= 0 && !imufreq_series_has(s, c))
 			continue;
+		double sc = scale[k++];
 		const struct imufreq_channel_info *info = c >= 0 ? imufreq_series_info(s, c) : NULL;
 		ob_str(&h, c < 0 ? "time" : imufreq_channel_name(c));
 		ob_str(&h, c < 0 ? "s" : imufreq_channel_unit(c));
@@ -886,8 +1021,10 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 		ob_u8(&h, T_F64);
 		ob_u8(&h, 0);
 		ob_u16(&h, 0);
-		ob_u64(&h, bits_from_double(1.0));
-		ob_u64(&h, bits_from_double(0.0));
+		/* A scaled channel's offset is -0: raw * scale + -0 is raw * scale, -0 included,
+		 * as the CSV reader converts. */
+		ob_u64(&h, bits_from_double(sc));
+		ob_u64(&h, bits_from_double(sc != 1.0 ? -0.0 : 0.0));
 	}
 	if (h.oom) {
 		free(h.p);
@@ -896,7 +1033,7 @@ int imufreq_imfb_write_blocks(FILE *fp, const struct imufreq_series *s, unsigned
 	memcpy(h.p, IMUFREQ_IMFB_MAGIC, IMUFREQ_IMFB_MAGIC_LEN);
 	put_le16(h.p + 8, IMUFREQ_IMFB_VERSION);
 	put_le16(h.p + 10, 0);
-	put_le32(h.p + 12, (uint32_t)(h.n - 16));
+	put_le32(h.p + 12, (uint32_t)(h.n - FILE_HEAD));
 	ob_u32(&h, (uint32_t)imufreq_crc32(0, h.p, h.n));
 	if (h.oom) {
 		free(h.p);
