@@ -42,6 +42,10 @@ if not csv_dep.found()
   csv_dep = cc.find_library('csv', has_headers: ['csv.h'])
 endif
 cairo_dep = dependency('cairo', required: get_option('plots'))
+# Compressed logs (gzip, xz, zstd), read by their magic bytes.
+zlib_dep = dependency('zlib')
+lzma_dep = dependency('liblzma')
+zstd_dep = dependency('libzstd')
 
 conf = configuration_data()
 conf.set_quoted('IMUFREQ_VERSION', meson.project_version())

@@ -42,7 +42,13 @@ The sections below describe each command and its options.
 
 Every command that reads an IMU log (*inspect*, *analyze*, *convert*, *compare*) takes
 these options. The log formats and the column names imufreq recognises are in
-*imufreq-log*(5). A log of *-* is read from standard input.
+*imufreq-log*(5). A log of *-* is read from standard input. A log compressed with gzip,
+xz or zstd is decompressed as it is read (recognised by its first bytes, not its name; at
+most 1 GiB decompressed, more is refused as a decompression bomb). A CSV log whose fields
+are separated by *;* may use decimal commas (*0,01;9,81*); a row whose numbers cannot tell
+the decimal mark (*1.234,5*, *1,234,567*, commas and points mixed) is refused. An image,
+a PDF, JSON, XML, an archive (an OpenRocket *.ork* is a zip) or binary data given as a log
+is named as such; a binary log needs *--layout*.
 
 *--map* _CH_=_COLUMN_[,_CH_=_COLUMN_...]
 	Name the column that holds a channel when the header does not say it in a way

@@ -12,7 +12,8 @@ if cairo_dep.found() and fontconfig_dep.found()
 endif
 
 
-lib_deps = [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep]
+lib_deps = [fftw_dep, gsl_dep, cjson_dep, csv_dep, nettle_dep, m_dep, cairo_dep,
+            zlib_dep, lzma_dep, zstd_dep]
 # Only what include/imufreq/ marks IMUFREQ_API is exported from the shared library.
 lib_c_args = ['-fvisibility=hidden']
 stage_core_inc = include_directories('core')

@@ -172,7 +172,7 @@ for c in "inspect /dev/zero" "inspect --format imfb /dev/zero" "theory /dev/zero
 	# shellcheck disable=SC2086
 	(ulimit -v $VMEM; exec $IMUFREQ $c) >/dev/null 2>"$T/stderr"
 	expect_status 1 $? "$(echo "$c" | sed "s|$IMUFREQ_SRC/||g;s|$T/||g"): exit 1"
-	grep -q 'larger than\|longer than\|bad magic\|not valid JSON\|syntax error\|not a trajectory' "$T/stderr"
+	grep -q 'larger than\|longer than\|binary data\|bad magic\|not valid JSON\|syntax error\|not a trajectory' "$T/stderr"
 	ok $? "  ... says which limit or format ($(head -1 "$T/stderr" | cut -c1-90))"
 done
 
@@ -215,7 +215,7 @@ if mkfifo "$T/fifo" 2>/dev/null; then
 	fifo_writer /dev/zero
 	(ulimit -v $VMEM; exec "$IMUFREQ" inspect "$T/fifo") >/dev/null 2>"$T/stderr"
 	expect_status 1 $? "inspect on an endless FIFO of zeros: exit 1"
-	grep -q 'longer than' "$T/stderr"; ok $? "  ... at the line limit"
+	grep -q 'longer than\|binary data' "$T/stderr"; ok $? "  ... at the line limit, or named binary"
 	fifo_done
 else
 	ok 0 "# SKIP mkfifo not available"

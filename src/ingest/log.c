@@ -19,6 +19,7 @@
 #include "imufreq/logstats.h"
 #include "log_bin.h"
 #include "log_internal.h"
+#include "sniff.h"
 
 #define G0 9.80665 /* standard gravity, m/s^2 (CGPM 1901), for units in g */
 
@@ -808,8 +809,8 @@ int imufreq_log_read(const char *path, const struct imufreq_log_options *o,
 	if (o->layout[0] || o->format != IMUFREQ_LOG_FORMAT_CSV)
 		rc = log_bin_read(fd, name, head, got, o->layout[0] ? o->layout : NULL,
 		                  o->format == IMUFREQ_LOG_FORMAT_IMFB, out, &handled, err);
-	if (!handled)
-		rc = log_csv_read(fd, name, head, got, o, out, err);
+	if (!handled) /* text, compressed, or named as not a log (sniff.h) */
+		rc = log_text_read(fd, name, head, got, o, out, err);
 	else if (!rc)
 		rc = imufreq_series_set_meta(*out, "format", o->layout[0] ? "layout" : "imfb", err);
 	if (!use_stdin)

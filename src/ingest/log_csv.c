@@ -30,6 +30,7 @@
 #include "fastnum.h"
 #include "imufreq/log.h"
 #include "log_internal.h"
+#include "dialect.h"
 
 #define G0 9.80665
 #define CHUNK ((size_t)1 << 20)
@@ -62,6 +63,7 @@ struct reader {
 	long line;
 	unsigned long long consumed, file_size;
 	int sep;
+	struct log_dialect dialect; /* decimal commas once sep is ';' (dialect.h) */
 	/* libcsv path */
 	struct csv_parser cp;
 	int cp_ready;
@@ -174,7 +176,9 @@ static int next_line(struct reader *r, char **line, size_t *len, int *complete)
 		(*len)--;
 	(*line)[*len] = '\0';
 	r->line++;
-	return 1;
+	int drc = r->sep != ';' ? IMUFREQ_OK :
+	          log_dialect_line(&r->dialect, r->s, *line, *len, r->name, r->line, r->err);
+	return drc ? -drc : 1;
 }
 
 /* ---- libcsv path ---- */

@@ -2,6 +2,8 @@
 # Headers in this folder are private to it; what crosses folders is in include/imufreq/.
 stage_ingest = static_library('stage_ingest',
   files(
+    'decompress.c',
+    'dialect.c',
     'imfb.c',
     'layout.c',
     'log.c',
@@ -9,6 +11,7 @@ stage_ingest = static_library('stage_ingest',
     'log_csv.c',
     'logstats.c',
     'logwrite.c',
+    'sniff.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
   dependencies: lib_deps,
