@@ -609,6 +609,14 @@ integrator failure, 2 for a bad option.
 	"analyze report"). A ten-second summary goes to standard output (to standard error
 	when the report goes to standard output).
 
+	A log with a dead sensor is refused (exit 1; *compare* too), naming each channel and
+	what it showed: a channel identical for the whole log (a live sensor has noise;
+	exactly 0 on one or two axes is allowed, as an ideal simulation of a flight without
+	roll or yaw writes it, but not on all three gyros), a gyro that sits more than 5
+	deg/s from 0 with a spread under 0.5 deg/s for the whole log, pad included (stuck),
+	an accelerometer triple that never reaches 0.5 g (it reads 1 g on the pad), or a
+	channel at its rail for 90 % of the log. Mend the log or delete the dead column.
+
 	The stages: *preparation* resamples the log onto a uniform time base at its median
 	rate by linear interpolation inside segments (a time step over *--gap-factor* median
 	steps is a gap: it splits the log and is never bridged; repeated time stamps are

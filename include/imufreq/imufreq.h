@@ -11,6 +11,7 @@
 #include "imufreq/error.h"
 #include "imufreq/estimate.h"
 #include "imufreq/events.h"
+#include "imufreq/health.h"
 #include "imufreq/imfb.h"
 #include "imufreq/layout.h"
 #include "imufreq/log.h"

@@ -17,6 +17,7 @@
 
 #include "imufreq/analyze.h"
 #include "imufreq/dampfit.h"
+#include "imufreq/health.h"
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
@@ -1174,8 +1175,10 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	double t_all = now_s(), t0 = t_all;
 	int rc = imufreq_prepare_run(log, &o->prep, &out->prep, err);
 	if (rc)
-		return rc;
+		return imufreq_health_explain(log, rc, err); /* a dead sensor may be why */
 	out->stage_s[0] = now_s() - t0;
+	if ((rc = imufreq_health_require(log, err))) /* dead sensors: nonsense below */
+		goto fail;
 	t0 = now_s();
 	/* A rail length, given or the rocket file's: the estimator notes when the distance
 	 * from the pad reaches it (imufreq_analyze_disturbances). */

@@ -4,6 +4,7 @@ stage_ingest = static_library('stage_ingest',
   files(
     'decompress.c',
     'dialect.c',
+    'health.c',
     'imfb.c',
     'layout.c',
     'log.c',
