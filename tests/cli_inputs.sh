@@ -70,6 +70,22 @@ ok $? "compare reads a gzip log"
 "$IMUFREQ" compare "$PF" --rocket "$PR" -o "$T/cmp.json" >/dev/null 2>&1
 same_report "$T/cmp.json" "$T/cmp-gz.json" "  ... the same report as the plain file"
 
+# A binary log read through a layout (tests/data/tiny.layout.json), xz-compressed.
+python3 - "$T/tiny.bin" <<'PY'
+import lzma, struct, sys
+with open(sys.argv[1], "wb") as f:
+    f.write(b"TINY")
+    for i in range(300):
+        f.write(struct.pack("<Hhfii", (65500 + 7 * i) & 0xFFFF, i - 150, 1.5 - i / 100,
+                            404000 + i, -250 + i))
+open(sys.argv[1] + ".xz", "wb").write(lzma.compress(open(sys.argv[1], "rb").read()))
+PY
+L=$IMUFREQ_SRC/tests/data/tiny.layout.json
+"$IMUFREQ" convert --layout "$L" "$T/tiny.bin" "$T/tiny.csv" >/dev/null 2>&1 &&
+	"$IMUFREQ" convert --layout "$L" "$T/tiny.bin.xz" "$T/tiny-xz.csv" >/dev/null 2>&1 &&
+	cmp -s "$T/tiny.csv" "$T/tiny-xz.csv"
+ok $? "an xz binary log through --layout converts as the plain one"
+
 # Cut short, and a decompression bomb: gzip members of 64 MiB of rows each, 1088 MiB in all.
 head -c 100000 "$T/pf.csv.gz" >"$T/cut.gz"
 "$IMUFREQ" inspect "$T/cut.gz" >/dev/null 2>"$T/err"
@@ -144,6 +160,7 @@ with zipfile.ZipFile(d + "/logs.zip", "w") as z:
 open(d + "/design.xml", "w").write('<?xml version="1.0"?>\n<openrocket/>\n')
 random.seed(15)
 open(d + "/random.bin", "wb").write(bytes(random.randrange(256) for _ in range(8192)))
+open(d + "/page.csv", "w").write("<!DOCTYPE html>\n<html><body>flight.csv</body></html>\n")
 open(d + "/utf16.csv", "wb").write("time,ax\n0,1\n".encode("utf-16"))
 PY
 check_named() { # file pattern description
@@ -168,6 +185,7 @@ check_named logs.zip "a zip archive, not a log: unzip it" "named a zip archive"
 check_named design.xml "XML, not a log" "named XML"
 check_named random.bin "binary data, not a CSV log: give its layout with --layout" \
 	"random bytes named binary"
+check_named page.csv "page.csv: an HTML page, not a log" "named an HTML page"
 check_named utf16.csv "UTF-16 text" "named UTF-16 text"
 gzip -c "$T/plot.png" >"$T/plot.png.gz" 2>/dev/null ||
 	python3 -c "import gzip,sys; open(sys.argv[2],'wb').write(gzip.compress(open(sys.argv[1],'rb').read()))" "$T/plot.png" "$T/plot.png.gz"

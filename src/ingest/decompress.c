@@ -329,3 +329,19 @@ int log_decompress(int fd, const char *name, enum log_compression c,
 	free(f);
 	return rc;
 }
+
+int log_decompress_buffer(char **buf, size_t *len, const char *name, size_t max,
+                          struct imufreq_error *err)
+{
+	enum log_compression c = log_compression_probe((const unsigned char *)*buf, *len);
+	if (c == LOG_COMPRESSION_NONE)
+		return IMUFREQ_OK;
+	char *out;
+	size_t n;
+	int rc = log_decompress(-1, name, c, (const unsigned char *)*buf, *len, max, NULL, 0,
+	                        NULL, &out, &n, err);
+	free(*buf);
+	*buf = rc ? NULL : out;
+	*len = rc ? 0 : n;
+	return rc;
+}

@@ -46,4 +46,13 @@ int log_decompress(int fd, const char *name, enum log_compression c,
                    log_decompress_check_fn check, size_t check_len, void *check_ctx,
                    char **buf, size_t *len, struct imufreq_error *err);
 
+/*
+ * When *buf (malloc'd, *len bytes) holds gzip, xz or zstd data, replace it by its
+ * decompressed bytes (at most max, NUL-terminated past *len), freeing the old buffer; on
+ * failure *buf is freed and NULL. Anything else is left as it is. For readers that take
+ * a whole file into memory (a layout-described binary log).
+ */
+int log_decompress_buffer(char **buf, size_t *len, const char *name, size_t max,
+                          struct imufreq_error *err);
+
 #endif

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "imufreq/imfb.h"
+#include "decompress.h"
 #include "imufreq/layout.h"
 #include "log_bin.h"
 #include "readall.h"
@@ -25,6 +26,8 @@ int log_bin_read(int fd, const char *name, const unsigned char *head, size_t hea
 		size_t len;
 		rc = imufreq_read_all_fd(fd, name, head, head_len, IMUFREQ_LAYOUT_DATA_MAX, &buf, &len,
 		                         err);
+		if (!rc) /* a compressed binary log (decompress.h) */
+			rc = log_decompress_buffer(&buf, &len, name, IMUFREQ_LAYOUT_DATA_MAX, err);
 		if (!rc) {
 			rc = imufreq_layout_decode(l, buf, len, name, out, err);
 			free(buf);

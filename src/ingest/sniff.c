@@ -6,6 +6,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "decompress.h"
@@ -39,15 +40,24 @@ static int is_control(unsigned char c)
 	        c != 0x1a) || c == 0x7f;
 }
 
-/* UTF-16 without a byte-order mark: ASCII text with a NUL after (or before) each byte. */
+/*
+ * UTF-16 without a byte-order mark: ASCII text with a NUL after (or before) each byte.
+ * The other bytes must be text: 16-bit integers of a binary log have zero high bytes too.
+ */
 static int looks_utf16(const unsigned char *p, size_t n)
 {
-	size_t zero[2] = {0, 0};
-	for (size_t i = 0; i < n; i++)
+	size_t zero[2] = {0, 0}, ctl[2] = {0, 0};
+	for (size_t i = 0; i < n; i++) {
 		zero[i % 2] += p[i] == 0;
+		ctl[i % 2] += p[i] == 0 || is_control(p[i]);
+	}
 	size_t half = n / 2;
-	return half >= 4 && (zero[1] >= UTF16_NUL_FRACTION * (double)half) != 
-	                    (zero[0] >= UTF16_NUL_FRACTION * (double)half);
+	if (half < 4)
+		return 0;
+	for (int odd = 0; odd < 2; odd++)
+		if (zero[odd] >= UTF16_NUL_FRACTION * (double)half && ctl[!odd] == 0)
+			return 1;
+	return 0;
 }
 
 static int looks_binary(const unsigned char *p, size_t n)
@@ -73,8 +83,8 @@ static const char *zip_kind(const unsigned char *p, size_t n, const char **hint)
 			        "is the design, not a flight)";
 			return "an OpenRocket design (.ork, a zip archive), not a log";
 		}
-		if (name_len >= 4 && (memcmp(nm, "xl/", 3) == 0 ||
-		                      memcmp(nm, "[Content_Types].xml", name_len < 19 ? name_len : 19) == 0)) {
+		if ((name_len > 3 && memcmp(nm, "xl/", 3) == 0) ||
+		    (name_len == 19 && memcmp(nm, "[Content_Types].xml", 19) == 0)) {
 			*hint = "save the sheet as CSV";
 			return "an Office document (a zip archive, e.g. .xlsx), not a log";
 		}
@@ -102,6 +112,12 @@ static const char *markup_kind(const unsigned char *p, size_t n, const char **hi
 		*hint = "a rocket description goes to --rocket, a sensor model to --sensor; give "
 		        "the flight log here";
 		return "JSON, not a log";
+	}
+	if ((m >= 5 && strncasecmp((const char *)t, "<html", 5) == 0) ||
+	    (m >= 14 && strncasecmp((const char *)t, "<!doctype html", 14) == 0)) {
+		*hint = "a download that saved the web page instead of the file? fetch the raw "
+		        "file";
+		return "an HTML page, not a log";
 	}
 	if (m > 1 && t[0] == '<' && (t[1] == '?' || t[1] == '!' ||
 	                             (t[1] >= 'a' && t[1] <= 'z') || (t[1] >= 'A' && t[1] <= 'Z'))) {
