@@ -12,6 +12,7 @@ unit_tests = [
 # Each block belongs to one module group; add names inside your own block.
 # -- ingest
 unit_tests += ['test_log_csv', 'test_fastnum', 'test_events']
+unit_tests += ['test_inputs'] # issue 15: decompression cap, sniffer, dialect, health
 
 # -- binary
 unit_tests += [
@@ -65,7 +66,7 @@ unit_tests += [
 
 # Unit tests link the shared library, so that they use the exported API only; the
 # white-box ones (they call a stage's internal functions) link the stages' archives.
-white_box_tests = ['test_aero', 'test_estimate', 'test_median']
+white_box_tests = ['test_aero', 'test_estimate', 'test_median', 'test_inputs']
 foreach t : unit_tests
   exe = executable(t, t + '.c', include_directories: imufreq_internal_inc,
     dependencies: t in white_box_tests ? imufreq_internal_dep : imufreq_dep)
