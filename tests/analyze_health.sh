@@ -51,19 +51,19 @@ refused() { # log pattern description [command]
 }
 
 kill "$T/ideal.csv" "$T/gx64.csv" gx_dps const:64.0
-refused gx64.csv "gx: constant 64 deg/s for the whole log" "gx overwritten by 64 deg/s"
-refused gx64.csv "gx: constant 64 deg/s for the whole log" "gx overwritten by 64 deg/s" compare
+refused gx64.csv "gx (column \"gx_dps\"): constant 64 deg/s for the whole log" "gx overwritten by 64 deg/s"
+refused gx64.csv "gx (column \"gx_dps\"): constant 64 deg/s for the whole log" "gx overwritten by 64 deg/s" compare
 kill "$T/mems.csv" "$T/gz-const.csv" gz_dps const:1.5
-refused gz-const.csv "gz: constant 1.5 deg/s for the whole log" "a noisy log, gz at 1.5 deg/s"
-grep -q "gx:\|gy:\|ax:" "$T/err"; [ $? -ne 0 ]; ok $? "  ... and only gz"
+refused gz-const.csv "gz (column \"gz_dps\"): constant 1.5 deg/s for the whole log" "a noisy log, gz at 1.5 deg/s"
+grep -q "gx \|gy \|ax " "$T/err"; [ $? -ne 0 ]; ok $? "  ... and only gz"
 kill "$T/mems.csv" "$T/gy-stuck.csv" gy_dps stuck:64.15
-refused gy-stuck.csv "gy: constant 64.[12] deg/s (spread [0-9.]* deg/s) for the whole log.*stuck" \
+refused gy-stuck.csv "gy (column \"gy_dps\"): constant 64.[12] deg/s (spread [0-9.]* deg/s) for the whole log.*stuck" \
 	"gy stuck at 64 deg/s with a quantised wobble"
 kill "$T/mems.csv" "$T/acc-dead.csv" ax_mps2,ay_mps2,az_mps2 dead
-refused acc-dead.csv "ax, ay, az: |a| at most 0.[0-9]* m/s^2 .* for the whole log" \
+refused acc-dead.csv "az (column \"az_mps2\"): |a| at most 0.[0-9]* m/s^2 .* for the whole log" \
 	"accelerometers reading a few hundredths of m/s^2"
 kill "$T/ideal.csv" "$T/p-const.csv" pressure_pa const:101325
-refused p-const.csv "pressure: constant 101325 Pa for the whole log" "a constant pressure"
+refused p-const.csv "pressure (column \"pressure_pa\"): constant 101325 Pa for the whole log" "a constant pressure"
 kill "$T/ideal.csv" "$T/gyro-zero.csv" gx_dps,gy_dps,gz_dps const:0
 refused gyro-zero.csv "gx, gy, gz: exactly 0 deg/s for the whole log" "three gyros at 0"
 # An axis at exactly 0 alone is what an ideal simulation of a planar flight writes.
@@ -76,9 +76,9 @@ if [ -d "$IMUFREQ_SHARED/flights/prometheus_wert_2022" ]; then
 	P=$IMUFREQ_SHARED/flights/prometheus_wert_2022/2022-06-24-serial-6583-flight-0003-TeleMega.csv
 	"$IMUFREQ" analyze "$P" -o "$T/prom.json" >/dev/null 2>"$T/err"
 	expect_status 1 $? "analyze Prometheus: exit 1 (was a full analysis of a dead IMU)"
-	grep -q 'gx: constant 64.1 deg/s (spread 0.089 deg/s) for the whole log' "$T/err"
+	grep -q 'gx (column "gyro_roll"): constant 64.1 deg/s (spread 0.089 deg/s) for the whole log' "$T/err"
 	ok $? "  ... gx stuck at 64 deg/s named"
-	grep -q 'ax, ay, az: |a| at most 0.26 m/s^2' "$T/err"; ok $? "  ... the dead accelerometer named"
+	grep -q 'az (column "accel_z"): |a| at most 0.26 m/s^2' "$T/err"; ok $? "  ... the dead accelerometer named"
 	"$IMUFREQ" inspect "$P" >/dev/null 2>&1; ok $? "  ... inspect still reads it"
 else
 	ok 0 "# SKIP ../shared is absent: no Prometheus check"

@@ -49,8 +49,9 @@ struct imufreq_health_finding {
 	enum imufreq_channel channel; /* IMUFREQ_CH_AX for the accelerometer triple */
 	enum imufreq_health_problem problem;
 	double value_si, spread_si, fraction;
-	/* "gx: constant 1.117 rad/s (64.0 deg/s) for the whole log", without the file name */
-	char text[200];
+	/* "gx (column \"gyro_roll\"): constant 64.1 deg/s (spread 0.089 deg/s) for the whole
+	 * log, ...: stuck", without the file name; gyros in deg/s, the rest in SI units */
+	char text[320];
 };
 
 #define IMUFREQ_HEALTH_MAX_FINDINGS 12

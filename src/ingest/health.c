@@ -14,6 +14,7 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/health.h"
+#include "imufreq/log.h"
 
 #define G0 9.80665            /* standard gravity, m/s^2 */
 #define MAD_TO_SIGMA 1.4826   /* MAD of a normal distribution x this = its sigma */
@@ -67,6 +68,23 @@ static int median_spread(const double *x, size_t n, double *work, double *med,
 	return 1;
 }
 
+/*
+ * "gx (column \"gyro_roll\")": the column to mend or delete. Not after --axes/--mount
+ * (meta sensor_to_body), where a body channel mixes several columns.
+ */
+static void channel_label(const struct imufreq_series *s, int ch, char *out, size_t size)
+{
+	const char *nm = imufreq_channel_name((enum imufreq_channel)ch);
+	const struct imufreq_channel_info *inf = imufreq_series_info(s, (enum imufreq_channel)ch);
+	int rotated = 0;
+	for (size_t i = 0; i < imufreq_series_meta_count(s); i++)
+		rotated |= strcmp(imufreq_series_meta_key(s, i), "sensor_to_body") == 0;
+	if (inf && inf->column && inf->column[0] && strcmp(inf->column, nm) != 0 && !rotated)
+		snprintf(out, size, "%s (column \"%s\")", nm, inf->column);
+	else
+		snprintf(out, size, "%s", nm);
+}
+
 /* One channel: constant, then saturated, then (gyros) stuck. */
 static void check_channel(const struct imufreq_series *s, int ch, double *work,
                           struct imufreq_health *h)
@@ -82,8 +100,8 @@ static void check_channel(const struct imufreq_series *s, int ch, double *work,
 		}
 	if (finite < IMUFREQ_HEALTH_MIN_SAMPLES)
 		return;
-	const char *name = imufreq_channel_name((enum imufreq_channel)ch);
-	char v[48], w[48];
+	char name[96], v[48], w[48]; /* a long column name is cut */
+	channel_label(s, ch, name, sizeof name);
 	struct imufreq_health_finding *f;
 	if (mn == mx && mn == 0 && ch <= IMUFREQ_CH_GZ)
 		return; /* an ideal simulation of a flight without roll or yaw: see zero_gyros */
@@ -171,10 +189,14 @@ static void check_gravity(const struct imufreq_series *s, struct imufreq_health 
 		return;
 	struct imufreq_health_finding *f = add(h, IMUFREQ_CH_AX, IMUFREQ_HEALTH_NO_GRAVITY, top,
 	                                       0, 1);
+	char lx[96], ly[96], lz[96];
+	channel_label(s, IMUFREQ_CH_AX, lx, sizeof lx);
+	channel_label(s, IMUFREQ_CH_AY, ly, sizeof ly);
+	channel_label(s, IMUFREQ_CH_AZ, lz, sizeof lz);
 	if (f)
-		snprintf(f->text, sizeof f->text, "ax, ay, az: |a| at most %.3g m/s^2 (%.3g g) for "
-		         "the whole log, where a live accelerometer reads 1 g on the pad and more "
-		         "in boost: dead", top, top / G0);
+		snprintf(f->text, sizeof f->text, "%.60s, %.60s, %.60s: |a| at most %.3g m/s^2 (%.3g "
+		         "g) for the whole log, where a live accelerometer reads 1 g on the pad and "
+		         "more in boost: dead", lx, ly, lz, top, top / G0);
 }
 
 int imufreq_health_check(const struct imufreq_series *s, struct imufreq_health *h,
