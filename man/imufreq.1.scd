@@ -615,7 +615,8 @@ integrator failure, 2 for a bad option.
 	roll or yaw writes it, but not on all three gyros), a gyro that sits more than 5
 	deg/s from 0 with a spread under 0.5 deg/s for the whole log, pad included (stuck),
 	an accelerometer triple that never reaches 0.5 g (it reads 1 g on the pad), or a
-	channel at its rail for 90 % of the log. Mend the log or delete the dead column.
+	channel at its rail for 90 % of the log. Mend the log; a dead barometer is left out
+	with *--no-baro* (not judged then).
 
 	The stages: *preparation* resamples the log onto a uniform time base at its median
 	rate by linear interpolation inside segments (a time step over *--gap-factor* median

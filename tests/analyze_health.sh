@@ -64,6 +64,9 @@ refused acc-dead.csv "az (column \"az_mps2\"): |a| at most 0.[0-9]* m/s^2 .* for
 	"accelerometers reading a few hundredths of m/s^2"
 kill "$T/ideal.csv" "$T/p-const.csv" pressure_pa const:101325
 refused p-const.csv "pressure (column \"pressure_pa\"): constant 101325 Pa for the whole log" "a constant pressure"
+grep -q "leave the barometer out with --no-baro" "$T/err"; ok $? "  ... and says how to leave it out"
+"$IMUFREQ" analyze "$T/p-const.csv" --no-baro -o "$T/nobaro.json" >/dev/null 2>&1
+ok $? "  ... with --no-baro it is analysed"
 kill "$T/ideal.csv" "$T/gyro-zero.csv" gx_dps,gy_dps,gz_dps const:0
 refused gyro-zero.csv "gx, gy, gz: exactly 0 deg/s for the whole log" "three gyros at 0"
 # An axis at exactly 0 alone is what an ideal simulation of a planar flight writes.

@@ -116,31 +116,31 @@ static void test_health(void)
 {
 	struct imufreq_health h;
 	struct imufreq_series *s = flight(0);
-	tap_ok(imufreq_health_check(s, &h, NULL) == 0 && h.n == 0, "a live log: no finding");
+	tap_ok(imufreq_health_check(s, 0, &h, NULL) == 0 && h.n == 0, "a live log: no finding");
 	imufreq_series_free(s);
 	s = flight(1);
-	imufreq_health_check(s, &h, NULL);
+	imufreq_health_check(s, 0, &h, NULL);
 	tap_ok(h.n == 1 && h.finding[0].channel == IMUFREQ_CH_GX &&
 	       h.finding[0].problem == IMUFREQ_HEALTH_STUCK, "gx at 64.15 deg/s: stuck");
 	tap_close(h.finding[0].value_si, 64.15 * D2R, 1e-12, 0, "... at its median");
 	imufreq_series_free(s);
 	s = flight(2);
-	imufreq_health_check(s, &h, NULL);
+	imufreq_health_check(s, 0, &h, NULL);
 	tap_ok(h.n == 1 && h.finding[0].problem == IMUFREQ_HEALTH_CONSTANT &&
 	       h.finding[0].value_si == 2.385 && strstr(h.finding[0].text, "gy: constant 137 deg/s"),
 	       "gy constant 2.385 rad/s: %s", h.n ? h.finding[0].text : "none");
 	struct imufreq_error err = {0};
-	tap_ok(imufreq_health_require(s, &err) == IMUFREQ_EFORMAT && strstr(err.msg, "h.csv: dead"),
+	tap_ok(imufreq_health_require(s, 0, &err) == IMUFREQ_EFORMAT && strstr(err.msg, "h.csv: dead"),
 	       "require names the file: %s", err.msg);
-	tap_ok(imufreq_health_explain(s, IMUFREQ_ENODATA, &err) == IMUFREQ_ENODATA,
+	tap_ok(imufreq_health_explain(s, 0, IMUFREQ_ENODATA, &err) == IMUFREQ_ENODATA,
 	       "a constant channel alone does not replace another stage's error");
 	imufreq_series_free(s);
 	s = flight(3);
-	imufreq_health_check(s, &h, NULL);
+	imufreq_health_check(s, 0, &h, NULL);
 	tap_ok(h.n == 1 && h.finding[0].problem == IMUFREQ_HEALTH_NO_GRAVITY,
 	       "accelerometers at 0.02 m/s^2: no gravity");
 	tap_close(h.finding[0].value_si, sqrt(3) * 0.023, 0.01, 0, "... the largest |a|");
-	tap_ok(imufreq_health_explain(s, IMUFREQ_ENODATA, &err) == IMUFREQ_EFORMAT,
+	tap_ok(imufreq_health_explain(s, 0, IMUFREQ_ENODATA, &err) == IMUFREQ_EFORMAT,
 	       "... which explains another stage's failure");
 	imufreq_series_free(s);
 }

@@ -38,6 +38,11 @@
 /* Fewer finite samples than this: nothing to judge (a stub log, a unit test). */
 #define IMUFREQ_HEALTH_MIN_SAMPLES 10
 
+/* What the caller will not use, so not judged. */
+enum imufreq_health_flags {
+	IMUFREQ_HEALTH_NO_BARO = 1 << 0, /* pressure and baro_alt (analyze --no-baro) */
+};
+
 enum imufreq_health_problem {
 	IMUFREQ_HEALTH_CONSTANT = 1, /* every finite sample equal: value_si */
 	IMUFREQ_HEALTH_STUCK,        /* gyro at value_si (median) with spread_si */
@@ -62,17 +67,18 @@ struct imufreq_health {
 };
 
 /*
- * Judge every channel listed above that s has. *h is filled (n == 0: all alive).
- * Fails only for lack of memory.
+ * Judge every channel listed above that s has, but those flags (enum imufreq_health_flags)
+ * leave out. *h is filled (n == 0: all alive). Fails only for lack of memory.
  */
-IMUFREQ_API int imufreq_health_check(const struct imufreq_series *s, struct imufreq_health *h,
-                                     struct imufreq_error *err);
+IMUFREQ_API int imufreq_health_check(const struct imufreq_series *s, unsigned flags,
+                                     struct imufreq_health *h, struct imufreq_error *err);
 
 /*
  * IMUFREQ_OK when every sensor is alive; else IMUFREQ_EFORMAT with a message naming the
- * file, each dead channel and what it showed, and what to do.
+ * file, each dead channel and what it showed, and what to do (a dead barometer: leave it
+ * out with --no-baro).
  */
-IMUFREQ_API int imufreq_health_require(const struct imufreq_series *s,
+IMUFREQ_API int imufreq_health_require(const struct imufreq_series *s, unsigned flags,
                                        struct imufreq_error *err);
 
 /*
@@ -82,7 +88,7 @@ IMUFREQ_API int imufreq_health_require(const struct imufreq_series *s,
  * with err untouched. A constant channel alone does not replace the message: an ideal
  * simulated log of a rocket that never leaves the pad is constant too.
  */
-IMUFREQ_API int imufreq_health_explain(const struct imufreq_series *s, int rc,
+IMUFREQ_API int imufreq_health_explain(const struct imufreq_series *s, unsigned flags, int rc,
                                        struct imufreq_error *err);
 
 #endif

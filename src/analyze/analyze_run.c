@@ -1173,11 +1173,12 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 		                         "analyze: window and hop must be positive, zero padding >= 1, "
 		                         "band LO < HI, resonance tolerance > 0");
 	double t_all = now_s(), t0 = t_all;
+	unsigned health = o->est.use_baro ? 0 : IMUFREQ_HEALTH_NO_BARO; /* what is not used */
 	int rc = imufreq_prepare_run(log, &o->prep, &out->prep, err);
 	if (rc)
-		return imufreq_health_explain(log, rc, err); /* a dead sensor may be why */
+		return imufreq_health_explain(log, health, rc, err); /* a dead sensor may be why */
 	out->stage_s[0] = now_s() - t0;
-	if ((rc = imufreq_health_require(log, err))) /* dead sensors: nonsense below */
+	if ((rc = imufreq_health_require(log, health, err))) /* dead sensors: nonsense below */
 		goto fail;
 	t0 = now_s();
 	/* A rail length, given or the rocket file's: the estimator notes when the distance

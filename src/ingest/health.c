@@ -199,8 +199,8 @@ static void check_gravity(const struct imufreq_series *s, struct imufreq_health 
 		         "more in boost: dead", lx, ly, lz, top, top / G0);
 }
 
-int imufreq_health_check(const struct imufreq_series *s, struct imufreq_health *h,
-                         struct imufreq_error *err)
+int imufreq_health_check(const struct imufreq_series *s, unsigned flags,
+                         struct imufreq_health *h, struct imufreq_error *err)
 {
 	static const int channels[] = {IMUFREQ_CH_AX, IMUFREQ_CH_AY, IMUFREQ_CH_AZ,
 	                               IMUFREQ_CH_GX, IMUFREQ_CH_GY, IMUFREQ_CH_GZ,
@@ -212,7 +212,9 @@ int imufreq_health_check(const struct imufreq_series *s, struct imufreq_health *
 	if (!work)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	for (size_t i = 0; i < sizeof channels / sizeof channels[0]; i++)
-		if (imufreq_series_has(s, (enum imufreq_channel)channels[i]))
+		if (imufreq_series_has(s, (enum imufreq_channel)channels[i]) &&
+		    !((flags & IMUFREQ_HEALTH_NO_BARO) && (channels[i] == IMUFREQ_CH_PRESSURE ||
+		                                           channels[i] == IMUFREQ_CH_BARO_ALT)))
 			check_channel(s, channels[i], work, h);
 	check_zero_gyros(s, h);
 	check_gravity(s, h);
@@ -223,17 +225,19 @@ int imufreq_health_check(const struct imufreq_series *s, struct imufreq_health *
 static int refuse(const struct imufreq_series *s, const struct imufreq_health *h,
                   struct imufreq_error *err);
 
-int imufreq_health_require(const struct imufreq_series *s, struct imufreq_error *err)
+int imufreq_health_require(const struct imufreq_series *s, unsigned flags,
+                           struct imufreq_error *err)
 {
 	struct imufreq_health h;
-	int rc = imufreq_health_check(s, &h, err);
+	int rc = imufreq_health_check(s, flags, &h, err);
 	return rc || h.n == 0 ? rc : refuse(s, &h, err);
 }
 
-int imufreq_health_explain(const struct imufreq_series *s, int rc, struct imufreq_error *err)
+int imufreq_health_explain(const struct imufreq_series *s, unsigned flags, int rc,
+                           struct imufreq_error *err)
 {
 	struct imufreq_health h;
-	if (rc == IMUFREQ_OK || rc == IMUFREQ_ENOMEM || imufreq_health_check(s, &h, NULL))
+	if (rc == IMUFREQ_OK || rc == IMUFREQ_ENOMEM || imufreq_health_check(s, flags, &h, NULL))
 		return rc;
 	for (size_t k = 0; k < h.n; k++)
 		if (h.finding[k].problem != IMUFREQ_HEALTH_CONSTANT)
@@ -241,10 +245,33 @@ int imufreq_health_explain(const struct imufreq_series *s, int rc, struct imufre
 	return rc;
 }
 
+/*
+ * What to do: the analysis can do without the barometer (analyze --no-baro), not
+ * without the accelerometers and gyros; a dead high-range accelerometer is replaced by
+ * nothing better than its column deleted.
+ */
+static void remedy(const struct imufreq_health *h, char *out, size_t size)
+{
+	int imu = 0, baro = 0, high = 0;
+	for (size_t k = 0; k < h->n; k++) {
+		int ch = (int)h->finding[k].channel;
+		imu |= ch <= IMUFREQ_CH_GZ;
+		baro |= ch == IMUFREQ_CH_PRESSURE || ch == IMUFREQ_CH_BARO_ALT;
+		high |= ch == IMUFREQ_CH_ACCEL_HIGH;
+	}
+	snprintf(out, size, "%s%s%s%s%s", imu ? "the analysis needs live accelerometers and "
+	         "gyros: mend the log" : "", imu && (baro || high) ? "; " : "",
+	         baro ? "leave the barometer out with --no-baro (analyze)" : "",
+	         baro && high ? "; " : "",
+	         high ? "delete the high-range accelerometer's column" : "");
+}
+
 /* One message: the file, every finding, what to do. */
 static int refuse(const struct imufreq_series *s, const struct imufreq_health *h,
                   struct imufreq_error *err)
 {
+	char todo[256];
+	remedy(h, todo, sizeof todo);
 	char msg[IMUFREQ_ERROR_MSG_MAX];
 	size_t len = 0;
 	for (size_t k = 0; k < h->n && len < sizeof msg; k++) {
@@ -254,6 +281,6 @@ static int refuse(const struct imufreq_series *s, const struct imufreq_health *h
 			len += (size_t)w;
 	}
 	return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: dead sensor%s, the analysis would be "
-	                         "nonsense: %s; mend the log or delete the dead channel's column",
-	                         imufreq_series_source(s), h->n > 1 ? "s" : "", msg);
+	                         "nonsense: %s; %s", imufreq_series_source(s), h->n > 1 ? "s" : "",
+	                         msg, todo);
 }
