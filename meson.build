@@ -37,12 +37,15 @@ fftw_dep = dependency('fftw3')
 gsl_dep = dependency('gsl')
 cjson_dep = dependency('libcjson')
 nettle_dep = dependency('nettle')   # SHA-256 of the input file in reports
-zlib_dep = dependency('zlib')       # CRC-32 of the imfb binary format
+zlib_dep = dependency('zlib')       # CRC-32 of the imfb binary format, gzip logs
 csv_dep = dependency('libcsv', required: false)
 if not csv_dep.found()
   csv_dep = cc.find_library('csv', has_headers: ['csv.h'])
 endif
 cairo_dep = dependency('cairo', required: get_option('plots'))
+# Compressed logs (xz, zstd; gzip by zlib above), read by their magic bytes.
+lzma_dep = dependency('liblzma')
+zstd_dep = dependency('libzstd')
 
 conf = configuration_data()
 conf.set_quoted('IMUFREQ_VERSION', meson.project_version())
@@ -69,6 +72,8 @@ summary({
   'libcsv': csv_dep.found(),
   'nettle': nettle_dep.found(),
   'zlib': zlib_dep.found(),
+  'liblzma': lzma_dep.found(),
+  'libzstd': zstd_dep.found(),
   'cairo (plots)': cairo_dep.found(),
   'man pages': get_option('man-pages').allowed(),
 }, section: 'Dependencies')

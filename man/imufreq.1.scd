@@ -42,7 +42,13 @@ The sections below describe each command and its options.
 
 Every command that reads an IMU log (*inspect*, *analyze*, *convert*, *compare*) takes
 these options. The log formats and the column names imufreq recognises are in
-*imufreq-log*(5). A log of *-* is read from standard input.
+*imufreq-log*(5). A log of *-* is read from standard input. A log compressed with gzip,
+xz or zstd is decompressed as it is read (recognised by its first bytes, not its name; at
+most 1 GiB decompressed, more is refused as a decompression bomb). A CSV log whose fields
+are separated by *;* may use decimal commas (*0,01;9,81*); a row whose numbers cannot tell
+the decimal mark (*1.234,5*, *1,234,567*, commas and points mixed) is refused. An image,
+a PDF, JSON, XML, an archive (an OpenRocket *.ork* is a zip) or binary data given as a log
+is named as such; a binary log needs *--layout*.
 
 *--map* _CH_=_COLUMN_[,_CH_=_COLUMN_...]
 	Name the column that holds a channel when the header does not say it in a way
@@ -603,6 +609,15 @@ integrator failure, 2 for a bad option.
 	roll rate came to it (roll resonance), and write a JSON report (*imufreq-report*(5),
 	"analyze report"). A ten-second summary goes to standard output (to standard error
 	when the report goes to standard output).
+
+	A log with a dead sensor is refused (exit 1; *compare* too), naming each channel and
+	what it showed: a channel identical for the whole log (a live sensor has noise;
+	exactly 0 on one or two axes is allowed, as an ideal simulation of a flight without
+	roll or yaw writes it, but not on all three gyros), a gyro that sits more than 5
+	deg/s from 0 with a spread under 0.5 deg/s for the whole log, pad included (stuck),
+	an accelerometer triple that never reaches 0.5 g (it reads 1 g on the pad), or a
+	channel at its rail for 90 % of the log. Mend the log; a dead barometer is left out
+	with *--no-baro* (not judged then).
 
 	The stages: *preparation* resamples the log onto a uniform time base at its median
 	rate by linear interpolation inside segments (a time step over *--gap-factor* median

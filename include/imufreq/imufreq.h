@@ -12,6 +12,7 @@
 #include "imufreq/estimate.h"
 #include "imufreq/events.h"
 #include "imufreq/geometry.h"
+#include "imufreq/health.h"
 #include "imufreq/imfb.h"
 #include "imufreq/layout.h"
 #include "imufreq/log.h"

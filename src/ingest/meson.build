@@ -2,6 +2,9 @@
 # Headers in this folder are private to it; what crosses folders is in include/imufreq/.
 stage_ingest = static_library('stage_ingest',
   files(
+    'decompress.c',
+    'dialect.c',
+    'health.c',
     'imfb.c',
     'ingest_internal.c',
     'layout.c',
@@ -11,6 +14,7 @@ stage_ingest = static_library('stage_ingest',
     'log_csv.c',
     'logstats.c',
     'logwrite.c',
+    'sniff.c',
     'trajectory_csv.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
