@@ -11,10 +11,9 @@
 #include <string.h>
 
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_sort.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include "analyze_internal.h"
+#include "median.h"
 #include "imufreq/analyze.h"
 #include "imufreq/peak.h"
 #include "imufreq/stft.h"
@@ -43,15 +42,6 @@ static const struct imufreq_peak *frame_line(const struct imufreq_peak_table *co
 		}
 	}
 	return best;
-}
-
-/* The q-quantile of the n finite values v (sorted in place); NaN when none. */
-static double quantile(double *v, size_t n, double q)
-{
-	if (!n)
-		return (double)NAN;
-	gsl_sort(v, 1, n);
-	return gsl_stats_quantile_from_sorted_data(v, 1, n, q);
 }
 
 void imufreq_analyze_window_init(struct imufreq_analyze_window *wc)
@@ -188,8 +178,8 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 		         nf, wc->coarse_window_s, o->min_pfr_db);
 		goto out;
 	}
-	wc->f_line_hz = quantile(tv, nl, 0.5);
-	double snr = quantile(dv, nl, 0.5);
+	wc->f_line_hz = imufreq_quantile_inplace(tv, nl, 0.5);
+	double snr = imufreq_quantile_inplace(dv, nl, 0.5);
 	wc->snr_db = 10 * log10(snr);
 	/* Chirp: |d|f|/dt| between consecutive frames on the same line (same sign, within a
 	 * factor 1.5 of each other: not a jump to the other mode or to another line). */
@@ -202,7 +192,7 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 			dv[nd++] = fabs(fabs(f1) - fabs(f0)) / (ft[f + 1] - ft[f]);
 	}
 	if (nd >= 4)
-		wc->chirp_hz_per_s = quantile(dv, nd, 0.75);
+		wc->chirp_hz_per_s = imufreq_quantile_inplace(dv, nd, 0.75);
 	/* The bounds (imufreq/analyze.h). */
 	wc->t_resolve_s = (o->min_cycles + 1) / wc->f_line_hz;
 	double c = cplx ? sqrt(6.0) : sqrt(12.0);

@@ -1,5 +1,5 @@
 /*
- * median.c: exact medians without a full copy (median.h).
+ * median.c: medians and quantiles (median.h).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -109,4 +109,71 @@ int imufreq_median_of(double (*val)(const void *ctx, size_t i), const void *ctx,
 	if (count)
 		*count = m;
 	return IMUFREQ_OK;
+}
+
+/* Numerical Recipes' select (its partition, stopped at the lower middle). */
+double imufreq_median_inplace(double *v, size_t n)
+{
+	size_t k = (n - 1) / 2, l = 0, ir = n - 1;
+#define SWAPD(a, b) do { double t_ = (a); (a) = (b); (b) = t_; } while (0)
+	for (;;) {
+		if (ir <= l + 1) {
+			if (ir == l + 1 && v[ir] < v[l])
+				SWAPD(v[l], v[ir]);
+			break;
+		}
+		size_t mid = (l + ir) / 2;
+		SWAPD(v[mid], v[l + 1]);
+		if (v[l] > v[ir])
+			SWAPD(v[l], v[ir]);
+		if (v[l + 1] > v[ir])
+			SWAPD(v[l + 1], v[ir]);
+		if (v[l] > v[l + 1])
+			SWAPD(v[l], v[l + 1]);
+		size_t i = l + 1, j = ir;
+		double a = v[l + 1];
+		for (;;) {
+			do
+				i++;
+			while (v[i] < a);
+			do
+				j--;
+			while (v[j] > a);
+			if (j < i)
+				break;
+			SWAPD(v[i], v[j]);
+		}
+		v[l + 1] = v[j];
+		v[j] = a;
+		if (j >= k)
+			ir = j - 1;
+		if (j <= k)
+			l = i;
+	}
+#undef SWAPD
+	double lo = v[k];
+	if (n % 2)
+		return lo;
+	double hi = v[k + 1];
+	for (size_t i = k + 2; i < n; i++)
+		if (v[i] < hi)
+			hi = v[i];
+	return 0.5 * (lo + hi);
+}
+
+double imufreq_median_finite(const double *v, size_t n, double *scratch)
+{
+	size_t m = 0;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(v[i]))
+			scratch[m++] = v[i];
+	return m ? imufreq_median_inplace(scratch, m) : IMUFREQ_MISSING;
+}
+
+double imufreq_quantile_inplace(double *v, size_t n, double q)
+{
+	if (!n)
+		return IMUFREQ_MISSING;
+	gsl_sort(v, 1, n);
+	return gsl_stats_quantile_from_sorted_data(v, 1, n, q);
 }

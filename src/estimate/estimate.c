@@ -13,6 +13,7 @@
 #include "imufreq/atmosphere.h"
 
 #include "imufreq/estimate.h"
+#include "median.h"
 #include "mem.h"
 #include "imufreq/prepare.h"
 #include "cmplx.h"
@@ -1033,19 +1034,6 @@ static void dcm_apply(double col[3][3], const double v[3], double o[3])
 		o[c] = col[0][c] * v[0] + col[1][c] * v[1] + col[2][c] * v[2];
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return x < y ? -1 : x > y;
-}
-
-/* Median of v[0..n) (reorders v). */
-static double median(double *v, size_t n)
-{
-	qsort(v, n, sizeof *v, cmp_double);
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct az_info {
 	const char *gain;          /* "rocket" or "regressed" */
 	const char *why_not;       /* NULL when applied */
@@ -1481,7 +1469,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 			res[j] = fabs(y) * sqrt(w0[j]);
 		}
 		memcpy(w, res, 2 * m * sizeof *w);
-		scale = 1.4826 * median(w, 2 * m);
+		scale = 1.4826 * imufreq_median_inplace(w, 2 * m);
 		if (!(scale > 0))
 			break;
 		for (size_t j = 0; j < 2 * m; j++) {

@@ -19,9 +19,9 @@
 #include <string.h>
 
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/events.h"
+#include "median.h"
 #include "mem.h"
 
 #define G0 9.80665
@@ -100,15 +100,6 @@ static void mean_std(const double *q, size_t a, size_t b, double *mean, double *
 		if (isfinite(q[i]))
 			ss += (q[i] - *mean) * (q[i] - *mean);
 	*sd = n > 1 ? sqrt(ss / (double)(n - 1)) : (n ? 0.0 : IMUFREQ_MISSING);
-}
-
-static double median_of(const double *q, size_t a, size_t b, double *scratch)
-{
-	size_t n = 0;
-	for (size_t i = a; i < b; i++)
-		if (isfinite(q[i]))
-			scratch[n++] = q[i];
-	return n ? gsl_stats_median(scratch, 1, n) : IMUFREQ_MISSING;
 }
 
 /* Order a and b (finite values). */
@@ -283,7 +274,7 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 	if (three) {
 		for (size_t i = 0; i < n; i++)
 			q[i] = sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
-		b0 = median_of(q, 0, nb, scratch);
+		b0 = imufreq_median_finite(q, nb, scratch);
 		if (!(b0 > 0.5 * G0 && b0 < 1.5 * G0)) {
 			note(ev, "The 3-axis accelerometer reads |a| = %.3g m/s^2 at the start of the "
 			     "log, not 1 g: not used for events (sensor unusable, or wrong unit).", b0);
@@ -297,7 +288,7 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		one = ah ? ah : ax;
 		ev->signal = ah ? "accel_high" : "ax";
 		memcpy(q, one, n * sizeof *q);
-		b0 = median_of(q, 0, nb, scratch);
+		b0 = imufreq_median_finite(q, nb, scratch);
 		/*
 		 * A simulation export's derived ax has no pad reaction: it is zero before
 		 * ignition, and the log may start with thrust already rising.

@@ -19,10 +19,10 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/peak.h"
 #include "cmplx.h"
+#include "median.h"
 
 #include "spectral_internal.h"
 
@@ -319,64 +319,6 @@ fail:
 	return NULL;
 }
 
-/*
- * The median of v[0..n-1] (n >= 1, no NaN), reordering v: exactly gsl_stats_median's value
- * (the mean of the two middle order statistics for even n). One quickselect (Numerical
- * Recipes' partition, which leaves v[k] with nothing larger before it and nothing smaller
- * after it) gives the lower middle; the upper one is then the least of what follows it,
- * where gsl_stats_median runs a second selection. Four medians a frame (two per half
- * of a two-sided spectrum) made GSL's selection 3-4 % of the analysis of the one-hour
- * benchmark log.
- */
-static double median_inplace(double *v, size_t n)
-{
-	size_t k = (n - 1) / 2, l = 0, ir = n - 1;
-#define SWAPD(a, b) do { double t_ = (a); (a) = (b); (b) = t_; } while (0)
-	for (;;) {
-		if (ir <= l + 1) {
-			if (ir == l + 1 && v[ir] < v[l])
-				SWAPD(v[l], v[ir]);
-			break;
-		}
-		size_t mid = (l + ir) / 2;
-		SWAPD(v[mid], v[l + 1]);
-		if (v[l] > v[ir])
-			SWAPD(v[l], v[ir]);
-		if (v[l + 1] > v[ir])
-			SWAPD(v[l + 1], v[ir]);
-		if (v[l] > v[l + 1])
-			SWAPD(v[l], v[l + 1]);
-		size_t i = l + 1, j = ir;
-		double a = v[l + 1];
-		for (;;) {
-			do
-				i++;
-			while (v[i] < a);
-			do
-				j--;
-			while (v[j] > a);
-			if (j < i)
-				break;
-			SWAPD(v[i], v[j]);
-		}
-		v[l + 1] = v[j];
-		v[j] = a;
-		if (j >= k)
-			ir = j - 1;
-		if (j <= k)
-			l = i;
-	}
-#undef SWAPD
-	double lo = v[k];
-	if (n % 2)
-		return lo;
-	double hi = v[k + 1];
-	for (size_t i = k + 2; i < n; i++)
-		if (v[i] < hi)
-			hi = v[i];
-	return 0.5 * (lo + hi);
-}
-
 /* Corrected offset: invert the table, extrapolating linearly past its ends. */
 static double correct_delta(struct imufreq_peak_finder *pf, double raw)
 {
@@ -505,7 +447,7 @@ int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
 	size_t nb = hi - lo + 1, stride = nb > 64 ? nb / 64 : 1, ns = 0;
 	for (size_t c = lo; c <= hi; c += stride)
 		pf->noise[ns++] = npw[c];
-	double m0 = median_inplace(pf->noise, ns) / M_LN2;
+	double m0 = imufreq_median_inplace(pf->noise, ns) / M_LN2;
 	double floor_p = m0;
 	memset(pf->mask + lo, 1, nb);
 	for (size_t q = 0; q < np; q++) {
@@ -524,7 +466,7 @@ int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
 		if (pf->mask[c])
 			pf->noise[nn++] = npw[c];
 	if (nn >= MIN_NOISE_COLUMNS)
-		floor_p = median_inplace(pf->noise, nn) / M_LN2;
+		floor_p = imufreq_median_inplace(pf->noise, nn) / M_LN2;
 	if (nb < MIN_NOISE_COLUMNS)
 		floor_p = NAN;
 	const struct imufreq_spectrogram_info *in = &pf->info;
