@@ -22,9 +22,65 @@
 #include "imufreq/track.h"
 
 #include "analyze_internal.h"
+#include "analyze_tuning.h"
 #include "cmplx.h"
 #include "mem.h"
 #include "imufreq/prepare.h"
+
+/*
+ * Per-sample SNR (dB) from which a tracked line counts as above the noise when frames are
+ * counted (free_mode_frames) and a fit's frequency is checked against the track
+ * (track_freq_near): a decayed mode leaves the ridge on whatever else is there. Not the
+ * tracker's min_pfr_db (an option, 10 dB by default), which is a peak-to-floor ratio
+ * that lets a candidate onto the ridge at all; this is fixed so that the choice between
+ * the two trim passes and the fits' check do not move with --min-pfr.
+ */
+#define LINE_SNR_DB 10
+
+/* Lines at the roll rate (labelled roll_line) in at least this many frames make the
+ * automatic trim try a second pass with the trim taken out (spectral_trim). */
+#define TRIM_MIN_ROLL_LINES 5
+
+/*
+ * The validity tests of a damped fit (imufreq_analyze_fit_valid; each is necessary for a
+ * free decaying response, none tuned to a flight): the share of the data's variance the
+ * model must explain, and the largest standard errors of zeta and of the frequency,
+ * relative to their values, that count as determined.
+ */
+#define FIT_MIN_EXPLAINED 0.5
+#define FIT_MAX_REL_SD_ZETA 0.5
+#define FIT_MAX_REL_SD_FREQ 0.05
+
+/*
+ * Two frequencies within this relative difference are the same line: the fit against
+ * the STFT track (whose estimate of a decaying or chirping line is biased by a few
+ * percent; a fit that locked onto another line is off by far more), and the second
+ * half's mode against the whole window's.
+ */
+#define FIT_SAME_LINE_REL 0.15
+
+/*
+ * The second half of a fit window disagrees definitely (not a free response of one
+ * mode) when omega_n is off by more than this share (the drift of a coasting rocket over
+ * a 2 s window is a few percent) or zeta by more than its share, each plus
+ * FIT_HALF_SIGMAS combined standard errors.
+ */
+#define FIT_HALF_REL_OMEGA_N 0.1
+#define FIT_HALF_REL_ZETA 0.3
+#define FIT_HALF_SIGMAS 3
+
+/* A fit starts this long after the detected disturbance (s), and needs at least
+ * FIT_MIN_SAMPLES defined samples after decimation (and in each half refitted). */
+#define FIT_START_AFTER_S 0.05
+#define FIT_MIN_SAMPLES 24
+
+/*
+ * Decimation before a fit keeps at least this many samples per cycle of the band's top:
+ * block means are a boxcar anti-alias filter whose gain at band_hi is then above
+ * sinc(pi / 10) = 0.984, and the pencil and the least squares see a few hundred
+ * samples, not thousands.
+ */
+#define FIT_SAMPLES_PER_CYCLE 10
 
 
 void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
@@ -498,8 +554,8 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	 * drift, a steady line 1 Hz above it, was tracked through the last 8 s to apogee.
 	 */
 	a->band_lo_hz = fmax(o->band_lo_hz, o->min_cycles / o->window_s);
-	a->search_lo_hz = fmin(o->band_lo_hz, 0.5 / o->window_s);
-	a->band_hi_hz = fmin(o->band_hi_hz, 0.45 * fs);
+	a->search_lo_hz = fmin(o->band_lo_hz, ANALYZE_HALF_BIN / o->window_s);
+	a->band_hi_hz = fmin(o->band_hi_hz, ANALYZE_BAND_HI_RATE * fs);
 	if (a->window_len < 8 || n < a->window_len) {
 		return warn(a, err, "too short to analyse: %zu samples in the analysed span, the "
 		            "window needs %zu (--window)", n, a->window_len);
@@ -559,7 +615,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	 * leakage after the tables are made (imufreq_peak_table_resolve, and for the
 	 * complex signal imufreq_track_two_mode_tables with resolve_hz). */
 	imufreq_peak_options_init(&pb.po);
-	pb.po.max_peaks = 6;
+	pb.po.max_peaks = ANALYZE_MAX_PEAKS;
 	pb.po.f_lo_hz = a->search_lo_hz;
 	pb.po.f_hi_hz = a->band_hi_hz;
 	pb.complex_signal = a->complex_signal;
@@ -613,7 +669,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
 		             "positive and negative frequency";
 		to.resolve_hz = a->band_lo_hz;
-		to.leak_db = 20.0;
+		to.leak_db = ANALYZE_LEAK_DB;
 		struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
 		if (!tm) {
 			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
@@ -634,11 +690,10 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 			goto out;
 	} else {
 		a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
-		/* The resolution floor: what lies below it and what is only its leakage (20 dB:
-		 * above Hann's -31.5 dB first sidelobe plus noise) is dropped (peak.h
-		 * imufreq_peak_table_resolve). */
+		/* The resolution floor: what lies below it and what is only its leakage
+		 * (ANALYZE_LEAK_DB) is dropped (peak.h imufreq_peak_table_resolve). */
 		struct imufreq_peak_table *pt = pb.pt[0];
-		a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, 20.0);
+		a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, ANALYZE_LEAK_DB);
 		struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
 		if (!tr) {
 			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
@@ -662,7 +717,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 			struct imufreq_analysis_point *q = &a->track[m][f];
 			q->label = q->valid ? (int)imufreq_analyze_label(
 				q->freq_hz, a->p_frame[f], a->complex_signal,
-				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, 0.5 / o->window_s) :
+				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, ANALYZE_HALF_BIN / o->window_s) :
 				(int)IMUFREQ_MODE_NONE;
 		}
 		/* omega_n and P come from the two free modes, not from a line at p. */
@@ -691,7 +746,8 @@ out:
 }
 
 /*
- * Frames whose line is a free mode above the noise (on the ridge, per-sample SNR >= 10 dB,
+ * Frames whose line is a free mode above the noise (on the ridge, per-sample SNR >=
+ * LINE_SNR_DB,
  * labelled short_period, nutation or precession), and those whose spin line sits at the
  * roll rate, among rolling frames.
  */
@@ -705,7 +761,7 @@ static size_t free_mode_frames(const struct imufreq_analysis *a, size_t *n_roll_
 			if (!q->valid)
 				continue;
 			*n_roll_line += q->label == IMUFREQ_MODE_ROLL_LINE;
-			n += q->snr_db >= 10 && (q->label == IMUFREQ_MODE_SHORT_PERIOD ||
+			n += q->snr_db >= LINE_SNR_DB && (q->label == IMUFREQ_MODE_SHORT_PERIOD ||
 			                         q->label == IMUFREQ_MODE_NUTATION ||
 			                         q->label == IMUFREQ_MODE_PRECESSION);
 		}
@@ -715,8 +771,8 @@ static size_t free_mode_frames(const struct imufreq_analysis *a, size_t *n_roll_
 /*
  * The spectral stage, with the body-frame trim taken out of a complex signal when asked
  * (--trim-window S > 0) or, by default, when the data show one: a first pass keeps the
- * signal as it is; if lines sit at the roll rate (labelled roll_line) in at least 5
- * frames, a second pass takes out a moving average over the STFT window in the body
+ * signal as it is; if lines sit at the roll rate (labelled roll_line) in at least
+ * TRIM_MIN_ROLL_LINES frames, a second pass takes out a moving average over the STFT window in the body
  * frame (imufreq_analyze_signal_trim), and the pass with more free-mode frames above
  * the noise is kept. Removing a trim that is not there only costs: it also weakens
  * free-mode lines that sit within about 2 / window of p in the non-rolling frame (a
@@ -742,9 +798,9 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 	if (rc)
 		return rc;
 	size_t rl0, n0 = free_mode_frames(a, &rl0);
-	if (rl0 < 5) {
+	if (rl0 < TRIM_MIN_ROLL_LINES) {
 		snprintf(a->trim_reason, sizeof a->trim_reason, "auto: none (%zu lines at the roll "
-		         "rate, fewer than 5)", rl0);
+		         "rate, fewer than %d)", rl0, TRIM_MIN_ROLL_LINES);
 		return IMUFREQ_OK;
 	}
 	struct imufreq_analysis b = *a;
@@ -785,8 +841,7 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 
 /*
  * The tracked |frequency| (Hz) near [t0, t1]: the median over the track's valid frames
- * with an SNR of at least 10 dB (a line above the noise; a decayed mode leaves the ridge
- * on whatever else is there) whose centre lies in the span widened by half a window, of the
+ * with an SNR of at least LINE_SNR_DB whose centre lies in the span widened by half a window, of the
  * mode with the sign sgn (complex signal; 0 = either, real signal). NaN when none.
  */
 static double track_freq_near(const struct imufreq_analysis *a, double t0, double t1, int sgn)
@@ -801,7 +856,7 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
 			continue;
 		for (size_t f = 0; f < a->n_frames && n < 64; f++) {
 			const struct imufreq_analysis_point *tp = &a->track[m][f];
-			if (tp->valid && tp->snr_db >= 10 && tp->t_s >= t0 - half &&
+			if (tp->valid && tp->snr_db >= LINE_SNR_DB && tp->t_s >= t0 - half &&
 			    tp->t_s <= t1 + half)
 				v[n++] = fabs(tp->freq_hz);
 		}
@@ -820,12 +875,12 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
  *   at least min_cycles cycles in the window, and as many before the envelope falls to
  *     the residual level, ln(A / rms_res) omega / (2 pi sigma): otherwise the decay rate
  *     and the frequency are not separable (a heavily damped fit is a transient);
- *   the model explains at least half of the data's variance: a thrust transient, a
- *     trend or a forced response leaves most of it in the residual;
- *   uncertainty (when refined): zeta known to 50 %, the frequency to 5 %;
- *   the frequency agrees within 15 % with the STFT track over the window, when there is
- *     one (the STFT of a decaying or chirping line is biased by a few percent; a fit that
- *     locked onto another line is off by far more).
+ *   the model explains at least FIT_MIN_EXPLAINED of the data's variance: a thrust
+ *     transient, a trend or a forced response leaves most of it in the residual;
+ *   uncertainty (when refined): zeta known to FIT_MAX_REL_SD_ZETA, the frequency to
+ *     FIT_MAX_REL_SD_FREQ;
+ *   the frequency agrees within FIT_SAME_LINE_REL with the STFT track over the window,
+ *     when there is one.
  */
 int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
                               const struct imufreq_dampfit_result *r, double span_s,
@@ -858,25 +913,25 @@ int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
 		return 0;
 	}
 	double expl = data_rms > 0 ? 1 - gsl_pow_2(r->rms_residual / data_rms) : 0;
-	if (expl < 0.5) {
+	if (expl < FIT_MIN_EXPLAINED) {
 		snprintf(why, whylen, "rejected: the damped-oscillation model explains %.0f %% of "
-		         "the variance (at least 50 %%): forced response, transient or noise",
-		         100 * expl);
+		         "the variance (at least %.0f %%): forced response, transient or noise",
+		         100 * expl, 100 * FIT_MIN_EXPLAINED);
 		return 0;
 	}
-	if (r->refined && isfinite(dm->sd_zeta) && !(dm->sd_zeta <= 0.5 * dm->zeta)) {
-		snprintf(why, whylen, "rejected: zeta %.3g +- %.3g not determined (sigma above 50 %%)",
-		         dm->zeta, dm->sd_zeta);
+	if (r->refined && isfinite(dm->sd_zeta) && !(dm->sd_zeta <= FIT_MAX_REL_SD_ZETA * dm->zeta)) {
+		snprintf(why, whylen, "rejected: zeta %.3g +- %.3g not determined (sigma above "
+		         "%.0f %%)", dm->zeta, dm->sd_zeta, 100 * FIT_MAX_REL_SD_ZETA);
 		return 0;
 	}
-	if (r->refined && isfinite(dm->sd_freq_hz) && !(dm->sd_freq_hz <= 0.05 * af)) {
+	if (r->refined && isfinite(dm->sd_freq_hz) && !(dm->sd_freq_hz <= FIT_MAX_REL_SD_FREQ * af)) {
 		snprintf(why, whylen, "rejected: frequency %.3g +- %.3g Hz not determined (sigma "
-		         "above 5 %%)", af, dm->sd_freq_hz);
+		         "above %.0f %%)", af, dm->sd_freq_hz, 100 * FIT_MAX_REL_SD_FREQ);
 		return 0;
 	}
-	if (isfinite(f_track) && fabs(af / f_track - 1) > 0.15) {
+	if (isfinite(f_track) && fabs(af / f_track - 1) > FIT_SAME_LINE_REL) {
 		snprintf(why, whylen, "rejected: %.3g Hz disagrees with the STFT track (%.3g Hz) by "
-		         "more than 15 %%", af, f_track);
+		         "more than %.0f %%", af, f_track, 100 * FIT_SAME_LINE_REL);
 		return 0;
 	}
 	return 1;
@@ -900,7 +955,7 @@ static double adiabatic_exponent(enum imufreq_signal s)
 
 /*
  * A damped-oscillation fit (imufreq/dampfit.h, matrix pencil + NLS) of the analysed signal
- * after each disturbance: from 0.05 s after it to fit_window_s, or to the next disturbance
+ * after each disturbance: from FIT_START_AFTER_S after it to fit_window_s, or to the next disturbance
  * or the end of the span, over the first stretch of defined samples; at most
  * fit_max_cycles cycles of the tracked frequency (more adds cost, and frequency drift,
  * not information about one decay). The detected time of an impulse is the strongest
@@ -947,7 +1002,7 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
 		f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
 		f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
-		double t0 = a->dist[k].t_s + 0.05;
+		double t0 = a->dist[k].t_s + FIT_START_AFTER_S;
 		double t1 = fmin(a->dist[k].t_s + o->fit_window_s, a->t_to_s);
 		if (k + 1 < a->n_dist)
 			t1 = fmin(t1, a->dist[k + 1].t_s);
@@ -977,24 +1032,20 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 			j1++;
 		f->t0_s = t[i0 + (j0 < n ? j0 : 0)];
 		f->t1_s = t[i0 + (j1 > 0 ? j1 - 1 : 0)];
-		if (j1 < j0 + 24) {
-			snprintf(f->reason, sizeof f->reason, "fewer than 24 defined samples after the "
-			         "disturbance (%s masked below the minimum airspeed?)",
+		if (j1 < j0 + FIT_MIN_SAMPLES) {
+			snprintf(f->reason, sizeof f->reason, "fewer than %d defined samples after the "
+			         "disturbance (%s masked below the minimum airspeed?)", FIT_MIN_SAMPLES,
 			         imufreq_signal_name(a->signal));
 			continue;
 		}
-		/*
-		 * Decimate to at least 6 samples per cycle of the band's top (block means: a
-		 * boxcar anti-alias filter whose gain at band_hi is above sinc(pi/6) = 0.955),
-		 * so that the pencil and the least squares see a few hundred samples, not
-		 * thousands (a 200 Hz log is fitted at that rate undecimated).
-		 */
-		size_t dec = (size_t)floor(p->rate_hz / (10 * a->band_hi_hz));
+		/* Decimate (FIT_SAMPLES_PER_CYCLE; a 200 Hz log is fitted at that rate
+		 * undecimated). */
+		size_t dec = (size_t)floor(p->rate_hz / (FIT_SAMPLES_PER_CYCLE * a->band_hi_hz));
 		if (dec < 1)
 			dec = 1;
 		size_t nd = (j1 - j0) / dec;
-		if (nd < 24) {
-			dec = (j1 - j0) / 24;
+		if (nd < FIT_MIN_SAMPLES) {
+			dec = (j1 - j0) / FIT_MIN_SAMPLES;
 			if (dec < 1)
 				dec = 1;
 			nd = (j1 - j0) / dec;
@@ -1084,19 +1135,18 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		 * frequency and damping in the window's second half. A forced response, a
 		 * transient at the window's end or a frequency changing fast (boost) does not.
 		 * Refit the second half; reject only on a definite disagreement (its mode near
-		 * the same frequency, omega_n off by more than 10 % + 3 sigma (the drift of a
-		 * coasting rocket over a 2 s window is a few percent) or zeta by more
-		 * than 30 % + 3 sigma); a second half lost in the noise proves nothing.
+		 * the same frequency, FIT_HALF_REL_OMEGA_N and FIT_HALF_REL_ZETA); a second
+		 * half lost in the noise proves nothing.
 		 */
 		size_t h = nd / 2;
 		struct imufreq_dampfit_result r2;
-		if (nd - h >= 24 && imufreq_dampfit(re + j0 + h, a->complex_signal ? im + j0 + h : NULL,
+		if (nd - h >= FIT_MIN_SAMPLES && imufreq_dampfit(re + j0 + h, a->complex_signal ? im + j0 + h : NULL,
 		                                    nd - h, p->rate_hz / (double)dec, &dopt, &r2,
 		                                    NULL) == IMUFREQ_OK) {
 			const struct imufreq_damped_mode *m2 = NULL;
 			for (size_t m = 0; m < r2.n_modes; m++)
 				if (r2.mode[m].freq_hz * dm->freq_hz > 0 &&
-				    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < 0.15 &&
+				    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < FIT_SAME_LINE_REL &&
 				    (!m2 || r2.mode[m].rms > m2->rms))
 					m2 = &r2.mode[m];
 			if (m2) {
@@ -1108,8 +1158,10 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 				 * fitted drift carries it there; zeta stays constant) */
 				double dt = (double)h / (p->rate_hz / (double)dec) + r2.t_ref_s - r.t_ref_s;
 				double wn_exp = dm->omega_n * (1 + dm->drift * dt);
-				if (fabs(m2->omega_n - wn_exp) > 0.1 * wn_exp + 3 * sw ||
-				    fabs(m2->zeta - dm->zeta) > 0.3 * dm->zeta + 3 * sz) {
+				if (fabs(m2->omega_n - wn_exp) >
+				    FIT_HALF_REL_OMEGA_N * wn_exp + FIT_HALF_SIGMAS * sw ||
+				    fabs(m2->zeta - dm->zeta) >
+				    FIT_HALF_REL_ZETA * dm->zeta + FIT_HALF_SIGMAS * sz) {
 					snprintf(f->reason, sizeof f->reason,
 					         "rejected: not constant over the window (omega_n %.3g, "
 					         "zeta %.3g; second half %.3g, %.3g): forced, chirping or "

@@ -13,6 +13,7 @@
 #include <gsl/gsl_math.h>
 
 #include "analyze_internal.h"
+#include "analyze_tuning.h"
 #include "median.h"
 #include "imufreq/analyze.h"
 #include "imufreq/peak.h"
@@ -67,7 +68,7 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 		i1 = a->est.i1;
 	size_t n = i1 > i0 ? i1 - i0 : 0;
 	double span_s = (double)n / fs;
-	double band_hi = fmin(o->band_hi_hz, 0.45 * fs);
+	double band_hi = fmin(o->band_hi_hz, ANALYZE_BAND_HI_RATE * fs);
 	/* The coarse window resolves every line of the band as given: min_cycles periods of
 	 * its low edge (2 / 0.5 Hz = 4 s by default), within the span. */
 	double tc = o->band_lo_hz > 0 && o->min_cycles > 0 ? o->min_cycles / o->band_lo_hz :
@@ -127,10 +128,10 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 		goto out;
 	struct imufreq_peak_options po;
 	imufreq_peak_options_init(&po);
-	po.max_peaks = 6;
+	po.max_peaks = ANALYZE_MAX_PEAKS;
 	/* From half a bin: what lies below the floor is found to drop its leakage with it
 	 * (as the spectral stage does, analyze_run.c search_lo_hz). */
-	const double search_lo = fmin(o->band_lo_hz, 0.5 / wc->coarse_window_s);
+	const double search_lo = fmin(o->band_lo_hz, ANALYZE_HALF_BIN / wc->coarse_window_s);
 	po.f_lo_hz = search_lo;
 	po.f_hi_hz = band_hi;
 	if ((rc = imufreq_peak_table_compute(sg, &po, &pt[0], err)))
@@ -142,9 +143,9 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 		if ((rc = imufreq_peak_table_compute(sg, &po, &pt[1], err)))
 			goto out;
 		ntab = 2;
-		imufreq_peak_table_resolve_pair(pt[0], pt[1], floor_c, 20.0, NULL);
+		imufreq_peak_table_resolve_pair(pt[0], pt[1], floor_c, ANALYZE_LEAK_DB, NULL);
 	} else {
-		imufreq_peak_table_resolve(pt[0], floor_c, 20.0);
+		imufreq_peak_table_resolve(pt[0], floor_c, ANALYZE_LEAK_DB);
 	}
 	size_t nf = imufreq_spectrogram_frames(sg);
 	pf = malloc(nf * sizeof *pf);
@@ -163,7 +164,7 @@ int imufreq_analyze_window_choose(const struct imufreq_analysis *a,
 		const struct imufreq_peak *l = frame_line((const struct imufreq_peak_table *const *)pt,
 		                                          ntab, f, pf[f], cplx,
 		                                          fabs(pf[f]) > o->roll_threshold_rad_s,
-		                                          0.5 / wc->coarse_window_s, o->min_pfr_db);
+		                                          ANALYZE_HALF_BIN / wc->coarse_window_s, o->min_pfr_db);
 		fv[f] = l ? l->freq_hz : (double)NAN;
 		if (l) {
 			tv[nl] = fabs(l->freq_hz);

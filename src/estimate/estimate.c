@@ -921,9 +921,11 @@ static int estimate_core(const struct imufreq_prepared *prep,
  * slowly because of errors of the pad calibration: a lateral accelerometer bias tilts
  * the pad attitude (it is indistinguishable from a tilt on the pad) and then no longer
  * cancels gravity once the rocket pitches over; a residual gyro bias integrates into the
- * attitude; both enter the velocity through the specific force. Six parameters theta,
- * the accelerometer bias (subtracted from every sample, the pad included) and a change
- * of the gyro bias, describe these errors to first order. Their effect on alpha and beta
+ * attitude; both enter the velocity through the specific force. The AZ_NP = 13
+ * parameters theta (listed at AZ_NP: the accelerometer bias, subtracted from every
+ * sample, the pad included; a change of the gyro bias; an axial velocity step; the
+ * lateral accelerometers' coupling to the axial force; the pitch and yaw gyro scale
+ * errors; a body-fixed trim) describe these errors to first order. Their effect on alpha and beta
  * (the Jacobians J) follows from the psi-angle error model of the strapdown equations
  * (Savage, "Strapdown analytics", ch. 12; Titterton & Weston, ch. 12):
  *   eps' = C theta_g,   dv' = -eps x f_n - C theta_a + dg e_down,

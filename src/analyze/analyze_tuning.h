@@ -1,0 +1,42 @@
+/*
+ * analyze_tuning.h (private to src/analyze/): fixed numbers of the analyze pipeline that
+ * its spectral stage (analyze_run.c) and the automatic window's coarse pass
+ * (analyze_window.c) must share, so that the coarse pass sees the lines the spectral stage
+ * will track. Each is defined here only. Tolerances a user may set are options
+ * (struct imufreq_analyze_options), not these.
+ */
+#ifndef IMUFREQ_ANALYZE_TUNING_H
+#define IMUFREQ_ANALYZE_TUNING_H
+
+/*
+ * Candidate peaks kept per frame (per sign of frequency for a complex signal): the
+ * tracker chooses the ridge among them. One more than the peak finder's default (5,
+ * imufreq/peak.h), for a frame that holds both free modes, a line at the roll rate and
+ * its harmonic besides noise peaks.
+ */
+#define ANALYZE_MAX_PEAKS 6
+
+/*
+ * Leakage margin (dB) of the resolution floor: in a frame whose strongest candidate lies
+ * below the floor, what is weaker by more than this is the window's sidelobes of it, not
+ * a line (Hann's first sidelobe is 31.5 dB down; 20 dB leaves room for noise;
+ * imufreq/peak.h imufreq_peak_table_resolve, imufreq/track.h leak_db).
+ */
+#define ANALYZE_LEAK_DB 20.0
+
+/*
+ * The band's top is capped at this fraction of the sample rate (imufreq(1) --band:
+ * "capped at 0.45 times the rate"): a line closer to Nyquist meets its own alias within
+ * the window's main lobe, and a logger's anti-alias filter already cuts it.
+ */
+#define ANALYZE_BAND_HI_RATE 0.45
+
+/*
+ * Peaks are searched from half a frequency bin of the window (0.5 / window_s, or the
+ * band's low edge when lower), below the resolution floor, so that what lies under the
+ * floor is seen and dropped with its leakage; the same half bin is the tolerance of a
+ * line at the roll rate (imufreq_analyze_label res_hz).
+ */
+#define ANALYZE_HALF_BIN 0.5
+
+#endif
