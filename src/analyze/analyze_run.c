@@ -12,8 +12,6 @@
 #include <time.h>
 
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_sort.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/analyze.h"
 #include "imufreq/dampfit.h"
@@ -24,6 +22,7 @@
 #include "analyze_internal.h"
 #include "analyze_tuning.h"
 #include "cmplx.h"
+#include "median.h"
 #include "mem.h"
 #include "imufreq/prepare.h"
 
@@ -863,8 +862,7 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
 	}
 	if (!n)
 		return IMUFREQ_MISSING;
-	gsl_sort(v, 1, n);
-	return gsl_stats_median_from_sorted_data(v, 1, n);
+	return imufreq_median_inplace(v, n);
 }
 
 /*
