@@ -427,21 +427,48 @@ static void drop_position(struct imufreq_estimate *e)
 	e->pos_ned = NULL;
 }
 
-/*
- * One integration into *out. spare (may be NULL) holds a released earlier pass's arrays
- * (estimate_run's second pass after the aerodynamic-zero fit): those of the same rows
- * are taken over instead of allocated, since first-touching fresh pages is what costs
- * (1.3-1.6 ms of CPU per MB with huge pages on the VM we measured, 40 times a write to
- * memory already mapped); every row they hold is written again.
- */
-static int estimate_core(const struct imufreq_prepared *prep,
-                         const struct imufreq_estimate_options *o,
-                         const struct sensor_corr *corr, double *fb_store,
-                         size_t fb_lo, size_t fb_hi, struct imufreq_estimate *spare,
-                         struct imufreq_estimate *out, struct imufreq_error *err)
+/* What the steps of one integration (estimate_core) share: its inputs, its rows, the pad
+ * calibration and the barometric restoration that pass 0 hands to pass 1. */
+struct core {
+	const struct imufreq_prepared *prep;
+	const struct imufreq_estimate_options *o;
+	const struct sensor_corr *corr;
+	struct imufreq_estimate *out;
+	double *fb_store;          /* the aerodynamic-zero fit's rows [fb_lo, fb_hi), or NULL */
+	size_t fb_lo, fb_hi;
+	const double *t, *ax, *ay, *az, *ah, *gx, *gy, *gz;
+	size_t a, b;               /* the flight segment's rows */
+	size_t lift, i0, istart;   /* lift-off, pad start, first integrated row */
+	double t_lift, dt;
+	double gbias[3], ab[3], elev, roll, g_pad; /* the pad calibration, corrected */
+	int lever, aid, npass, nav, posn;
+	double clip, ah_off, wind_n[3];
+	size_t lever_m;
+	size_t ia_given;           /* the given apogee's row (SIZE_MAX: none) */
+	double rail2, clear2;      /* squared distances of the rail exit and pad clearance */
+	/* The barometric restoration of a clipped axial channel (found after pass 0). */
+	double sat_dv, sat_u[3], sat_acc, sat_t0, sat_t1;
+	size_t sat_row;
+};
+
+/* The state of one pass, row to row, and what the last pass hands to the summaries. */
+struct pass {
+	int aid_now;
+	double q[4], x[3], v[3];
+	double dth_prev[3], fn_prev[3], phi;
+	double h_in, v_in;         /* unaided vertical channel, for the drift indicator */
+	double t_bo, t_baro_ok;
+	double res2, resmax;       /* barometer residuals */
+	size_t nres;
+	double t_apo_est, h_apo_in;
+	size_t i_apo_est;
+	double down_given, down_est;
+	double t_rail, t_clear;
+};
+
+/* The options one integration needs (EINVAL otherwise). */
+static int core_check(const struct imufreq_estimate_options *o, struct imufreq_error *err)
 {
-	memset(out, 0, sizeof *out);
-	out->t_rail_exit_s = out->t_pad_clear_s = IMUFREQ_MISSING;
 	if (!(o->min_airspeed_mps >= 0) || !(o->baro_omega_rad_s > 0) ||
 	    !(o->sat_baro_omega_rad_s > 0) || !(o->wind_speed_mps >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
@@ -455,398 +482,434 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	if (lever && !(o->lever_half_span_s >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
 		                         "estimate: the lever-arm derivative span must not be negative");
-	const struct imufreq_series *u = prep->uniform;
-	size_t n = imufreq_series_rows(u);
-	out->rows = n;
-	const double *t = imufreq_series_time(u);
-	const double *ax = imufreq_series_data(u, IMUFREQ_CH_AX);
-	const double *ay = imufreq_series_data(u, IMUFREQ_CH_AY);
-	const double *az = imufreq_series_data(u, IMUFREQ_CH_AZ);
-	const double *ah = imufreq_series_data(u, IMUFREQ_CH_ACCEL_HIGH);
-	const double *gx = imufreq_series_data(u, IMUFREQ_CH_GX);
-	const double *gy = imufreq_series_data(u, IMUFREQ_CH_GY);
-	const double *gz = imufreq_series_data(u, IMUFREQ_CH_GZ);
+	return IMUFREQ_OK;
+}
+
+/* The flight segment, the lift-off and pad rows, and where the integration starts. */
+static void core_rows(struct core *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
 	const struct imufreq_segment *seg = &prep->segments[prep->flight_segment];
-	size_t a = seg->start, b = seg->start + seg->count;
-	double t_lift = prep->events[IMUFREQ_EV_LIFTOFF].t_s;
-	size_t lift = imufreq_prepare_row_at(prep, t_lift);
-	if (lift < a)
-		lift = a;
-	size_t i0 = a;
+	c->a = seg->start;
+	c->b = seg->start + seg->count;
+	c->t_lift = prep->events[IMUFREQ_EV_LIFTOFF].t_s;
+	c->lift = imufreq_prepare_row_at(prep, c->t_lift);
+	if (c->lift < c->a)
+		c->lift = c->a;
+	c->i0 = c->a;
 	if (prep->has_pad)
-		i0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
-	if (i0 < a || i0 > lift)
-		i0 = a;
+		c->i0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
+	if (c->i0 < c->a || c->i0 > c->lift)
+		c->i0 = c->a;
 	/*
 	 * Integration starts where the pad segment ends: up to there the rocket is known to be
 	 * still, while the lift-off time is a threshold crossing that comes a little after
 	 * first motion.
 	 */
-	size_t istart = lift;
+	c->istart = c->lift;
 	if (prep->has_pad) {
 		size_t pe = imufreq_prepare_row_at(prep, prep->pad_t1_s);
-		if (pe >= i0 && pe < lift)
-			istart = pe;
+		if (pe >= c->i0 && pe < c->lift)
+			c->istart = pe;
 	}
-	out->i0 = i0;
-	out->i1 = b;
-	double dt = prep->dt_s;
-	/* The pad calibration, with the aerodynamic-zero corrections when given. */
-	double gbias[3], ab[3] = {0, 0, 0};
-	double elev = prep->elevation_rad, roll = prep->roll_rad, g_pad = prep->g_local_mps2;
+}
+
+/* The pad calibration, with the aerodynamic-zero corrections when given. */
+static void core_calibration(struct core *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	const struct sensor_corr *corr = c->corr;
+	c->ab[0] = c->ab[1] = c->ab[2] = 0;
+	c->elev = prep->elevation_rad;
+	c->roll = prep->roll_rad;
+	c->g_pad = prep->g_local_mps2;
 	for (int k = 0; k < 3; k++)
-		gbias[k] = prep->gyro_bias_rad_s[k] + (corr->active ? corr->gyro_rad_s[k] : 0);
+		c->gbias[k] = prep->gyro_bias_rad_s[k] + (corr->active ? corr->gyro_rad_s[k] : 0);
 	if (corr->active && prep->has_pad) {
 		/* prepare.c initial_attitude on the corrected pad specific force */
 		double fp[3];
 		for (int k = 0; k < 3; k++) {
-			ab[k] = corr->accel_mps2[k];
-			fp[k] = prep->pad_specific_force_mps2[k] - ab[k];
+			c->ab[k] = corr->accel_mps2[k];
+			fp[k] = prep->pad_specific_force_mps2[k] - c->ab[k];
 		}
 		fp[1] -= corr->cross_yz[0] * prep->pad_specific_force_mps2[0];
 		fp[2] -= corr->cross_yz[1] * prep->pad_specific_force_mps2[0];
-		elev = atan2(fp[0], hypot(fp[1], fp[2]));
-		roll = hypot(fp[1], fp[2]) > 1e-9 ? atan2(-fp[1], -fp[2]) : 0.0;
-		g_pad = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
+		c->elev = atan2(fp[0], hypot(fp[1], fp[2]));
+		c->roll = hypot(fp[1], fp[2]) > 1e-9 ? atan2(-fp[1], -fp[2]) : 0.0;
+		c->g_pad = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
 	}
-	memcpy(out->gyro_bias_rad_s, gbias, sizeof out->gyro_bias_rad_s);
+	memcpy(c->out->gyro_bias_rad_s, c->gbias, sizeof c->out->gyro_bias_rad_s);
+}
 
-	/* Vertical aid. */
-	int have_p = imufreq_series_has(u, IMUFREQ_CH_PRESSURE) && isfinite(prep->ground_pressure_pa);
-	int have_b = imufreq_series_has(u, IMUFREQ_CH_BARO_ALT) && isfinite(prep->ground_alt_m);
-	int aid = o->use_baro && (have_p || have_b);
-	out->vertical_aid = !aid ? "none" : have_p ? "pressure (USSA76)" : "baro altitude";
-
-	/* Saturation of the axial channel. */
-	double clip = prep->ax_clip_mps2;
-	const char *sat_src = ah ? "accel_high" : aid ? "baro" : "clipped";
+/* The intervals where the axial channel clips, from lift-off (out->sat); ENOMEM. */
+static int core_saturation(struct core *c)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *ax = c->ax, *t = c->t;
+	double clip = c->clip;
+	const char *sat_src = c->ah ? "accel_high" : c->aid ? "baro" : "clipped";
 	out->accel_source = "ax";
 	size_t sat_cap = 0;
-	if (isfinite(clip)) {
-		out->accel_source = sat_src;
-		double start = IMUFREQ_MISSING;
-		for (size_t i = lift; i <= b; i++) {
-			int c = i < b && isfinite(ax[i]) && fabs(ax[i]) >= clip;
-			if (c && !isfinite(start))
-				start = t[i];
-			if (!c && isfinite(start)) {
-				if (push_sat(out, &sat_cap, start, t[i - 1], sat_src)) {
-					imufreq_estimate_release(out);
-					return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-				}
-				start = IMUFREQ_MISSING;
-			}
+	if (!isfinite(clip))
+		return IMUFREQ_OK;
+	out->accel_source = sat_src;
+	double start = IMUFREQ_MISSING;
+	for (size_t i = c->lift; i <= c->b; i++) {
+		int cl = i < c->b && isfinite(ax[i]) && fabs(ax[i]) >= clip;
+		if (cl && !isfinite(start))
+			start = t[i];
+		if (!cl && isfinite(start)) {
+			if (push_sat(out, &sat_cap, start, t[i - 1], sat_src))
+				return IMUFREQ_ENOMEM;
+			start = IMUFREQ_MISSING;
 		}
 	}
+	return IMUFREQ_OK;
+}
 
-	/*
-	 * The navigation arrays are also needed by the two-pass barometric restoration
-	 * (clip_deficit reads pass 0's attitude and velocity); without them they are freed
-	 * at the end. The aerodynamic-zero fit reads its own copy over its span (fb_store).
-	 */
-	int npass = (out->n_sat && !ah && aid) ? 2 : 1;
-	int nav = o->keep_navigation || npass == 2;
-	int posn = o->keep_position || npass == 2;
-	if (alloc_arrays(out, n, nav, posn, o->keep_navigation, aid, spare)) {
-		imufreq_estimate_release(out);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+/*
+ * Row i's body rate w and specific force f as integrated (stored in p, q, r): bias
+ * corrected, the high-range channel where the axial one clips, the aerodynamic-zero
+ * corrections, pass 1's restoration, the lever arm, and a missing sample held. Returns 1
+ * when the axial channel clips at row i.
+ */
+static int row_input(const struct core *c, size_t i, double w[3], double f[3])
+{
+	const double *ax = c->ax, *t = c->t, *ah = c->ah;
+	const struct sensor_corr *corr = c->corr;
+	struct imufreq_estimate *out = c->out;
+	w[0] = c->gx[i] - c->gbias[0];
+	w[1] = c->gy[i] - c->gbias[1];
+	w[2] = c->gz[i] - c->gbias[2];
+	f[0] = ax[i] - c->ab[0];
+	f[1] = c->ay[i] - c->ab[1];
+	f[2] = c->az[i] - c->ab[2];
+	int clipped = isfinite(c->clip) && isfinite(ax[i]) &&
+	              fabs(ax[i]) >= c->clip;
+	if (clipped && ah && isfinite(ah[i]))
+		f[0] = ah[i] + c->ah_off;
+	if (corr->active) {
+		f[1] -= corr->cross_yz[0] * f[0];
+		f[2] -= corr->cross_yz[1] * f[0];
+		w[1] -= corr->gscale_yz[0] * w[1];
+		w[2] -= corr->gscale_yz[1] * w[2];
 	}
-	if (aid)
-		for (size_t i = i0; i < b; i++)
-			out->baro_alt[i] = imufreq_prepare_altitude(prep, i);
-	double wind_n[3] = {-o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0),
-	                    -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0), 0};
-	/*
-	 * A clipped axial accelerometer without a high-range channel but with a barometer:
-	 * pass 0 integrates without the barometer; the missing axial specific force shows as a
-	 * velocity deficit dv along body x after the clipped intervals, found by least squares
-	 * from the barometer over the following seconds (h_baro - h_inertial = c + dv u_up
-	 * (t - t_end), u = body x in NED at t_end); pass 1 integrates again with dv / T added
-	 * to the axial specific force over the longest clipped interval (duration T) and the
-	 * barometer in the loop.
-	 */
-	/* The high-range channel as specific force (prepare.h accel_high_offset_mps2). */
-	double ah_off = isfinite(prep->accel_high_offset_mps2) ? prep->accel_high_offset_mps2 : 0;
-	size_t lever_m = 1;
-	out->lever_arm_m[0] = out->lever_arm_m[1] = IMUFREQ_MISSING;
-	if (lever) {
-		double m = floor(o->lever_half_span_s / dt + 0.5);
-		lever_m = m >= 1 ? (size_t)m : 1;
-		out->lever_arm_m[0] = lever_rx(o, t[lift] - t_lift);
-		out->lever_arm_m[1] = lever_rx(o, t[b - 1] - t_lift);
+	/* Pass 1 of the barometric restoration: the deficit spread evenly over the
+	 * longest clipped interval (thrust beyond the range is not known in shape). */
+	if (clipped && c->sat_acc != 0 && t[i] >= c->sat_t0 && t[i] <= c->sat_t1 &&
+	    (ax[i] > 0) == (c->sat_acc > 0))
+		f[0] += c->sat_acc;
+	if (c->lever)
+		lever_correct(c->prep, c->o, c->gy, c->gz, i, c->i0, c->b, c->lever_m, c->t_lift,
+		              t[i], w, f);
+	/* A missing sample holds the previous rate/force (a short dropout; long ones are
+	 * segment breaks made by prepare). */
+	for (int k = 0; k < 3; k++) {
+		if (!isfinite(w[k]))
+			w[k] = i > c->i0 && isfinite(out->p[i - 1]) ?
+			       (k == 0 ? out->p[i - 1] : k == 1 ? out->q[i - 1] : out->r[i - 1]) : 0;
+		if (!isfinite(f[k]))
+			f[k] = 0;
 	}
-	double sat_dv = 0, sat_u[3] = {0, 0, 0}, sat_acc = 0, sat_t0 = 0, sat_t1 = -1;
-	size_t sat_row = SIZE_MAX;
-	double v[3], res2, resmax, t_apo_est, h_apo_in;
-	size_t nres;
-	/* The down position at the apogee rows (given event; found here), for apogee_alt_m
-	 * without the positions of every row. */
-	const double t_apo_given = prep->events[IMUFREQ_EV_APOGEE].t_s;
-	const size_t ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) :
-	                        SIZE_MAX;
-	size_t i_apo_est = SIZE_MAX;
-	double down_given = IMUFREQ_MISSING, down_est = IMUFREQ_MISSING;
-	/* When the distance from the pad first reaches the rail length and
-	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
-	const double rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
-	const double clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
-	double t_rail = IMUFREQ_MISSING, t_clear = IMUFREQ_MISSING;
-	for (int pass = 0; pass < npass; pass++) {
-	int aid_now = aid && !(npass == 2 && pass == 0);
-	out->baro_rejected_s = 0;
-	double q[4];
-	q_from_euler(prep->azimuth_rad, elev, roll, q);
-	double x[3] = {0, 0, 0};
-	v[0] = v[1] = v[2] = 0;
-	if (!(g_pad > 0))
-		g_pad = 9.80665;
-	double dth_prev[3] = {0, 0, 0};
-	double fn_prev[3] = {0, 0, 0};
-	double phi = 0;
-	/* Unaided vertical channel, for the drift indicator. */
-	double h_in = 0, v_in = 0;
-	res2 = resmax = 0;
-	nres = 0;
-	t_apo_est = IMUFREQ_MISSING;
-	i_apo_est = SIZE_MAX;
-	down_given = down_est = IMUFREQ_MISSING;
-	t_rail = t_clear = IMUFREQ_MISSING;
-	double t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
-	h_apo_in = IMUFREQ_MISSING;
-	double t_baro_ok = t[i0];
-	for (size_t i = i0; i < b; i++) {
-		double w[3] = {gx[i] - gbias[0], gy[i] - gbias[1], gz[i] - gbias[2]};
-		double f[3] = {ax[i] - ab[0], ay[i] - ab[1], az[i] - ab[2]};
-		int clipped = isfinite(clip) && isfinite(ax[i]) &&
-		              fabs(ax[i]) >= clip;
-		if (clipped && ah && isfinite(ah[i]))
-			f[0] = ah[i] + ah_off;
-		if (corr->active) {
-			f[1] -= corr->cross_yz[0] * f[0];
-			f[2] -= corr->cross_yz[1] * f[0];
-			w[1] -= corr->gscale_yz[0] * w[1];
-			w[2] -= corr->gscale_yz[1] * w[2];
-		}
-		/* Pass 1 of the barometric restoration: the deficit spread evenly over the
-		 * longest clipped interval (thrust beyond the range is not known in shape). */
-		if (clipped && sat_acc != 0 && t[i] >= sat_t0 && t[i] <= sat_t1 &&
-		    (ax[i] > 0) == (sat_acc > 0))
-			f[0] += sat_acc;
-		if (lever)
-			lever_correct(prep, o, gy, gz, i, i0, b, lever_m, t_lift, t[i], w, f);
-		/* A missing sample holds the previous rate/force (a short dropout; long ones are
-		 * segment breaks made by prepare). */
-		for (int k = 0; k < 3; k++) {
-			if (!isfinite(w[k]))
-				w[k] = i > i0 && isfinite(out->p[i - 1]) ?
-				       (k == 0 ? out->p[i - 1] : k == 1 ? out->q[i - 1] : out->r[i - 1]) : 0;
-			if (!isfinite(f[k]))
-				f[k] = 0;
-		}
-		out->p[i] = w[0];
-		out->q[i] = w[1];
-		out->r[i] = w[2];
-		double *fbr = fb_store && i >= fb_lo && i < fb_hi ? fb_store + FB_STRIDE * (i - fb_lo) :
-		              NULL;
+	out->p[i] = w[0];
+	out->q[i] = w[1];
+	out->r[i] = w[2];
+	return clipped;
+}
+
+/* A row on the pad: attitude and position held (the pad segment defines them). */
+static void pad_row(const struct core *c, struct pass *s, size_t i, const double f[3],
+                    double *fbr)
+{
+	struct imufreq_estimate *out = c->out;
+	if (c->nav) {
+		memcpy(out->quat + 4 * i, s->q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			out->vel_ned[3 * i + k] = 0;
+	}
+	if (fbr) {
+		memcpy(fbr + 3, s->q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			fbr[7 + k] = 0;
+		fbr[FB_DOWN] = 0;
+	}
+	for (int k = 0; c->posn && k < 3; k++)
+		out->pos_ned[3 * i + k] = 0;
+	if (i == c->ia_given)
+		s->down_given = 0;
+	qrot(s->q, f, s->fn_prev);
+	out->phi[i] = 0;
+}
+
+/*
+ * Barometric aid at row i (reading hb, inertial height h before the step): a
+ * second-order complementary filter on the vertical, behind an innovation gate.
+ */
+static void baro_aid(const struct core *c, struct pass *s, size_t i, double hb, double h,
+                     int clipped)
+{
+	const struct imufreq_estimate_options *o = c->o;
+	struct imufreq_estimate *out = c->out;
+	const double *t = c->t, *wind_n = c->wind_n;
+	double dt = c->dt, *x = s->x, *v = s->v;
+	double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+	double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
+	              sound_speed(o->launch_alt_m + h);
+	double e = hb - (-x[2]);
+	/*
+	 * Innovation gate: a reading further from the inertial height than the gate (which
+	 * widens with the time since the last accepted one, as the inertial drift grows) is
+	 * a pressure error (transonic shocks, port blockage, ejection), not information.
+	 */
+	double gate = o->baro_gate_m + o->baro_gate_frac * fabs(h) +
+	              o->baro_gate_growth_mps * (t[i] - s->t_baro_ok);
+	int transonic = mach > o->baro_mach_lo && mach < o->baro_mach_hi;
+	if (transonic || fabs(e) > gate) {
+		out->baro_rejected_s += dt;
+		return;
+	}
+	s->t_baro_ok = t[i];
+	double om = clipped ? o->sat_baro_omega_rad_s : o->baro_omega_rad_s;
+	/*
+	 * While the axial channel is clipped (and nothing replaces it) the inertial error is
+	 * along body x, the missing force's direction: the correction goes along it too,
+	 * with the vertical part the filter asks for, so the horizontal part of the missing
+	 * velocity is restored as well (nose at least 17 deg above the horizon).
+	 */
+	double dir[3] = {0, 0, 1};
+	if (clipped && !c->ah) {
+		const double ex[3] = {1, 0, 0};
+		double un[3];
+		qrot(s->q, ex, un);
+		if (un[2] < -0.3)
+			for (int k = 0; k < 3; k++)
+				dir[k] = un[k] / un[2];
+	}
+	for (int k = 0; k < 3; k++) {
+		x[k] -= 2 * om * e * dt * dir[k];
+		v[k] -= om * om * e * dt * dir[k];
+	}
+	s->res2 += e * e;
+	s->nres++;
+	if (fabs(e) > s->resmax)
+		s->resmax = fabs(e);
+}
+
+/*
+ * One strapdown step to row i (> istart): trapezoidal angle increment with the
+ * two-sample coning correction, trapezoidal velocity and position with gravity at the
+ * inertial height, the aerodynamic-zero velocity step, the unaided vertical channel, the
+ * barometric aid, and the apogee (vertical velocity from up to down after burnout).
+ */
+static void propagate(const struct core *c, struct pass *s, size_t i, const double w[3],
+                      const double f[3], int clipped)
+{
+	const struct imufreq_estimate *out = c->out;
+	const struct sensor_corr *corr = c->corr;
+	double dt = c->dt, *q = s->q, *x = s->x, *v = s->v;
+	double vz_prev = v[2]; /* the vertical velocity of row i - 1 */
+	double dth[3] = {0.5 * (out->p[i - 1] + w[0]) * dt, 0.5 * (out->q[i - 1] + w[1]) * dt,
+	                 0.5 * (out->r[i - 1] + w[2]) * dt};
+	const double *dp = s->dth_prev;
+	double rv[3] = {dth[0] + (dp[1] * dth[2] - dp[2] * dth[1]) / 12.0,
+	                dth[1] + (dp[2] * dth[0] - dp[0] * dth[2]) / 12.0,
+	                dth[2] + (dp[0] * dth[1] - dp[1] * dth[0]) / 12.0};
+	double dq[4], qn[4];
+	qexp(rv, dq);
+	qmul(q, dq, qn);
+	memcpy(q, qn, sizeof qn);
+	qnormalize(q);
+	memcpy(s->dth_prev, dth, sizeof dth);
+	s->phi += dth[0];
+	double fn[3];
+	qrot(q, f, fn);
+	double h = -x[2];
+	double gr = R_EARTH / (R_EARTH + fmax(h, -1000.0));
+	double g = c->g_pad * gr * gr;
+	double acc_prev[3] = {s->fn_prev[0], s->fn_prev[1], s->fn_prev[2] + g};
+	double acc[3] = {fn[0], fn[1], fn[2] + g};
+	for (int k = 0; k < 3; k++) {
+		double vn = v[k] + 0.5 * (acc_prev[k] + acc[k]) * dt;
+		x[k] += 0.5 * (v[k] + vn) * dt;
+		v[k] = vn;
+	}
+	if (corr->active && i == corr->kick_row) {
+		const double ex[3] = {1, 0, 0};
+		double un[3];
+		qrot(q, ex, un);
+		for (int k = 0; k < 3; k++)
+			v[k] -= corr->kick_mps * un[k];
+	}
+	double vin_n = s->v_in - 0.5 * (acc_prev[2] + acc[2]) * dt;
+	s->h_in += 0.5 * (s->v_in + vin_n) * dt;
+	s->v_in = vin_n;
+	memcpy(s->fn_prev, fn, sizeof fn);
+	double hb = s->aid_now ? out->baro_alt[i] : IMUFREQ_MISSING;
+	if (s->aid_now && isfinite(hb))
+		baro_aid(c, s, i, hb, h, clipped);
+	const double *t = c->t;
+	if (!isfinite(s->t_apo_est) && t[i] > (isfinite(s->t_bo) ? s->t_bo : c->t_lift) &&
+	    vz_prev < 0 && v[2] >= 0) {
+		s->t_apo_est = t[i];
+		s->i_apo_est = i;
+		s->h_apo_in = s->h_in;
+	}
+}
+
+/* What row i keeps of the state: navigation, the fit's rows, positions, the apogee's
+ * height, rail exit and pad clearance, the roll angle, and (last pass) the air-relative
+ * velocity in body axes, parked in the alpha, beta and airspeed rows that the angles
+ * then overwrite. */
+static void store_row(const struct core *c, struct pass *s, size_t i, int pass, double *fbr)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *q = s->q, *x = s->x, *v = s->v, *t = c->t, *wind_n = c->wind_n;
+	if (c->nav) {
+		memcpy(out->quat + 4 * i, q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			out->vel_ned[3 * i + k] = v[k];
+	}
+	if (fbr) {
+		memcpy(fbr + 3, q, sizeof s->q);
+		memcpy(fbr + 7, v, 3 * sizeof v[0]);
+		fbr[FB_DOWN] = x[2];
+	}
+	for (int k = 0; c->posn && k < 3; k++)
+		out->pos_ned[3 * i + k] = x[k];
+	if (i == c->ia_given)
+		s->down_given = x[2];
+	if (!isfinite(s->t_clear) || (!isfinite(s->t_rail) && c->rail2 < HUGE_VAL)) {
+		double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+		if (!isfinite(s->t_rail) && d2 >= c->rail2)
+			s->t_rail = t[i];
+		if (!isfinite(s->t_clear) && d2 >= c->clear2)
+			s->t_clear = t[i];
+	}
+	if (i == s->i_apo_est)
+		s->down_est = x[2];
+	out->phi[i] = s->phi;
+	if (i >= c->lift && pass == c->npass - 1) {
+		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+		double vb[3];
+		qrot_inv(q, va, vb);
+		out->alpha[i] = vb[0];
+		out->beta[i] = vb[1];
+		out->airspeed[i] = vb[2];
+	}
+}
+
+/* One pass of the integration over [i0, b) into *s (pass 0 of two runs without the
+ * barometer: estimate_core's restoration). */
+static void integrate(struct core *c, int pass, struct pass *s)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	s->aid_now = c->aid && !(c->npass == 2 && pass == 0);
+	c->out->baro_rejected_s = 0;
+	q_from_euler(prep->azimuth_rad, c->elev, c->roll, s->q);
+	for (int k = 0; k < 3; k++)
+		s->x[k] = s->v[k] = s->dth_prev[k] = s->fn_prev[k] = 0;
+	if (!(c->g_pad > 0))
+		c->g_pad = 9.80665;
+	s->phi = 0;
+	s->h_in = s->v_in = 0;
+	s->res2 = s->resmax = 0;
+	s->nres = 0;
+	s->t_apo_est = IMUFREQ_MISSING;
+	s->i_apo_est = SIZE_MAX;
+	s->down_given = s->down_est = IMUFREQ_MISSING;
+	s->t_rail = s->t_clear = IMUFREQ_MISSING;
+	s->t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
+	s->h_apo_in = IMUFREQ_MISSING;
+	s->t_baro_ok = c->t[c->i0];
+	for (size_t i = c->i0; i < c->b; i++) {
+		double w[3], f[3];
+		int clipped = row_input(c, i, w, f);
+		double *fbr = c->fb_store && i >= c->fb_lo && i < c->fb_hi ?
+		              c->fb_store + FB_STRIDE * (i - c->fb_lo) : NULL;
 		if (fbr)
 			memcpy(fbr, f, sizeof f);
-		if (i < istart) {
-			/* On the pad: attitude and position held (the pad segment defines them). */
-			if (nav) {
-				memcpy(out->quat + 4 * i, q, sizeof q);
-				for (int k = 0; k < 3; k++)
-					out->vel_ned[3 * i + k] = 0;
-			}
-			if (fbr) {
-				memcpy(fbr + 3, q, sizeof q);
-				for (int k = 0; k < 3; k++)
-					fbr[7 + k] = 0;
-				fbr[FB_DOWN] = 0;
-			}
-			for (int k = 0; posn && k < 3; k++)
-				out->pos_ned[3 * i + k] = 0;
-			if (i == ia_given)
-				down_given = 0;
-			qrot(q, f, fn_prev);
-			out->phi[i] = 0;
+		if (i < c->istart) {
+			pad_row(c, s, i, f, fbr);
 			continue;
 		}
-		if (i > istart) {
-			double vz_prev = v[2]; /* the vertical velocity of row i - 1 */
-			/* Trapezoidal angle increment and the two-sample coning correction. */
-			double dth[3] = {0.5 * (out->p[i - 1] + w[0]) * dt, 0.5 * (out->q[i - 1] + w[1]) * dt,
-			                 0.5 * (out->r[i - 1] + w[2]) * dt};
-			double rv[3] = {dth[0] + (dth_prev[1] * dth[2] - dth_prev[2] * dth[1]) / 12.0,
-			                dth[1] + (dth_prev[2] * dth[0] - dth_prev[0] * dth[2]) / 12.0,
-			                dth[2] + (dth_prev[0] * dth[1] - dth_prev[1] * dth[0]) / 12.0};
-			double dq[4], qn[4];
-			qexp(rv, dq);
-			qmul(q, dq, qn);
-			memcpy(q, qn, sizeof q);
-			qnormalize(q);
-			memcpy(dth_prev, dth, sizeof dth);
-			phi += dth[0];
-			double fn[3];
-			qrot(q, f, fn);
-			double h = -x[2];
-			double gr = R_EARTH / (R_EARTH + fmax(h, -1000.0));
-			double g = g_pad * gr * gr;
-			double acc_prev[3] = {fn_prev[0], fn_prev[1], fn_prev[2] + g};
-			double acc[3] = {fn[0], fn[1], fn[2] + g};
-			for (int k = 0; k < 3; k++) {
-				double vn = v[k] + 0.5 * (acc_prev[k] + acc[k]) * dt;
-				x[k] += 0.5 * (v[k] + vn) * dt;
-				v[k] = vn;
-			}
-			if (corr->active && i == corr->kick_row) {
-				const double ex[3] = {1, 0, 0};
-				double un[3];
-				qrot(q, ex, un);
-				for (int k = 0; k < 3; k++)
-					v[k] -= corr->kick_mps * un[k];
-			}
-			double vin_n = v_in - 0.5 * (acc_prev[2] + acc[2]) * dt;
-			h_in += 0.5 * (v_in + vin_n) * dt;
-			v_in = vin_n;
-			memcpy(fn_prev, fn, sizeof fn);
-			/* Barometric aid: second-order complementary filter on the vertical. */
-			double hb = aid_now ? out->baro_alt[i] : IMUFREQ_MISSING;
-			if (aid_now && isfinite(hb)) {
-				double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-				double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
-				              sound_speed(o->launch_alt_m + h);
-				double e = hb - (-x[2]);
-				/*
-				 * Innovation gate: a reading further from the inertial height than the
-				 * gate (which widens with the time since the last accepted one, as the
-				 * inertial drift grows) is a pressure error (transonic shocks, port
-				 * blockage, ejection), not information.
-				 */
-				double gate = o->baro_gate_m + o->baro_gate_frac * fabs(h) +
-				              o->baro_gate_growth_mps * (t[i] - t_baro_ok);
-				int transonic = mach > o->baro_mach_lo && mach < o->baro_mach_hi;
-				if (transonic || fabs(e) > gate) {
-					out->baro_rejected_s += dt;
-				} else {
-					t_baro_ok = t[i];
-					double om = clipped ? o->sat_baro_omega_rad_s : o->baro_omega_rad_s;
-					/*
-					 * While the axial channel is clipped (and nothing replaces it) the
-					 * inertial error is along body x, the missing force's direction:
-					 * the correction goes along it too, with the vertical part the
-					 * filter asks for, so the horizontal part of the missing velocity
-					 * is restored as well (nose at least 17 deg above the horizon).
-					 */
-					double dir[3] = {0, 0, 1};
-					if (clipped && !ah) {
-						const double ex[3] = {1, 0, 0};
-						double un[3];
-						qrot(q, ex, un);
-						if (un[2] < -0.3)
-							for (int k = 0; k < 3; k++)
-								dir[k] = un[k] / un[2];
-					}
-					for (int k = 0; k < 3; k++) {
-						x[k] -= 2 * om * e * dt * dir[k];
-						v[k] -= om * om * e * dt * dir[k];
-					}
-					res2 += e * e;
-					nres++;
-					if (fabs(e) > resmax)
-						resmax = fabs(e);
-				}
-			}
-			/* Apogee: vertical velocity changes from up to down after burnout. */
-			if (!isfinite(t_apo_est) && t[i] > (isfinite(t_bo) ? t_bo : t_lift) &&
-			    vz_prev < 0 && v[2] >= 0) {
-				t_apo_est = t[i];
-				i_apo_est = i;
-				h_apo_in = h_in;
-			}
-		} else {
-			qrot(q, f, fn_prev);
-		}
-		if (nav) {
-			memcpy(out->quat + 4 * i, q, sizeof q);
-			for (int k = 0; k < 3; k++)
-				out->vel_ned[3 * i + k] = v[k];
-		}
-		if (fbr) {
-			memcpy(fbr + 3, q, sizeof q);
-			memcpy(fbr + 7, v, 3 * sizeof v[0]);
-			fbr[FB_DOWN] = x[2];
-		}
-		for (int k = 0; posn && k < 3; k++)
-			out->pos_ned[3 * i + k] = x[k];
-		if (i == ia_given)
-			down_given = x[2];
-		if (!isfinite(t_clear) || (!isfinite(t_rail) && rail2 < HUGE_VAL)) {
-			double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-			if (!isfinite(t_rail) && d2 >= rail2)
-				t_rail = t[i];
-			if (!isfinite(t_clear) && d2 >= clear2)
-				t_clear = t[i];
-		}
-		if (i == i_apo_est)
-			down_est = x[2];
-		out->phi[i] = phi;
-		if (i >= lift && pass == npass - 1) {
-			/* The air-relative velocity in body axes for the angles below, parked in
-			 * the alpha, beta and airspeed rows that the angles then overwrite. */
-			double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-			double vb[3];
-			qrot_inv(q, va, vb);
-			out->alpha[i] = vb[0];
-			out->beta[i] = vb[1];
-			out->airspeed[i] = vb[2];
-		}
+		if (i > c->istart)
+			propagate(c, s, i, w, f, clipped);
+		else
+			qrot(s->q, f, s->fn_prev);
+		store_row(c, s, i, pass, fbr);
 	}
-	if (pass == 0 && npass == 2) {
-		/* The deficit is measured after the last clipped interval and spread over the
-		 * longest one (the boost). */
-		sat_dv = clip_deficit(prep, o, out, &sat_row, sat_u);
-		size_t kl = 0;
-		for (size_t k = 1; k < out->n_sat; k++)
-			if (out->sat[k].t1_s - out->sat[k].t0_s > out->sat[kl].t1_s - out->sat[kl].t0_s)
-				kl = k;
-		sat_t0 = out->sat[kl].t0_s;
-		sat_t1 = out->sat[kl].t1_s;
-		/* A deficit is spread over the samples clipped on its side (a velocity
-		 * missing over the thrust clipped at +range, an excess over the drag clipped
-		 * at -range): the other side's share is left to the barometer loop. */
-		size_t nside = 0;
-		for (size_t i = imufreq_prepare_row_at(prep, sat_t0); i < b && t[i] <= sat_t1; i++)
-			nside += isfinite(ax[i]) && fabs(ax[i]) >= clip && (ax[i] > 0) == (sat_dv > 0);
-		if (nside)
-			sat_acc = sat_dv / ((double)nside * dt);
-	}
-	}
-	out->sat_dv_mps = npass == 2 ? sat_dv : IMUFREQ_MISSING;
-	out->baro_residual_rms_m = nres ? sqrt(res2 / (double)nres) : IMUFREQ_MISSING;
-	out->baro_residual_max_m = nres ? resmax : IMUFREQ_MISSING;
-	out->apogee_t_s = t_apo_est;
-	out->t_rail_exit_s = t_rail;
-	out->t_pad_clear_s = t_clear;
+}
+
+/*
+ * After pass 0 of the barometric restoration: the deficit is measured after the last
+ * clipped interval and spread over the longest one (the boost), over the samples clipped
+ * on its side (a velocity missing over the thrust clipped at +range, an excess over the
+ * drag clipped at -range): the other side's share is left to the barometer loop.
+ */
+static void restoration(struct core *c)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *ax = c->ax, *t = c->t;
+	c->sat_dv = clip_deficit(c->prep, c->o, out, &c->sat_row, c->sat_u);
+	size_t kl = 0;
+	for (size_t k = 1; k < out->n_sat; k++)
+		if (out->sat[k].t1_s - out->sat[k].t0_s > out->sat[kl].t1_s - out->sat[kl].t0_s)
+			kl = k;
+	c->sat_t0 = out->sat[kl].t0_s;
+	c->sat_t1 = out->sat[kl].t1_s;
+	size_t nside = 0;
+	for (size_t i = imufreq_prepare_row_at(c->prep, c->sat_t0); i < c->b && t[i] <= c->sat_t1;
+	     i++)
+		nside += isfinite(ax[i]) && fabs(ax[i]) >= c->clip &&
+		         (ax[i] > 0) == (c->sat_dv > 0);
+	if (nside)
+		c->sat_acc = c->sat_dv / ((double)nside * c->dt);
+}
+
+/* The integration's summaries (estimate.h): restoration, barometer residuals, events,
+ * apogee height and drift, landing speed. Returns the apogee time the angles use. */
+static double core_summary(const struct core *c, const struct pass *s)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	struct imufreq_estimate *out = c->out;
+	out->sat_dv_mps = c->npass == 2 ? c->sat_dv : IMUFREQ_MISSING;
+	out->baro_residual_rms_m = s->nres ? sqrt(s->res2 / (double)s->nres) : IMUFREQ_MISSING;
+	out->baro_residual_max_m = s->nres ? s->resmax : IMUFREQ_MISSING;
+	out->apogee_t_s = s->t_apo_est;
+	out->t_rail_exit_s = s->t_rail;
+	out->t_pad_clear_s = s->t_clear;
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
-	               prep->events[IMUFREQ_EV_APOGEE].t_s : t_apo_est;
+	               prep->events[IMUFREQ_EV_APOGEE].t_s : s->t_apo_est;
 	out->apogee_alt_m = IMUFREQ_MISSING;
 	out->pure_inertial_alt_err_m = IMUFREQ_MISSING;
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
-		if (ia >= i0 && ia < b) {
+		if (ia >= c->i0 && ia < c->b) {
 			/* The row is the given event's or the one the integration found (the
 			 * uniform time stamps increase, so row_at gives that row back). */
-			double down = ia == ia_given ? down_given : ia == i_apo_est ? down_est : IMUFREQ_MISSING;
-			if (posn)
+			double down = ia == c->ia_given ? s->down_given :
+			              ia == s->i_apo_est ? s->down_est : IMUFREQ_MISSING;
+			if (c->posn)
 				down = out->pos_ned[3 * ia + 2];
 			out->apogee_alt_m = -down;
-			if (aid && isfinite(out->baro_alt[ia]) && isfinite(h_apo_in))
-				out->pure_inertial_alt_err_m = h_apo_in - out->baro_alt[ia];
+			if (c->aid && isfinite(out->baro_alt[ia]) && isfinite(s->h_apo_in))
+				out->pure_inertial_alt_err_m = s->h_apo_in - out->baro_alt[ia];
 		}
 	}
-	out->landing_speed_mps = b > i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : IMUFREQ_MISSING;
+	const double *v = s->v;
+	out->landing_speed_mps = c->b > c->i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) :
+	                         IMUFREQ_MISSING;
+	return t_apo;
+}
 
-	/* Angles. */
+/* The angles from the parked air-relative velocity (store_row), their peaks before the
+ * apogee margin, the airspeed and the roll-rate statistics (estimate.h). */
+static void core_angles(const struct core *c, double t_apo)
+{
+	const struct imufreq_estimate_options *o = c->o;
+	struct imufreq_estimate *out = c->out;
+	const double *t = c->t;
+	size_t lift = c->lift, b = c->b;
 	out->peak_alpha_rad = out->peak_beta_rad = out->peak_aoa_rad = IMUFREQ_MISSING;
 	out->t_peak_alpha_s = out->t_peak_beta_s = out->t_peak_aoa_s = IMUFREQ_MISSING;
 	out->max_airspeed_mps = out->t_max_airspeed_s = IMUFREQ_MISSING;
@@ -875,8 +938,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			continue;
 		double al = atan2(vb[2], vb[0]);
 		double be = asin(vb[1] / V);
-		double c = vb[0] / V;
-		double tot = acos(c > 1 ? 1 : c < -1 ? -1 : c);
+		double cs = vb[0] / V;
+		double tot = acos(cs > 1 ? 1 : cs < -1 ? -1 : cs);
 		out->alpha[i] = al;
 		out->beta[i] = be;
 		if (out->aoa_total)
@@ -904,6 +967,109 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	}
 	out->mean_abs_roll_rate_rad_s = n_def ? sum_p / (double)n_def : IMUFREQ_MISSING;
 	out->max_abs_roll_rate_rad_s = n_def ? max_p : IMUFREQ_MISSING;
+}
+
+/*
+ * One integration into *out. spare (may be NULL) holds a released earlier pass's arrays
+ * (estimate_run's second pass after the aerodynamic-zero fit): those of the same rows
+ * are taken over instead of allocated, since first-touching fresh pages is what costs
+ * (1.3-1.6 ms of CPU per MB with huge pages on the VM we measured, 40 times a write to
+ * memory already mapped); every row they hold is written again.
+ */
+static int estimate_core(const struct imufreq_prepared *prep,
+                         const struct imufreq_estimate_options *o,
+                         const struct sensor_corr *corr, double *fb_store,
+                         size_t fb_lo, size_t fb_hi, struct imufreq_estimate *spare,
+                         struct imufreq_estimate *out, struct imufreq_error *err)
+{
+	memset(out, 0, sizeof *out);
+	out->t_rail_exit_s = out->t_pad_clear_s = IMUFREQ_MISSING;
+	int rc = core_check(o, err);
+	if (rc)
+		return rc;
+	const struct imufreq_series *u = prep->uniform;
+	size_t n = imufreq_series_rows(u);
+	out->rows = n;
+	struct core c = {
+		.prep = prep, .o = o, .corr = corr, .out = out,
+		.fb_store = fb_store, .fb_lo = fb_lo, .fb_hi = fb_hi,
+		.t = imufreq_series_time(u),
+		.ax = imufreq_series_data(u, IMUFREQ_CH_AX),
+		.ay = imufreq_series_data(u, IMUFREQ_CH_AY),
+		.az = imufreq_series_data(u, IMUFREQ_CH_AZ),
+		.ah = imufreq_series_data(u, IMUFREQ_CH_ACCEL_HIGH),
+		.gx = imufreq_series_data(u, IMUFREQ_CH_GX),
+		.gy = imufreq_series_data(u, IMUFREQ_CH_GY),
+		.gz = imufreq_series_data(u, IMUFREQ_CH_GZ),
+		.lever = isfinite(o->imu_x_m), .dt = prep->dt_s,
+		.sat_t1 = -1, .sat_row = SIZE_MAX,
+	};
+	core_rows(&c);
+	out->i0 = c.i0;
+	out->i1 = c.b;
+	core_calibration(&c);
+	/* Vertical aid. */
+	int have_p = imufreq_series_has(u, IMUFREQ_CH_PRESSURE) && isfinite(prep->ground_pressure_pa);
+	int have_b = imufreq_series_has(u, IMUFREQ_CH_BARO_ALT) && isfinite(prep->ground_alt_m);
+	c.aid = o->use_baro && (have_p || have_b);
+	out->vertical_aid = !c.aid ? "none" : have_p ? "pressure (USSA76)" : "baro altitude";
+	c.clip = prep->ax_clip_mps2;
+	if (core_saturation(&c)) {
+		imufreq_estimate_release(out);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	/*
+	 * The navigation arrays are also needed by the two-pass barometric restoration
+	 * (clip_deficit reads pass 0's attitude and velocity); without them they are freed
+	 * at the end. The aerodynamic-zero fit reads its own copy over its span (fb_store).
+	 */
+	c.npass = (out->n_sat && !c.ah && c.aid) ? 2 : 1;
+	c.nav = o->keep_navigation || c.npass == 2;
+	c.posn = o->keep_position || c.npass == 2;
+	if (alloc_arrays(out, n, c.nav, c.posn, o->keep_navigation, c.aid, spare)) {
+		imufreq_estimate_release(out);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	if (c.aid)
+		for (size_t i = c.i0; i < c.b; i++)
+			out->baro_alt[i] = imufreq_prepare_altitude(prep, i);
+	c.wind_n[0] = -o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0);
+	c.wind_n[1] = -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0);
+	c.wind_n[2] = 0;
+	/*
+	 * A clipped axial accelerometer without a high-range channel but with a barometer:
+	 * pass 0 integrates without the barometer; the missing axial specific force shows as a
+	 * velocity deficit dv along body x after the clipped intervals, found by least squares
+	 * from the barometer over the following seconds (h_baro - h_inertial = c + dv u_up
+	 * (t - t_end), u = body x in NED at t_end); pass 1 integrates again with dv / T added
+	 * to the axial specific force over the longest clipped interval (duration T) and the
+	 * barometer in the loop.
+	 */
+	/* The high-range channel as specific force (prepare.h accel_high_offset_mps2). */
+	c.ah_off = isfinite(prep->accel_high_offset_mps2) ? prep->accel_high_offset_mps2 : 0;
+	c.lever_m = 1;
+	out->lever_arm_m[0] = out->lever_arm_m[1] = IMUFREQ_MISSING;
+	if (c.lever) {
+		double m = floor(o->lever_half_span_s / c.dt + 0.5);
+		c.lever_m = m >= 1 ? (size_t)m : 1;
+		out->lever_arm_m[0] = lever_rx(o, c.t[c.lift] - c.t_lift);
+		out->lever_arm_m[1] = lever_rx(o, c.t[c.b - 1] - c.t_lift);
+	}
+	/* The down position at the apogee rows (given event; found here), for apogee_alt_m
+	 * without the positions of every row. */
+	const double t_apo_given = prep->events[IMUFREQ_EV_APOGEE].t_s;
+	c.ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) : SIZE_MAX;
+	/* When the distance from the pad first reaches the rail length and
+	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
+	c.rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
+	c.clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
+	struct pass s;
+	for (int pass = 0; pass < c.npass; pass++) {
+		integrate(&c, pass, &s);
+		if (pass == 0 && c.npass == 2)
+			restoration(&c);
+	}
+	core_angles(&c, core_summary(&c, &s));
 	if (!o->keep_navigation)
 		drop_navigation(out);
 	if (!o->keep_position)
