@@ -1232,7 +1232,7 @@ static size_t start_row(const struct imufreq_prepared *prep, size_t *lift_out)
 	return istart;
 }
 
-/* Solve the 6x6 symmetric positive definite system N x = r (Cholesky, GSL). */
+/* Solve the AZ_NP x AZ_NP symmetric positive definite system N x = r (Cholesky, GSL). */
 static int az_solve(double N[AZ_NP][AZ_NP], const double r[AZ_NP], double x[AZ_NP])
 {
 	double nm[AZ_NP * AZ_NP], rv[AZ_NP];
@@ -1255,72 +1255,80 @@ static int az_solve(double N[AZ_NP][AZ_NP], const double r[AZ_NP], double x[AZ_N
 	return 0;
 }
 
-static int aero_zero_fit(const struct imufreq_prepared *prep,
-                         const struct imufreq_estimate_options *o,
-                         const struct imufreq_estimate *e, const double *fb,
-                         size_t fb_lo, size_t fb_hi, struct az_info *info)
+/* What the steps of the aerodynamic-zero fit (aero_zero_fit) share. */
+struct az_ctx {
+	const struct imufreq_prepared *prep;
+	const struct imufreq_estimate_options *o;
+	const struct imufreq_estimate *e;
+	const double *fb;          /* the first pass's rows (FB_STRIDE) from fb_lo */
+	size_t fb_lo;
+	const double *t, *ax;
+	double dt, clip, wind_n[3];
+	int aid;
+	size_t lift, istart, iend; /* lift-off, first integrated row, end of the fit */
+	size_t kick;               /* the velocity step's row (SIZE_MAX: none) */
+	double prior[AZ_NP];       /* the priors' standard deviations */
+	/* The errors' sensitivities, carried along the integration, per parameter: tilt,
+	 * NED velocity and position, and the change of g_local. */
+	double eps[AZ_NP][3], dv[AZ_NP][3], dx[AZ_NP][3], dg[AZ_NP];
+	/* The regressed gain: the windows' centre times and gains. */
+	double *wt, *wk;
+	size_t nwin;
+};
+
+/* The rows fitted: from the first integrated row to the apogee, at most AZ_SPAN_S after
+ * lift-off (the coast of the largest sounding rockets; bounds the cost on a log without
+ * an apogee) and within the stored rows. */
+static void az_span(struct az_ctx *c, size_t fb_hi)
 {
-	memset(info, 0, sizeof *info);
-	info->gain = o->rocket ? "rocket" : "regressed";
-	if (!prep->has_pad) {
-		info->why_not = "no pad segment to calibrate";
-		return 0;
-	}
-	const double *t = imufreq_series_time(prep->uniform);
-	const double *ax = imufreq_series_data(prep->uniform, IMUFREQ_CH_AX);
-	double dt = prep->dt_s;
-	size_t lift, istart = start_row(prep, &lift);
+	const struct imufreq_prepared *prep = c->prep;
+	c->istart = start_row(prep, &c->lift);
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
-	               prep->events[IMUFREQ_EV_APOGEE].t_s : e->apogee_t_s;
-	size_t iend = e->i1;
+	               prep->events[IMUFREQ_EV_APOGEE].t_s : c->e->apogee_t_s;
+	size_t iend = c->e->i1;
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
 		if (ia < iend)
 			iend = ia + 1;
 	}
-	/* At most AZ_SPAN_S after lift-off (the coast of the largest sounding rockets;
-	 * bounds the cost on a log without an apogee). */
-	size_t icap = imufreq_prepare_row_at(prep, t[lift] + AZ_SPAN_S);
-	if (icap > lift && icap < iend)
+	size_t icap = imufreq_prepare_row_at(prep, c->t[c->lift] + AZ_SPAN_S);
+	if (icap > c->lift && icap < iend)
 		iend = icap;
 	if (iend > fb_hi)
 		iend = fb_hi;
-	if (iend <= istart + 2) {
-		info->why_not = "no flight to fit";
-		return 0;
-	}
-	double wind_n[3] = {-o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0),
-	                    -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0), 0};
-	int aid = strcmp(e->vertical_aid, "none") != 0;
-	double clip = prep->ax_clip_mps2;
+	c->iend = iend;
+}
 
-	/* Priors: the standard error of the pad gyro means. */
+/* The priors on theta (aero_zero_fit's comment) and the velocity step's row: where the
+ * axial clipping ends (what the restoration from the barometer left), else at burnout
+ * (a thrust step between two samples). */
+static void az_priors(struct az_ctx *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	const struct imufreq_estimate *e = c->e;
+	/* The gyro bias change: 3 standard errors of the pad gyro means, at least 0.01 deg/s. */
 	double sig_g = 0.01 * M_PI / 180.0;
-	{
-		const double *gyr[3] = {imufreq_series_data(prep->uniform, IMUFREQ_CH_GX),
-		                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GY),
-		                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GZ)};
-		size_t p0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
-		size_t p1 = imufreq_prepare_row_at(prep, prep->pad_t1_s);
-		for (int c = 0; c < 3; c++) {
-			double s = 0, s2 = 0, nn = 0;
-			for (size_t i = p0; i < p1 && i < e->rows; i++) {
-				double d = gyr[c][i] - prep->gyro_bias_rad_s[c];
-				if (isfinite(d)) {
-					s += d;
-					s2 += d * d;
-					nn++;
-				}
+	const double *gyr[3] = {imufreq_series_data(prep->uniform, IMUFREQ_CH_GX),
+	                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GY),
+	                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GZ)};
+	size_t p0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
+	size_t p1 = imufreq_prepare_row_at(prep, prep->pad_t1_s);
+	for (int k = 0; k < 3; k++) {
+		double s = 0, s2 = 0, nn = 0;
+		for (size_t i = p0; i < p1 && i < e->rows; i++) {
+			double d = gyr[k][i] - prep->gyro_bias_rad_s[k];
+			if (isfinite(d)) {
+				s += d;
+				s2 += d * d;
+				nn++;
 			}
-			if (nn > 1) {
-				double var = (s2 - s * s / nn) / (nn - 1);
-				sig_g = fmax(sig_g, 3 * sqrt(fmax(var, 0) / nn));
-			}
+		}
+		if (nn > 1) {
+			double var = (s2 - s * s / nn) / (nn - 1);
+			sig_g = fmax(sig_g, 3 * sqrt(fmax(var, 0) / nn));
 		}
 	}
 	const double sig_a = 0.5;
-	/* The velocity step: where the axial clipping ends (what the restoration from the
-	 * barometer left), else at burnout (a thrust step between two samples). */
 	double sig_v = 5;
 	size_t kick = SIZE_MAX;
 	if (e->n_sat) {
@@ -1329,22 +1337,28 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	} else if (isfinite(prep->events[IMUFREQ_EV_BURNOUT].t_s)) {
 		kick = imufreq_prepare_row_at(prep, prep->events[IMUFREQ_EV_BURNOUT].t_s);
 	}
-	if (kick <= istart || kick >= iend) {
+	if (kick <= c->istart || kick >= c->iend) {
 		kick = SIZE_MAX;
 		sig_v = 1e-6;
 	}
-	info->kick_row = kick;
-	double prior[AZ_NP] = {sig_a, sig_a, sig_a, sig_g, sig_g, sig_g, sig_v,
-	                       3e-3, 3e-3, 0.01, 0.01, 0.5 * M_PI / 180.0, 0.5 * M_PI / 180.0};
+	c->kick = kick;
+	const double prior[AZ_NP] = {sig_a, sig_a, sig_a, sig_g, sig_g, sig_g, sig_v,
+	                             3e-3, 3e-3, 0.01, 0.01, 0.5 * M_PI / 180.0,
+	                             0.5 * M_PI / 180.0};
+	memcpy(c->prior, prior, sizeof prior);
+}
 
-	/* Sensitivities eps, dv, dx for each parameter. */
-	double eps[AZ_NP][3], dv[AZ_NP][3], dx[AZ_NP][3], dg[AZ_NP];
+/* The sensitivities at the pad: the tilt eps(0) each parameter gives the pad attitude (by
+ * differencing the pad levelling) and its change of g_local; velocity and position 0. */
+static void az_pad_sensitivities(struct az_ctx *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
 	const double *fp = prep->pad_specific_force_mps2;
 	double fpn = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
 	for (int k = 0; k < AZ_NP; k++) {
-		for (int c = 0; c < 3; c++)
-			eps[k][c] = dv[k][c] = dx[k][c] = 0;
-		dg[k] = 0;
+		for (int j = 0; j < 3; j++)
+			c->eps[k][j] = c->dv[k][j] = c->dx[k][j] = 0;
+		c->dg[k] = 0;
 		double d[3], dw[3], zero[3] = {0, 0, 0};
 		az_perturb(k, fp, zero, d, dw);
 		double dn = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -1352,217 +1366,267 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 			const double h = 1e-3 / dn;
 			double dh[3] = {d[0] * h, d[1] * h, d[2] * h}, eh[3];
 			pad_tilt(prep, dh, eh);
-			for (int c = 0; c < 3; c++)
-				eps[k][c] = eh[c] / h;
-			dg[k] = fpn > 0 ? -(fp[0] * d[0] + fp[1] * d[1] + fp[2] * d[2]) / fpn : 0;
+			for (int j = 0; j < 3; j++)
+				c->eps[k][j] = eh[j] / h;
+			c->dg[k] = fpn > 0 ? -(fp[0] * d[0] + fp[1] * d[1] + fp[2] * d[2]) / fpn : 0;
 		}
 	}
-	/* Regressed gain: per 2 s window, k = -<f a>/<a a>/qbar over the detrended signals. */
-	size_t nwin = 0, capw = 0;
-	double *wt = NULL, *wk = NULL;
-	const double win_s = 2.0;
-	if (!o->rocket) {
-		size_t ilo = lift;
-		while (ilo < iend) {
-			size_t ihi = ilo;
-			double sx = 0, sxx = 0, n = 0, sq = 0;
-			double sa[2] = {0, 0}, sf[2] = {0, 0}, sxa[2] = {0, 0}, sxf[2] = {0, 0};
-			double saa[2] = {0, 0}, sff[2] = {0, 0}, saf[2] = {0, 0};
-			for (; ihi < iend && t[ihi] < t[ilo] + win_s; ihi++) {
-				if (!isfinite(e->alpha[ihi]))
-					continue;
-				double x = t[ihi] - t[ilo];
-				double an[2] = {e->alpha[ihi], e->beta[ihi]}, fn[2] = {fb[FB_STRIDE * (ihi - fb_lo) + 2], fb[FB_STRIDE * (ihi - fb_lo) + 1]};
-				struct imufreq_atm atm;
-				imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (ihi - fb_lo) + FB_DOWN], &atm);
-				sq += 0.5 * atm.rho_kgm3 * e->airspeed[ihi] * e->airspeed[ihi];
-				n++;
-				sx += x;
-				sxx += x * x;
-				for (int c = 0; c < 2; c++) {
-					sa[c] += an[c];
-					sf[c] += fn[c];
-					sxa[c] += x * an[c];
-					sxf[c] += x * fn[c];
-					saa[c] += an[c] * an[c];
-					sff[c] += fn[c] * fn[c];
-					saf[c] += an[c] * fn[c];
-				}
-			}
-			double det = n * sxx - sx * sx;
-			if (n >= 50 && det > 0) {
-				/* Residual (co)variances about the least-squares lines. */
-				double cfa = 0, caa = 0, cff = 0;
-				for (int c = 0; c < 2; c++) {
-					double va = saa[c] - (sxx * sa[c] * sa[c] - 2 * sx * sa[c] * sxa[c] +
-					                      n * sxa[c] * sxa[c]) / det;
-					double vf = sff[c] - (sxx * sf[c] * sf[c] - 2 * sx * sf[c] * sxf[c] +
-					                      n * sxf[c] * sxf[c]) / det;
-					double vaf = saf[c] - (sxx * sa[c] * sf[c] - sx * (sa[c] * sxf[c] + sf[c] * sxa[c]) +
-					                       n * sxa[c] * sxf[c]) / det;
-					cfa += vaf;
-					caa += va;
-					cff += vf;
-				}
-				double r = caa > 0 && cff > 0 ? -cfa / sqrt(caa * cff) : 0;
-				double qb = sq / n;
-				/* a clear oscillation: strong correlation, at least 0.05 deg RMS */
-				if (r > 0.8 && caa / n > pow(0.05 * M_PI / 180.0, 2) && qb > 0) {
-					if (nwin == capw) {
-						size_t nc = capw ? 2 * capw : 32;
-						double *n1 = realloc(wt, nc * sizeof *n1);
-						if (!n1) {
-							free(wt);
-							free(wk);
-							return IMUFREQ_ENOMEM;
-						}
-						wt = n1;
-						double *n2 = realloc(wk, nc * sizeof *n2);
-						if (!n2) {
-							free(wt);
-							free(wk);
-							return IMUFREQ_ENOMEM;
-						}
-						wk = n2;
-						capw = nc;
-					}
-					wt[nwin] = t[ilo] + 0.5 * win_s;
-					wk[nwin] = -cfa / caa / qb;
-					nwin++;
-				}
-			}
-			ilo = ihi > ilo ? ihi : ilo + 1;
-		}
-		if (nwin == 0) {
-			info->why_not = "no oscillation to regress the aerodynamic gain from";
-			free(wt);
-			free(wk);
-			return 0;
-		}
-	}
+}
 
-	/* Bins. */
-	double bin_s = o->aero_zero_bin_s > 0 ? o->aero_zero_bin_s : 0.25;
-	size_t nb = (size_t)((t[iend - 1] - t[lift]) / bin_s) + 1;
-	struct az_bin *bins = calloc(nb, sizeof *bins);
-	if (!bins) {
-		free(wt);
-		free(wk);
-		return IMUFREQ_ENOMEM;
+/* Appends window (time, gain) to the regressed gain's list; ENOMEM. */
+static int az_push_window(struct az_ctx *c, size_t *capw, double tw, double kw)
+{
+	if (c->nwin == *capw) {
+		size_t nc = *capw ? 2 * *capw : 32;
+		double *n1 = realloc(c->wt, nc * sizeof *n1);
+		if (!n1)
+			return IMUFREQ_ENOMEM;
+		c->wt = n1;
+		double *n2 = realloc(c->wk, nc * sizeof *n2);
+		if (!n2)
+			return IMUFREQ_ENOMEM;
+		c->wk = n2;
+		*capw = nc;
 	}
-	size_t wi = 0;
+	c->wt[c->nwin] = tw;
+	c->wk[c->nwin] = kw;
+	c->nwin++;
+	return IMUFREQ_OK;
+}
+
+/*
+ * The regressed gain of the window of rows [ilo, ihi) (t < t[ilo] + win_s; *ihi_out
+ * receives its end): *gain = -<f a> / <a a> / qbar over the signals detrended by
+ * least-squares lines. Returns 1 when the window holds a clear oscillation (strong
+ * correlation, at least 0.05 deg RMS), else 0.
+ */
+static int az_window_gain(const struct az_ctx *c, size_t ilo, double win_s, size_t *ihi_out,
+                          double *gain)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *t = c->t, *fb = c->fb;
+	size_t fb_lo = c->fb_lo, ihi = ilo;
+	double sx = 0, sxx = 0, n = 0, sq = 0;
+	double sa[2] = {0, 0}, sf[2] = {0, 0}, sxa[2] = {0, 0}, sxf[2] = {0, 0};
+	double saa[2] = {0, 0}, sff[2] = {0, 0}, saf[2] = {0, 0};
+	for (; ihi < c->iend && t[ihi] < t[ilo] + win_s; ihi++) {
+		if (!isfinite(e->alpha[ihi]))
+			continue;
+		double x = t[ihi] - t[ilo];
+		double an[2] = {e->alpha[ihi], e->beta[ihi]}, fn[2] = {fb[FB_STRIDE * (ihi - fb_lo) + 2], fb[FB_STRIDE * (ihi - fb_lo) + 1]};
+		struct imufreq_atm atm;
+		imufreq_atmosphere(c->o->launch_alt_m - fb[FB_STRIDE * (ihi - fb_lo) + FB_DOWN], &atm);
+		sq += 0.5 * atm.rho_kgm3 * e->airspeed[ihi] * e->airspeed[ihi];
+		n++;
+		sx += x;
+		sxx += x * x;
+		for (int k = 0; k < 2; k++) {
+			sa[k] += an[k];
+			sf[k] += fn[k];
+			sxa[k] += x * an[k];
+			sxf[k] += x * fn[k];
+			saa[k] += an[k] * an[k];
+			sff[k] += fn[k] * fn[k];
+			saf[k] += an[k] * fn[k];
+		}
+	}
+	*ihi_out = ihi;
+	double det = n * sxx - sx * sx;
+	if (!(n >= 50 && det > 0))
+		return 0;
+	/* Residual (co)variances about the least-squares lines. */
+	double cfa = 0, caa = 0, cff = 0;
+	for (int k = 0; k < 2; k++) {
+		double va = saa[k] - (sxx * sa[k] * sa[k] - 2 * sx * sa[k] * sxa[k] +
+		                      n * sxa[k] * sxa[k]) / det;
+		double vf = sff[k] - (sxx * sf[k] * sf[k] - 2 * sx * sf[k] * sxf[k] +
+		                      n * sxf[k] * sxf[k]) / det;
+		double vaf = saf[k] - (sxx * sa[k] * sf[k] - sx * (sa[k] * sxf[k] + sf[k] * sxa[k]) +
+		                       n * sxa[k] * sxf[k]) / det;
+		cfa += vaf;
+		caa += va;
+		cff += vf;
+	}
+	double r = caa > 0 && cff > 0 ? -cfa / sqrt(caa * cff) : 0;
+	double qb = sq / n;
+	if (!(r > 0.8 && caa / n > pow(0.05 * M_PI / 180.0, 2) && qb > 0))
+		return 0;
+	*gain = -cfa / caa / qb;
+	return 1;
+}
+
+/* The regressed gain (no rocket file): per window of win_s from lift-off (c->wt, c->wk,
+ * c->nwin); ENOMEM. */
+static int az_regress_gain(struct az_ctx *c, double win_s)
+{
+	size_t capw = 0, ilo = c->lift;
+	while (ilo < c->iend) {
+		size_t ihi;
+		double k;
+		if (az_window_gain(c, ilo, win_s, &ihi, &k) &&
+		    az_push_window(c, &capw, c->t[ilo] + 0.5 * win_s, k))
+			return IMUFREQ_ENOMEM;
+		ilo = ihi > ilo ? ihi : ilo + 1;
+	}
+	return IMUFREQ_OK;
+}
+
+/*
+ * One row (i) of the sensitivities' integration (the psi-angle error model, aero_zero_fit's
+ * comment): col0, fn0 are row i - 1's attitude columns and NED specific force, col1, fn1
+ * row i's, which this computes.
+ */
+static void az_step(struct az_ctx *c, size_t i, double col0[3][3], double col1[3][3],
+                    double fn0[3], double fn1[3])
+{
+	const struct imufreq_estimate_options *o = c->o;
+	const struct imufreq_estimate *e = c->e;
+	const double *fb = c->fb, *ax = c->ax, *wind_n = c->wind_n;
+	size_t fb_lo = c->fb_lo;
+	double dt = c->dt, clip = c->clip;
+	const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
+	memcpy(col0, col1, 3 * sizeof col0[0]);
+	memcpy(fn0, fn1, 3 * sizeof fn0[0]);
+	dcm_cols(q1, col1);
+	dcm_apply(col1, fb + FB_STRIDE * (i - fb_lo), fn1);
+	double hb = c->aid ? e->baro_alt[i] : IMUFREQ_MISSING;
+	int baro = 0;
+	double om = o->baro_omega_rad_s;
+	if (c->aid && isfinite(hb)) {
+		const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
+		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+		double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
+		              sound_speed(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN]);
+		baro = !(mach > o->baro_mach_lo && mach < o->baro_mach_hi);
+		if (isfinite(clip) && isfinite(ax[i]) && fabs(ax[i]) >= clip)
+			om = o->sat_baro_omega_rad_s;
+	}
+	double w0[3] = {e->p[i - 1], e->q[i - 1], e->r[i - 1]}, w1[3] = {e->p[i], e->q[i], e->r[i]};
+	for (int k = 0; k < AZ_NP; k++) {
+		double e0[3], e1[3], d0[3], d1[3], c0[3], c1[3];
+		double df0[3], dw0[3], df1[3], dw1[3], Cf0[3], Cf1[3], Cw0[3], Cw1[3];
+		double *dv = c->dv[k], *dx = c->dx[k];
+		az_perturb(k, fb + FB_STRIDE * (i - 1 - fb_lo), w0, df0, dw0);
+		az_perturb(k, fb + FB_STRIDE * (i - fb_lo), w1, df1, dw1);
+		dcm_apply(col0, df0, Cf0);
+		dcm_apply(col1, df1, Cf1);
+		dcm_apply(col0, dw0, Cw0);
+		dcm_apply(col1, dw1, Cw1);
+		memcpy(e0, c->eps[k], sizeof e0);
+		for (int j = 0; j < 3; j++)
+			e1[j] = e0[j] + 0.5 * (Cw0[j] + Cw1[j]) * dt;
+		cross3(e0, fn0, c0);
+		cross3(e1, fn1, c1);
+		for (int j = 0; j < 3; j++) {
+			d0[j] = -c0[j] - Cf0[j] + (j == 2 ? c->dg[k] : 0);
+			d1[j] = -c1[j] - Cf1[j] + (j == 2 ? c->dg[k] : 0);
+		}
+		for (int j = 0; j < 3; j++) {
+			double vn = dv[j] + 0.5 * (d0[j] + d1[j]) * dt;
+			dx[j] += 0.5 * (dv[j] + vn) * dt;
+			dv[j] = vn;
+		}
+		if (k == 6 && i == c->kick)
+			for (int j = 0; j < 3; j++)
+				dv[j] -= col1[0][j];
+		if (baro) {
+			/* e = hb + x_d; the filter's response to a height error */
+			dx[2] -= 2 * om * dx[2] * dt;
+			dv[2] -= om * om * dx[2] * dt;
+		}
+		memcpy(c->eps[k], e1, sizeof e1);
+	}
+}
+
+/* The gain Q / qbar at row i: the rocket file's, or the regressed windows' interpolated
+ * linearly in time (*wi: the window search's position, advanced with i). */
+static double az_gain_at(const struct az_ctx *c, size_t i, double V, double a_mps, size_t *wi)
+{
+	const double *t = c->t, *wt = c->wt, *wk = c->wk;
+	size_t nwin = c->nwin;
+	if (c->o->rocket)
+		return az_gain_rocket(c->o, t[i] - c->prep->events[IMUFREQ_EV_LIFTOFF].t_s,
+		                      V / a_mps);
+	while (*wi + 1 < nwin && wt[*wi + 1] <= t[i])
+		(*wi)++;
+	size_t k = *wi;
+	if (t[i] <= wt[0] || nwin == 1)
+		return wk[0];
+	if (k + 1 >= nwin)
+		return wk[nwin - 1];
+	return wk[k] + (wk[k + 1] - wk[k]) * (t[i] - wt[k]) / (wt[k + 1] - wt[k]);
+}
+
+/* Adds row i (in flight, angles defined) to its bin: the residual force f + Q angle and
+ * each parameter's effect on it through the angles' sensitivities (aero_zero_fit). */
+static void az_accumulate(const struct az_ctx *c, size_t i, struct az_bin *bins, size_t nb,
+                          double bin_s, size_t *wi)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *t = c->t, *fb = c->fb, *wind_n = c->wind_n;
+	size_t fb_lo = c->fb_lo, lift = c->lift;
+	const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
+	const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
+	double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]}, vb[3];
+	qrot_inv(q1, va, vb);
+	double V = sqrt(vb[0] * vb[0] + vb[1] * vb[1] + vb[2] * vb[2]);
+	double uw2 = vb[0] * vb[0] + vb[2] * vb[2];
+	double sb = vb[1] / V, cb = sqrt(fmax(1 - sb * sb, 1e-12));
+	struct imufreq_atm atm;
+	imufreq_atmosphere(c->o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN], &atm);
+	double qbar = 0.5 * atm.rho_kgm3 * V * V;
+	double kq = az_gain_at(c, i, V, atm.a_mps, wi);
+	double Q = qbar * kq;
+	if (!isfinite(Q) || !(uw2 > 0))
+		return;
+	size_t bi = (size_t)((t[i] - t[lift]) / bin_s);
+	if (bi >= nb)
+		return;
+	struct az_bin *B = &bins[bi];
+	B->n++;
+	B->t += t[i];
+	B->qbar += Q;
+	B->yz += fb[FB_STRIDE * (i - fb_lo) + 2] + Q * e->alpha[i];
+	B->yy += fb[FB_STRIDE * (i - fb_lo) + 1] + Q * e->beta[i];
+	double wi1[3] = {e->p[i], e->q[i], e->r[i]};
+	for (int k = 0; k < AZ_NP; k++) {
+		double x[3], dvb[3], dfk[3], dwk[3];
+		az_perturb(k, fb + FB_STRIDE * (i - fb_lo), wi1, dfk, dwk);
+		cross3(c->eps[k], va, x);
+		for (int j = 0; j < 3; j++)
+			x[j] += c->dv[k][j];
+		qrot_inv(q1, x, dvb);
+		double da = (vb[0] * dvb[2] - vb[2] * dvb[0]) / uw2;
+		double dV = (vb[0] * dvb[0] + vb[1] * dvb[1] + vb[2] * dvb[2]) / V;
+		double dbe = (dvb[1] / V - vb[1] * dV / (V * V)) / cb;
+		B->az[k] += dfk[2] - Q * da + (k == 11 ? Q : 0);
+		B->ay[k] += dfk[1] - Q * dbe + (k == 12 ? Q : 0);
+	}
+}
+
+/* The bins of bin_s from lift-off, summed over the fitted rows while the sensitivities
+ * are integrated from the first integrated row. */
+static void az_fill_bins(struct az_ctx *c, struct az_bin *bins, size_t nb, double bin_s)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *fb = c->fb;
+	size_t fb_lo = c->fb_lo, wi = 0;
 	double col0[3][3], col1[3][3], fn0[3], fn1[3];
-	dcm_cols(fb + FB_STRIDE * (istart - fb_lo) + 3, col1);
-	dcm_apply(col1, fb + FB_STRIDE * (istart - fb_lo), fn1);
-	for (size_t i = istart + 1; i < iend; i++) {
-		const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
-		memcpy(col0, col1, sizeof col0);
-		memcpy(fn0, fn1, sizeof fn0);
-		dcm_cols(q1, col1);
-		dcm_apply(col1, fb + FB_STRIDE * (i - fb_lo), fn1);
-		double hb = aid ? e->baro_alt[i] : IMUFREQ_MISSING;
-		int baro = 0;
-		double om = o->baro_omega_rad_s;
-		if (aid && isfinite(hb)) {
-			const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
-			double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-			double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
-			              sound_speed(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN]);
-			baro = !(mach > o->baro_mach_lo && mach < o->baro_mach_hi);
-			if (isfinite(clip) && isfinite(ax[i]) && fabs(ax[i]) >= clip)
-				om = o->sat_baro_omega_rad_s;
-		}
-		double w0[3] = {e->p[i - 1], e->q[i - 1], e->r[i - 1]}, w1[3] = {e->p[i], e->q[i], e->r[i]};
-		for (int k = 0; k < AZ_NP; k++) {
-			double e0[3], e1[3], d0[3], d1[3], c0[3], c1[3];
-			double df0[3], dw0[3], df1[3], dw1[3], Cf0[3], Cf1[3], Cw0[3], Cw1[3];
-			az_perturb(k, fb + FB_STRIDE * (i - 1 - fb_lo), w0, df0, dw0);
-			az_perturb(k, fb + FB_STRIDE * (i - fb_lo), w1, df1, dw1);
-			dcm_apply(col0, df0, Cf0);
-			dcm_apply(col1, df1, Cf1);
-			dcm_apply(col0, dw0, Cw0);
-			dcm_apply(col1, dw1, Cw1);
-			memcpy(e0, eps[k], sizeof e0);
-			for (int c = 0; c < 3; c++)
-				e1[c] = e0[c] + 0.5 * (Cw0[c] + Cw1[c]) * dt;
-			cross3(e0, fn0, c0);
-			cross3(e1, fn1, c1);
-			for (int c = 0; c < 3; c++) {
-				d0[c] = -c0[c] - Cf0[c] + (c == 2 ? dg[k] : 0);
-				d1[c] = -c1[c] - Cf1[c] + (c == 2 ? dg[k] : 0);
-			}
-			for (int c = 0; c < 3; c++) {
-				double vn = dv[k][c] + 0.5 * (d0[c] + d1[c]) * dt;
-				dx[k][c] += 0.5 * (dv[k][c] + vn) * dt;
-				dv[k][c] = vn;
-			}
-			if (k == 6 && i == kick)
-				for (int c = 0; c < 3; c++)
-					dv[k][c] -= col1[0][c];
-			if (baro) {
-				/* e = hb + x_d; the filter's response to a height error */
-				dx[k][2] -= 2 * om * dx[k][2] * dt;
-				dv[k][2] -= om * om * dx[k][2] * dt;
-			}
-			memcpy(eps[k], e1, sizeof e1);
-		}
-		if (i < lift || !isfinite(e->alpha[i]) || !isfinite(fb[FB_STRIDE * (i - fb_lo) + 1]) ||
+	dcm_cols(fb + FB_STRIDE * (c->istart - fb_lo) + 3, col1);
+	dcm_apply(col1, fb + FB_STRIDE * (c->istart - fb_lo), fn1);
+	for (size_t i = c->istart + 1; i < c->iend; i++) {
+		az_step(c, i, col0, col1, fn0, fn1);
+		if (i < c->lift || !isfinite(e->alpha[i]) || !isfinite(fb[FB_STRIDE * (i - fb_lo) + 1]) ||
 		    !isfinite(fb[FB_STRIDE * (i - fb_lo) + 2]))
 			continue;
-		/* The angles' sensitivities. */
-		const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
-		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]}, vb[3];
-		qrot_inv(q1, va, vb);
-		double V = sqrt(vb[0] * vb[0] + vb[1] * vb[1] + vb[2] * vb[2]);
-		double uw2 = vb[0] * vb[0] + vb[2] * vb[2];
-		double sb = vb[1] / V, cb = sqrt(fmax(1 - sb * sb, 1e-12));
-		struct imufreq_atm atm;
-		imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN], &atm);
-		double qbar = 0.5 * atm.rho_kgm3 * V * V;
-		double kq;
-		if (o->rocket) {
-			kq = az_gain_rocket(o, t[i] - prep->events[IMUFREQ_EV_LIFTOFF].t_s, V / atm.a_mps);
-		} else {
-			while (wi + 1 < nwin && wt[wi + 1] <= t[i])
-				wi++;
-			if (t[i] <= wt[0] || nwin == 1)
-				kq = wk[0];
-			else if (wi + 1 >= nwin)
-				kq = wk[nwin - 1];
-			else
-				kq = wk[wi] + (wk[wi + 1] - wk[wi]) * (t[i] - wt[wi]) / (wt[wi + 1] - wt[wi]);
-		}
-		double Q = qbar * kq;
-		if (!isfinite(Q) || !(uw2 > 0))
-			continue;
-		size_t bi = (size_t)((t[i] - t[lift]) / bin_s);
-		if (bi >= nb)
-			continue;
-		struct az_bin *B = &bins[bi];
-		B->n++;
-		B->t += t[i];
-		B->qbar += Q;
-		B->yz += fb[FB_STRIDE * (i - fb_lo) + 2] + Q * e->alpha[i];
-		B->yy += fb[FB_STRIDE * (i - fb_lo) + 1] + Q * e->beta[i];
-		double wi1[3] = {e->p[i], e->q[i], e->r[i]};
-		for (int k = 0; k < AZ_NP; k++) {
-			double x[3], dvb[3], dfk[3], dwk[3];
-			az_perturb(k, fb + FB_STRIDE * (i - fb_lo), wi1, dfk, dwk);
-			cross3(eps[k], va, x);
-			for (int c = 0; c < 3; c++)
-				x[c] += dv[k][c];
-			qrot_inv(q1, x, dvb);
-			double da = (vb[0] * dvb[2] - vb[2] * dvb[0]) / uw2;
-			double dV = (vb[0] * dvb[0] + vb[1] * dvb[1] + vb[2] * dvb[2]) / V;
-			double dbe = (dvb[1] / V - vb[1] * dV / (V * V)) / cb;
-			B->az[k] += dfk[2] - Q * da + (k == 11 ? Q : 0);
-			B->ay[k] += dfk[1] - Q * dbe + (k == 12 ? Q : 0);
-		}
+		az_accumulate(c, i, bins, nb, bin_s, &wi);
 	}
-	free(wt);
-	free(wk);
-	/* Bin means; keep bins at least half full. */
-	size_t rows_per_bin = (size_t)(bin_s / dt + 0.5), m = 0;
+}
+
+/* Bin means, keeping the bins at least half full (moved to the front); their count. */
+static size_t az_bin_means(struct az_bin *bins, size_t nb, size_t rows_per_bin)
+{
+	size_t m = 0;
 	for (size_t j = 0; j < nb; j++) {
 		struct az_bin *B = &bins[j];
 		if (B->n < 0.5 * (double)rows_per_bin || B->n < 1)
@@ -1577,17 +1641,44 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 		}
 		bins[m++] = *B;
 	}
-	if (m < 8) {
-		info->why_not = "fewer than 8 bins of flight with defined angles";
-		free(bins);
-		return 0;
+	return m;
+}
+
+/* One weighted least-squares solve over the 2 m bin equations (weights w w0 / s2) with
+ * the priors; nonzero when the system is singular. */
+static int az_wls(const struct az_bin *bins, size_t m, const double *w, const double *w0,
+                  double s2, const double prior[AZ_NP], double th[AZ_NP])
+{
+	double N[AZ_NP][AZ_NP] = {{0}}, r[AZ_NP] = {0};
+	for (size_t j = 0; j < 2 * m; j++) {
+		const struct az_bin *B = &bins[j / 2];
+		const double *a = j % 2 ? B->ay : B->az;
+		double y = j % 2 ? B->yy : B->yz, wj = w[j] * w0[j] / s2;
+		for (int p = 0; p < AZ_NP; p++) {
+			r[p] += wj * a[p] * y;
+			for (int q = 0; q < AZ_NP; q++)
+				N[p][q] += wj * a[p] * a[q];
+		}
 	}
-	/* IRLS with Tukey's biweight. */
+	for (int p = 0; p < AZ_NP; p++)
+		N[p][p] += 1 / (prior[p] * prior[p]);
+	return az_solve(N, r, th);
+}
+
+/*
+ * theta by iteratively reweighted least squares with Tukey's biweight (c = 4.685 MAD)
+ * over the m bins; info gets theta, the bins used and the robust scale. 0, or ENOMEM;
+ * info->why_not when the system is singular.
+ */
+static int az_irls(const struct az_bin *bins, size_t m, const double prior[AZ_NP],
+                   struct az_info *info)
+{
 	double *res = malloc(2 * m * sizeof *res), *w = malloc(2 * m * sizeof *w);
-	if (!res || !w) {
+	double *w0 = res && w ? malloc(2 * m * sizeof *w0) : NULL;
+	if (!res || !w || !w0) {
 		free(res);
 		free(w);
-		free(bins);
+		free(w0);
 		return IMUFREQ_ENOMEM;
 	}
 	/*
@@ -1596,13 +1687,6 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	 * (integration, lever arm, unmodelled sensor terms), sig_ang per unit Q.
 	 */
 	const double sig_f = 0.02, sig_ang = 0.01 * M_PI / 180.0;
-	double *w0 = malloc(2 * m * sizeof *w0);
-	if (!w0) {
-		free(res);
-		free(w);
-		free(bins);
-		return IMUFREQ_ENOMEM;
-	}
 	for (size_t j = 0; j < 2 * m; j++) {
 		double qa = bins[j / 2].qbar * sig_ang;
 		w0[j] = 1 / (sig_f * sig_f + qa * qa);
@@ -1611,21 +1695,8 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	double th[AZ_NP] = {0}, scale = IMUFREQ_MISSING;
 	int ok = 0;
 	for (int it = 0; it < 8; it++) {
-		double N[AZ_NP][AZ_NP] = {{0}}, r[AZ_NP] = {0};
 		double s2 = isfinite(scale) ? fmax(scale * scale, 1.0) : 1.0;
-		for (size_t j = 0; j < 2 * m; j++) {
-			const struct az_bin *B = &bins[j / 2];
-			const double *a = j % 2 ? B->ay : B->az;
-			double y = j % 2 ? B->yy : B->yz, wj = w[j] * w0[j] / s2;
-			for (int p = 0; p < AZ_NP; p++) {
-				r[p] += wj * a[p] * y;
-				for (int q = 0; q < AZ_NP; q++)
-					N[p][q] += wj * a[p] * a[q];
-			}
-		}
-		for (int p = 0; p < AZ_NP; p++)
-			N[p][p] += 1 / (prior[p] * prior[p]);
-		if (az_solve(N, r, th))
+		if (az_wls(bins, m, w, w0, s2, prior, th))
 			break;
 		ok = 1;
 		for (size_t j = 0; j < 2 * m; j++) {
@@ -1651,7 +1722,6 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	free(res);
 	free(w);
 	free(w0);
-	free(bins);
 	if (!ok) {
 		info->why_not = "the least-squares system is singular";
 		return 0;
@@ -1660,6 +1730,70 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	info->bins = used;
 	info->resid_mps2 = scale;
 	return 0;
+}
+
+/* The aerodynamic-zero fit (the comment above AZ_NP) over the first pass e and its
+ * stored rows fb; info says what it found or why not. 0, or ENOMEM. */
+static int aero_zero_fit(const struct imufreq_prepared *prep,
+                         const struct imufreq_estimate_options *o,
+                         const struct imufreq_estimate *e, const double *fb,
+                         size_t fb_lo, size_t fb_hi, struct az_info *info)
+{
+	memset(info, 0, sizeof *info);
+	info->gain = o->rocket ? "rocket" : "regressed";
+	if (!prep->has_pad) {
+		info->why_not = "no pad segment to calibrate";
+		return 0;
+	}
+	struct az_ctx ctx = {
+		.prep = prep, .o = o, .e = e, .fb = fb, .fb_lo = fb_lo,
+		.t = imufreq_series_time(prep->uniform),
+		.ax = imufreq_series_data(prep->uniform, IMUFREQ_CH_AX),
+		.dt = prep->dt_s,
+	}, *c = &ctx;
+	az_span(c, fb_hi);
+	int rc = 0;
+	struct az_bin *bins = NULL;
+	if (c->iend <= c->istart + 2) {
+		info->why_not = "no flight to fit";
+		goto out;
+	}
+	c->wind_n[0] = -o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0);
+	c->wind_n[1] = -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0);
+	c->wind_n[2] = 0;
+	c->aid = strcmp(e->vertical_aid, "none") != 0;
+	c->clip = prep->ax_clip_mps2;
+	az_priors(c);
+	info->kick_row = c->kick;
+	az_pad_sensitivities(c);
+	if (!o->rocket) {
+		if ((rc = az_regress_gain(c, 2.0)))
+			goto out;
+		if (c->nwin == 0) {
+			info->why_not = "no oscillation to regress the aerodynamic gain from";
+			goto out;
+		}
+	}
+	double bin_s = o->aero_zero_bin_s > 0 ? o->aero_zero_bin_s : 0.25;
+	const double *t = c->t;
+	size_t nb = (size_t)((t[c->iend - 1] - t[c->lift]) / bin_s) + 1;
+	bins = calloc(nb, sizeof *bins);
+	if (!bins) {
+		rc = IMUFREQ_ENOMEM;
+		goto out;
+	}
+	az_fill_bins(c, bins, nb, bin_s);
+	size_t m = az_bin_means(bins, nb, (size_t)(bin_s / c->dt + 0.5));
+	if (m < 8) {
+		info->why_not = "fewer than 8 bins of flight with defined angles";
+		goto out;
+	}
+	rc = az_irls(bins, m, c->prior, info);
+out:
+	free(bins);
+	free(c->wt);
+	free(c->wk);
+	return rc;
 }
 
 int imufreq_estimate_run(const struct imufreq_prepared *prep,
