@@ -224,14 +224,26 @@ static void find_apogee(const struct imufreq_series *s, const double *t, const d
 	not_found(&ev->apogee, "integrated axial speed never returned to zero");
 }
 
-int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_events_params *pp,
-                         struct imufreq_flight_events *ev, struct imufreq_error *err)
+/* What the steps of imufreq_events_guess share. */
+struct ev_ctx {
+	const struct imufreq_series *s;
+	const struct imufreq_events_params *pp;
+	struct imufreq_flight_events *ev;
+	size_t n, nb;              /* rows, rows of the starting level */
+	const double *t, *ax, *ay, *az, *ah;
+	const double *one;         /* the one channel used when not the 3-axis |a| */
+	int three;                 /* the 3-axis accelerometer is used */
+	double *q;                 /* the detection signal, then the axial specific force */
+	double b0;                 /* the detection signal's starting level */
+	size_t cross;              /* the sustained rise above the starting level */
+	size_t j0;                 /* the rise traced back to the start's noise band */
+	size_t pad_lo, pad_hi;     /* the still pad segment's rows */
+	double ref, pad_sd;        /* its level and noise */
+};
+
+/* Everything unknown ("not searched"). */
+static void events_reset(struct imufreq_flight_events *ev)
 {
-	struct imufreq_events_params def;
-	if (!pp) {
-		imufreq_events_params_init(&def);
-		pp = &def;
-	}
 	memset(ev, 0, sizeof *ev);
 	ev->pad_end_s = ev->pad_accel_norm_mps2 = ev->pad_accel_std_mps2 = IMUFREQ_MISSING;
 	ev->pad_axis_angle_deg = IMUFREQ_MISSING;
@@ -241,89 +253,67 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 	not_found(&ev->liftoff, "not searched");
 	not_found(&ev->burnout, "not searched");
 	not_found(&ev->apogee, "not searched");
-	size_t n = imufreq_series_rows(s);
-	const double *t = imufreq_series_time(s);
-	const double *ax = imufreq_series_data(s, IMUFREQ_CH_AX);
-	const double *ay = imufreq_series_data(s, IMUFREQ_CH_AY);
-	const double *az = imufreq_series_data(s, IMUFREQ_CH_AZ);
-	const double *ah = imufreq_series_data(s, IMUFREQ_CH_ACCEL_HIGH);
-	if (!ax && !ah)
-		return imufreq_error_set(err, IMUFREQ_ENODATA,
-		                         "%s: no acceleration to find the flight events from",
-		                         imufreq_series_source(s));
-	if (n < 10)
-		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s: %zu rows are too few to find "
-		                         "flight events", imufreq_series_source(s), n);
-	int three = ax && ay && az;
-	size_t nb = row_at(t, n, 0, t[0] + pp->baseline_s);
-	if (nb < 5)
-		nb = n < 5 ? n : 5;
-	/*
-	 * The detection signal q is needed only until the axial specific force sf is formed
-	 * from it or from the channels, so sf takes q's place (two arrays of a whole log fewer
-	 * to allocate); the scratch array serves the baseline median of the first nb rows.
-	 */
-	double *q = malloc(n * sizeof *q), *sf = q, *scratch = malloc(nb * sizeof *scratch);
-	if (!q || !scratch) {
-		free(q);
-		free(scratch);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	}
-	imufreq_mem_hint_huge(q, n * sizeof *q);
-	double b0 = IMUFREQ_MISSING;
-	if (three) {
+}
+
+/* The detection signal q (|a| of a 3-axis accelerometer that reads 1 g at the start,
+ * else the high-range or the axial channel) and its starting level b0, the median of the
+ * first nb rows (scratch holds nb). */
+static void detection_signal(struct ev_ctx *c, double *scratch)
+{
+	struct imufreq_flight_events *ev = c->ev;
+	const double *ax = c->ax, *ay = c->ay, *az = c->az, *ah = c->ah;
+	double *q = c->q;
+	size_t n = c->n;
+	c->b0 = IMUFREQ_MISSING;
+	if (c->three) {
 		for (size_t i = 0; i < n; i++)
 			q[i] = sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
-		b0 = imufreq_median_finite(q, nb, scratch);
-		if (!(b0 > 0.5 * G0 && b0 < 1.5 * G0)) {
+		c->b0 = imufreq_median_finite(q, c->nb, scratch);
+		if (!(c->b0 > 0.5 * G0 && c->b0 < 1.5 * G0)) {
 			note(ev, "The 3-axis accelerometer reads |a| = %.3g m/s^2 at the start of the "
-			     "log, not 1 g: not used for events (sensor unusable, or wrong unit).", b0);
-			three = 0;
+			     "log, not 1 g: not used for events (sensor unusable, or wrong unit).", c->b0);
+			c->three = 0;
 		} else {
 			ev->signal = "|a| (3-axis accelerometer)";
 		}
 	}
-	const double *one = NULL;
-	if (!three) {
-		one = ah ? ah : ax;
-		ev->signal = ah ? "accel_high" : "ax";
-		memcpy(q, one, n * sizeof *q);
-		b0 = imufreq_median_finite(q, nb, scratch);
-		/*
-		 * A simulation export's derived ax has no pad reaction: it is zero before
-		 * ignition, and the log may start with thrust already rising.
-		 */
-		const struct imufreq_channel_info *inf =
-			imufreq_series_info(s, ah ? IMUFREQ_CH_ACCEL_HIGH : IMUFREQ_CH_AX);
-		if (inf && strncmp(inf->column, "(Thrust", 7) == 0 && b0 > 0)
-			b0 = 0;
-	}
-	int rc = IMUFREQ_OK;
-	size_t cross = sustained_above(t, q, n, 0, b0 + pp->liftoff_accel_mps2, pp->liftoff_hold_s,
-	                               0);
-	if (cross >= n) {
-		char why[200];
-		snprintf(why, sizeof why, "%s never rose %.3g m/s^2 above its starting level "
-		         "%.4g m/s^2 for %.3g s", ev->signal, pp->liftoff_accel_mps2, b0,
-		         pp->liftoff_hold_s);
-		not_found(&ev->liftoff, why);
-		not_found(&ev->pad, "no lift-off found");
-		not_found(&ev->burnout, "no lift-off found");
-		not_found(&ev->apogee, "no lift-off found");
-		goto out;
-	}
+	c->one = NULL;
+	if (c->three)
+		return;
+	c->one = ah ? ah : ax;
+	ev->signal = ah ? "accel_high" : "ax";
+	memcpy(q, c->one, n * sizeof *q);
+	c->b0 = imufreq_median_finite(q, c->nb, scratch);
 	/*
-	 * Trace the rise back to the start's noise band first, so that the still segment
-	 * (0.25 s blocks going back from there) does not contain the start of the motion.
+	 * A simulation export's derived ax has no pad reaction: it is zero before
+	 * ignition, and the log may start with thrust already rising.
 	 */
+	const struct imufreq_channel_info *inf =
+		imufreq_series_info(c->s, ah ? IMUFREQ_CH_ACCEL_HIGH : IMUFREQ_CH_AX);
+	if (inf && strncmp(inf->column, "(Thrust", 7) == 0 && c->b0 > 0)
+		c->b0 = 0;
+}
+
+/*
+ * The still pad segment before the rise [pad_lo, pad_hi) and its level ref: the rise
+ * traced back to the start's noise band first (j0), so that the still segment (0.25 s
+ * blocks going back from there) does not contain the start of the motion. NaN ref when
+ * there is no still segment.
+ */
+static void still_segment(struct ev_ctx *c)
+{
+	const struct imufreq_events_params *pp = c->pp;
+	const double *q = c->q, *t = c->t;
+	size_t nb = c->nb, cross = c->cross;
 	double m0, sd0;
 	mean_std(q, 0, nb < cross ? nb : cross, &m0, &sd0);
 	double band0 = pp->noise_sigmas * sd0;
 	if (!(band0 > pp->noise_floor_mps2))
 		band0 = pp->noise_floor_mps2;
 	size_t j0 = cross;
-	while (j0 > 0 && isfinite(q[j0 - 1]) && q[j0 - 1] - b0 > band0)
+	while (j0 > 0 && isfinite(q[j0 - 1]) && q[j0 - 1] - c->b0 > band0)
 		j0--;
+	c->j0 = j0;
 	size_t blk_hi = j0, pad_lo = j0, pad_hi = j0;
 	double ref = IMUFREQ_MISSING;
 	int skipped = 0;
@@ -348,47 +338,68 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		}
 		blk_hi = lo;
 	}
-	double pad_sd = pp->noise_floor_mps2;
-	if (isnan(ref)) {
+	c->pad_lo = pad_lo;
+	c->pad_hi = pad_hi;
+	c->ref = ref;
+}
+
+/* The pad event and its means (specific force, gyro rates), or, without a still segment,
+ * the samples before the rise for the rocket axis. */
+static void pad_means(struct ev_ctx *c)
+{
+	struct imufreq_flight_events *ev = c->ev;
+	const struct imufreq_events_params *pp = c->pp;
+	const double *ax = c->ax, *ay = c->ay, *az = c->az;
+	c->pad_sd = pp->noise_floor_mps2;
+	if (isnan(c->ref)) {
 		not_found(&ev->pad, "no still segment before lift-off");
-		/* The samples before the rise still give the rocket axis, if there are a few. */
-		pad_lo = 0;
-		pad_hi = j0;
-		ref = b0;
-		if (three && j0 >= 3) {
+		c->pad_lo = 0;
+		c->pad_hi = c->j0;
+		c->ref = c->b0;
+		if (c->three && c->j0 >= 3) {
 			double sd;
-			mean_std(ax, 0, j0, &ev->pad_accel_mps2[0], &sd);
-			mean_std(ay, 0, j0, &ev->pad_accel_mps2[1], &sd);
-			mean_std(az, 0, j0, &ev->pad_accel_mps2[2], &sd);
+			mean_std(ax, 0, c->j0, &ev->pad_accel_mps2[0], &sd);
+			mean_std(ay, 0, c->j0, &ev->pad_accel_mps2[1], &sd);
+			mean_std(az, 0, c->j0, &ev->pad_accel_mps2[2], &sd);
 		}
-	} else {
-		double m;
-		mean_std(q, pad_lo, pad_hi, &m, &pad_sd);
-		set_event(&ev->pad, t, pad_lo, "%s steady within %.2g m/s^2 (std) in %.3g s blocks",
-		          ev->signal, pp->still_tol_mps2, pp->still_block_s);
-		ev->pad_end_s = t[pad_hi - 1];
-		ev->pad_accel_std_mps2 = pad_sd;
-		if (three) {
-			double mx, my, mz, sd;
-			mean_std(ax, pad_lo, pad_hi, &mx, &sd);
-			mean_std(ay, pad_lo, pad_hi, &my, &sd);
-			mean_std(az, pad_lo, pad_hi, &mz, &sd);
-			ev->pad_accel_mps2[0] = mx;
-			ev->pad_accel_mps2[1] = my;
-			ev->pad_accel_mps2[2] = mz;
-		}
-		ev->pad_accel_norm_mps2 = ref;
-		static const enum imufreq_channel g[3] = {IMUFREQ_CH_GX, IMUFREQ_CH_GY, IMUFREQ_CH_GZ};
-		for (int k = 0; k < 3; k++) {
-			const double *gk = imufreq_series_data(s, g[k]);
-			double sd;
-			if (gk)
-				mean_std(gk, pad_lo, pad_hi, &ev->pad_gyro_rad_s[k], &sd);
-		}
+		return;
 	}
-	/* Specific force along the rocket axis. */
-	double level;
-	if (three && isfinite(ev->pad_accel_mps2[0])) {
+	size_t pad_lo = c->pad_lo, pad_hi = c->pad_hi;
+	double m;
+	mean_std(c->q, pad_lo, pad_hi, &m, &c->pad_sd);
+	set_event(&ev->pad, c->t, pad_lo, "%s steady within %.2g m/s^2 (std) in %.3g s blocks",
+	          ev->signal, pp->still_tol_mps2, pp->still_block_s);
+	ev->pad_end_s = c->t[pad_hi - 1];
+	ev->pad_accel_std_mps2 = c->pad_sd;
+	if (c->three) {
+		double mx, my, mz, sd;
+		mean_std(ax, pad_lo, pad_hi, &mx, &sd);
+		mean_std(ay, pad_lo, pad_hi, &my, &sd);
+		mean_std(az, pad_lo, pad_hi, &mz, &sd);
+		ev->pad_accel_mps2[0] = mx;
+		ev->pad_accel_mps2[1] = my;
+		ev->pad_accel_mps2[2] = mz;
+	}
+	ev->pad_accel_norm_mps2 = c->ref;
+	static const enum imufreq_channel g[3] = {IMUFREQ_CH_GX, IMUFREQ_CH_GY, IMUFREQ_CH_GZ};
+	for (int k = 0; k < 3; k++) {
+		const double *gk = imufreq_series_data(c->s, g[k]);
+		double sd;
+		if (gk)
+			mean_std(gk, pad_lo, pad_hi, &ev->pad_gyro_rad_s[k], &sd);
+	}
+}
+
+/* The specific force along the rocket axis (into q, whose detection signal is no longer
+ * needed) and its pad level, which it returns. */
+static double axial_force(struct ev_ctx *c)
+{
+	struct imufreq_flight_events *ev = c->ev;
+	const struct imufreq_events_params *pp = c->pp;
+	const double *ax = c->ax, *ay = c->ay, *az = c->az;
+	double *sf = c->q, level;
+	size_t n = c->n;
+	if (c->three && isfinite(ev->pad_accel_mps2[0])) {
 		double *u = ev->pad_accel_mps2, nu = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
 		for (size_t i = 0; i < n; i++)
 			sf[i] = (ax[i] * u[0] + ay[i] * u[1] + az[i] * u[2]) / nu;
@@ -402,30 +413,39 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		}
 		level = nu;
 		double sd;
-		mean_std(sf, pad_lo, pad_hi, &level, &sd);
-		pad_sd = sd;
-	} else if (three) {
-		/* No pad: |a| is the best axial proxy during boost (sf is q). */
-		level = b0;
-	} else {
-		const struct imufreq_channel_info *inf =
-			imufreq_series_info(s, ah ? IMUFREQ_CH_ACCEL_HIGH : IMUFREQ_CH_AX);
-		int derived = inf && strncmp(inf->column, "(Thrust", 7) == 0;
-		double add = 0;
-		if (!derived && !(ref > 0.5 * G0 && ref < 1.5 * G0)) {
-			add = G0 - ref;
-			note(ev, "%s reads %.3g m/s^2 on the pad: taken as gravity-removed (1 g added "
-			     "for the specific force).", ev->signal, ref);
-		}
-		for (size_t i = 0; i < n; i++)
-			sf[i] = one[i] + add;
-		level = ref + add;
+		mean_std(sf, c->pad_lo, c->pad_hi, &level, &sd);
+		c->pad_sd = sd;
+		return level;
 	}
-	double band = pp->noise_sigmas * pad_sd;
+	if (c->three) /* No pad: |a| is the best axial proxy during boost (sf is q). */
+		return c->b0;
+	const struct imufreq_channel_info *inf =
+		imufreq_series_info(c->s, c->ah ? IMUFREQ_CH_ACCEL_HIGH : IMUFREQ_CH_AX);
+	int derived = inf && strncmp(inf->column, "(Thrust", 7) == 0;
+	double add = 0, ref = c->ref;
+	if (!derived && !(ref > 0.5 * G0 && ref < 1.5 * G0)) {
+		add = G0 - ref;
+		note(ev, "%s reads %.3g m/s^2 on the pad: taken as gravity-removed (1 g added "
+		     "for the specific force).", ev->signal, ref);
+	}
+	for (size_t i = 0; i < n; i++)
+		sf[i] = c->one[i] + add;
+	return ref + add;
+}
+
+/* Lift-off (first motion: the rise traced back to the pad's noise band), burnout and
+ * apogee from the axial specific force sf at the given pad level. */
+static void flight_events(struct ev_ctx *c, double level)
+{
+	struct imufreq_flight_events *ev = c->ev;
+	const struct imufreq_events_params *pp = c->pp;
+	const double *sf = c->q, *t = c->t;
+	size_t n = c->n, cross = c->cross;
+	double band = pp->noise_sigmas * c->pad_sd;
 	if (!(band > pp->noise_floor_mps2))
 		band = pp->noise_floor_mps2;
 	size_t j = cross;
-	while (j > pad_lo && j > 0 && isfinite(sf[j - 1]) && sf[j - 1] - level > band)
+	while (j > c->pad_lo && j > 0 && isfinite(sf[j - 1]) && sf[j - 1] - level > band)
 		j--;
 	set_event(&ev->liftoff, t, j, "axial specific force rose %.3g m/s^2 above the pad level "
 	          "for %.3g s at t = %.6g s; first motion traced back to the %.2g m/s^2 noise band",
@@ -436,11 +456,72 @@ int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_ev
 		          "thrust) for %.3g s", pp->burnout_hold_s);
 	else
 		not_found(&ev->burnout, "axial specific force never turned negative after lift-off");
-	find_apogee(s, t, sf, n, j, burn < n ? burn : j, ev);
+	find_apogee(c->s, t, sf, n, j, burn < n ? burn : j, ev);
 	if (ev->burnout.found && ev->apogee.found && ev->apogee.t_s < ev->burnout.t_s)
 		note(ev, "Apogee guess precedes burnout: check the barometer and the axes.");
-out:
-	free(q);
+}
+
+int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_events_params *pp,
+                         struct imufreq_flight_events *ev, struct imufreq_error *err)
+{
+	struct imufreq_events_params def;
+	if (!pp) {
+		imufreq_events_params_init(&def);
+		pp = &def;
+	}
+	events_reset(ev);
+	struct ev_ctx c = {
+		.s = s, .pp = pp, .ev = ev,
+		.n = imufreq_series_rows(s),
+		.t = imufreq_series_time(s),
+		.ax = imufreq_series_data(s, IMUFREQ_CH_AX),
+		.ay = imufreq_series_data(s, IMUFREQ_CH_AY),
+		.az = imufreq_series_data(s, IMUFREQ_CH_AZ),
+		.ah = imufreq_series_data(s, IMUFREQ_CH_ACCEL_HIGH),
+	};
+	size_t n = c.n;
+	if (!c.ax && !c.ah)
+		return imufreq_error_set(err, IMUFREQ_ENODATA,
+		                         "%s: no acceleration to find the flight events from",
+		                         imufreq_series_source(s));
+	if (n < 10)
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s: %zu rows are too few to find "
+		                         "flight events", imufreq_series_source(s), n);
+	c.three = c.ax && c.ay && c.az;
+	c.nb = row_at(c.t, n, 0, c.t[0] + pp->baseline_s);
+	if (c.nb < 5)
+		c.nb = n < 5 ? n : 5;
+	/*
+	 * The detection signal q is needed only until the axial specific force sf is formed
+	 * from it or from the channels, so sf takes q's place (two arrays of a whole log fewer
+	 * to allocate); the scratch array serves the baseline median of the first nb rows.
+	 */
+	c.q = malloc(n * sizeof *c.q);
+	double *scratch = malloc(c.nb * sizeof *scratch);
+	if (!c.q || !scratch) {
+		free(c.q);
+		free(scratch);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	imufreq_mem_hint_huge(c.q, n * sizeof *c.q);
+	detection_signal(&c, scratch);
+	c.cross = sustained_above(c.t, c.q, n, 0, c.b0 + pp->liftoff_accel_mps2,
+	                          pp->liftoff_hold_s, 0);
+	if (c.cross >= n) {
+		char why[200];
+		snprintf(why, sizeof why, "%s never rose %.3g m/s^2 above its starting level "
+		         "%.4g m/s^2 for %.3g s", ev->signal, pp->liftoff_accel_mps2, c.b0,
+		         pp->liftoff_hold_s);
+		not_found(&ev->liftoff, why);
+		not_found(&ev->pad, "no lift-off found");
+		not_found(&ev->burnout, "no lift-off found");
+		not_found(&ev->apogee, "no lift-off found");
+	} else {
+		still_segment(&c);
+		pad_means(&c);
+		flight_events(&c, axial_force(&c));
+	}
+	free(c.q);
 	free(scratch);
-	return rc;
+	return IMUFREQ_OK;
 }
