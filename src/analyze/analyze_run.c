@@ -320,7 +320,6 @@ static int finite_segments(const double *re, const double *im, size_t n,
 	return IMUFREQ_OK;
 }
 
-/* Copy a tracker point into the analysis' own frame record. */
 /*
  * The reassigned time of each valid frame's peak (analyze.h t_centroid_s): the frame
  * detrended as the STFT did (mean or line), X_h = sum x_k h_k e^{-i w t_k} and X_th the
@@ -395,6 +394,7 @@ static void reassign_times(struct imufreq_analysis *a, const double *h, const si
 	}
 }
 
+/* Copy a tracker point into the analysis' own frame record. */
 static void from_track(const struct imufreq_track_point *t, struct imufreq_analysis_point *o)
 {
 	o->t_s = t->t_s;
@@ -526,15 +526,18 @@ static void release_spectral(struct imufreq_analysis *a)
 	a->n_unresolved = 0;
 }
 
-static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
-                    struct imufreq_error *err)
+/*
+ * The analysed rows [i0, i0 + n) and the STFT's window, hop and band (a->window_len, hop,
+ * band_lo_hz, search_lo_hz, band_hi_hz) for window o->window_s.
+ */
+static size_t spectral_span(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                            size_t *i0_out)
 {
 	const struct imufreq_prepared *p = &a->prep;
 	size_t i0 = imufreq_prepare_row_at(p, a->t_from_s);
 	size_t i1 = imufreq_prepare_row_at(p, a->t_to_s) + 1;
 	if (i1 > a->est.i1)
 		i1 = a->est.i1;
-	size_t n = i1 > i0 ? i1 - i0 : 0;
 	double fs = p->rate_hz;
 	a->window_s = o->window_s;
 	a->window_len = (size_t)lround(o->window_s * fs);
@@ -555,30 +558,183 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	a->band_lo_hz = fmax(o->band_lo_hz, o->min_cycles / o->window_s);
 	a->search_lo_hz = fmin(o->band_lo_hz, ANALYZE_HALF_BIN / o->window_s);
 	a->band_hi_hz = fmin(o->band_hi_hz, ANALYZE_BAND_HI_RATE * fs);
+	*i0_out = i0;
+	return i1 > i0 ? i1 - i0 : 0;
+}
+
+/*
+ * The STFT's options (so) and the per-frame detrend (returned; a->detrend_name). Auto:
+ * the mean. A least-squares line takes a phase-dependent part of an oscillation of a few
+ * periods per window with it (real signal: -4 % at 2.2 periods, imufreq(1) --detrend;
+ * complex signal: 3-9 % low near two periods on the benchmark), the mean almost none,
+ * and the trend's leakage stays below the resolution floor (min_cycles), where it is
+ * rejected.
+ */
+static int spectral_stft_options(struct imufreq_analysis *a,
+                                 const struct imufreq_analyze_options *o,
+                                 struct imufreq_stft_options *so)
+{
+	imufreq_stft_options_init(so);
+	so->fs_hz = a->prep.rate_hz;
+	so->window_len = a->window_len;
+	so->hop = a->hop;
+	so->window = (enum imufreq_window)o->window;
+	so->zero_pad = o->zero_pad;
+	int dtr = o->detrend >= 0 ? o->detrend : IMUFREQ_DETREND_MEAN;
+	so->detrend = (enum imufreq_detrend)dtr;
+	a->detrend_name = dtr == IMUFREQ_DETREND_LINEAR ? "linear" :
+	                  dtr == IMUFREQ_DETREND_NONE ? "none" : "mean";
+	so->complex_input = a->complex_signal;
+	so->f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
+	so->f_max_hz = a->band_hi_hz;
+	return dtr;
+}
+
+/* The per-frame arrays for nalloc frames (the tracks, p, omega_n, P, its sigma, the
+ * pitch frequency); ENOMEM. */
+static int spectral_alloc_frames(struct imufreq_analysis *a, size_t nalloc,
+                                 struct imufreq_error *err)
+{
+	for (size_t m = 0; m < a->n_modes; m++) {
+		a->track[m] = calloc(nalloc, sizeof *a->track[m]);
+		if (!a->track[m])
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	a->p_frame = malloc(nalloc * sizeof(double));
+	a->omega_n = malloc(nalloc * sizeof(double));
+	a->gyro_p = malloc(nalloc * sizeof(double));
+	a->sigma_omega_n = malloc(nalloc * sizeof(double));
+	a->omega_pitch = malloc(nalloc * sizeof(double));
+	if (!a->p_frame || !a->omega_n || !a->gyro_p || !a->sigma_omega_n || !a->omega_pitch)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	return IMUFREQ_OK;
+}
+
+/* Complex signal: the two modes tracked together over both tables. xi_nr is already in
+ * the non-rolling frame: no roll-rate shift (track.h). */
+static int spectral_track_two(struct imufreq_analysis *a, struct peak_blocks *pb,
+                              struct imufreq_track_options *to, size_t nalloc,
+                              struct imufreq_error *err)
+{
+	a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
+	             "positive and negative frequency";
+	to->resolve_hz = a->band_lo_hz;
+	to->leak_db = ANALYZE_LEAK_DB;
+	struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
+	if (!tm)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	int rc = imufreq_track_two_mode_tables(pb->pt[0], pb->pt[1], to, NULL, tm, err);
+	for (size_t f = 0; f < pb->frames && !rc; f++) {
+		from_track(&tm[f].pos, &a->track[0][f]);
+		from_track(&tm[f].neg, &a->track[1][f]);
+		a->omega_n[f] = tm[f].ok ? tm[f].omega_n : IMUFREQ_MISSING;
+		a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : IMUFREQ_MISSING;
+		a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : IMUFREQ_MISSING;
+		a->n_unresolved += tm[f].unresolved && tm[f].pos.flag != IMUFREQ_TRACK_OK &&
+		                   tm[f].neg.flag != IMUFREQ_TRACK_OK;
+	}
+	free(tm);
+	return rc;
+}
+
+/* Real signal: one ridge, after the resolution floor has dropped what lies below it and
+ * what is only its leakage (ANALYZE_LEAK_DB; peak.h imufreq_peak_table_resolve). */
+static int spectral_track_one(struct imufreq_analysis *a, struct peak_blocks *pb,
+                              const struct imufreq_track_options *to, size_t nalloc,
+                              struct imufreq_error *err)
+{
+	a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
+	struct imufreq_peak_table *pt = pb->pt[0];
+	a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, ANALYZE_LEAK_DB);
+	struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
+	if (!tr)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	int rc = imufreq_track_ridge(pt, to, tr, err);
+	for (size_t f = 0; f < pb->frames && !rc; f++) {
+		from_track(&tr[f], &a->track[0][f]);
+		a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
+	}
+	free(tr);
+	return rc;
+}
+
+/* Per frame: the mean roll rate over its window, what each line is (from its sign and
+ * the roll rate, analyze.h), and the pitch frequency the resonance compares |p| with. */
+static void spectral_label(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                           size_t i0, const size_t *starts)
+{
+	for (size_t f = 0; f < a->n_frames; f++) {
+		a->p_frame[f] = mean_span(a->est.p, i0 + starts[f], a->window_len);
+		for (size_t m = 0; m < a->n_modes; m++) {
+			struct imufreq_analysis_point *q = &a->track[m][f];
+			q->label = q->valid ? (int)imufreq_analyze_label(
+				q->freq_hz, a->p_frame[f], a->complex_signal,
+				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, ANALYZE_HALF_BIN / o->window_s) :
+				(int)IMUFREQ_MODE_NONE;
+		}
+		/* omega_n and P come from the two free modes, not from a line at p. */
+		if (a->complex_signal && isfinite(a->omega_n[f]) &&
+		    (a->track[0][f].label == IMUFREQ_MODE_ROLL_LINE ||
+		     a->track[1][f].label == IMUFREQ_MODE_ROLL_LINE))
+			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
+		/* Resonance compares |p| with the mode turning with the spin (p = omega_F,
+		 * refs/theory.md 2.2); a real signal's one line is the pitch frequency. */
+		size_t m = a->complex_signal && a->p_frame[f] < 0 ? 1 : 0;
+		/* Not a line sitting at the roll rate itself (trim): |p| against it says nothing. */
+		a->omega_pitch[f] = a->track[m][f].valid &&
+		                    a->track[m][f].label != IMUFREQ_MODE_ROLL_LINE ?
+		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : IMUFREQ_MISSING;
+	}
+}
+
+/*
+ * The analysed signal over [i0, i0 + n): a real signal that is an array already is read
+ * in place (*sre, no copy of the span); else it is made (with the trim taken out) into
+ * *re and *im (complex signal), which the caller frees.
+ */
+static int spectral_signal(const struct imufreq_analysis *a, size_t i0, size_t n,
+                           const double **sre, double **re, double **im,
+                           struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *arr = a->complex_signal ? NULL :
+	                    imufreq_analyze_signal_data(p, &a->est, a->signal);
+	*re = *im = NULL;
+	*sre = arr ? arr + i0 : NULL;
+	if (arr)
+		return IMUFREQ_OK;
+	*re = malloc(n * sizeof **re);
+	*im = a->complex_signal ? malloc(n * sizeof **im) : NULL;
+	if (!*re || (a->complex_signal && !*im)) {
+		free(*re);
+		free(*im);
+		*re = *im = NULL;
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	imufreq_mem_hint_huge(*re, n * sizeof **re);
+	imufreq_mem_hint_huge(*im, *im ? n * sizeof **im : 0);
+	*sre = *re;
+	return imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i0 + n, a->trim_rows, *re,
+	                                   *im, err);
+}
+
+/*
+ * The spectral stage: the STFT of the analysed signal in blocks, the peak tables, the
+ * tracks (one ridge, or the two modes of a complex signal), the reassigned times, the
+ * disturbed frames, the labels, and the roll resonance.
+ */
+static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                    struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	size_t i0, n = spectral_span(a, o, &i0);
 	if (a->window_len < 8 || n < a->window_len) {
 		return warn(a, err, "too short to analyse: %zu samples in the analysed span, the "
 		            "window needs %zu (--window)", n, a->window_len);
 	}
-	/* A real signal that is an array already is read in place (no copy of the span). */
-	const double *arr = a->complex_signal ? NULL :
-	                    imufreq_analyze_signal_data(p, &a->est, a->signal);
-	double *re = NULL, *im = NULL;
-	const double *sre = arr ? arr + i0 : NULL;
-	int rc = IMUFREQ_OK;
-	if (!arr) {
-		re = malloc(n * sizeof *re);
-		im = a->complex_signal ? malloc(n * sizeof *im) : NULL;
-		if (!re || (a->complex_signal && !im)) {
-			free(re);
-			free(im);
-			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-		}
-		imufreq_mem_hint_huge(re, n * sizeof *re);
-		imufreq_mem_hint_huge(im, im ? n * sizeof *im : 0);
-		rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
-		                                 im, err);
-		sre = re;
-	}
+	const double *sre;
+	double *re, *im;
+	int rc = spectral_signal(a, i0, n, &sre, &re, &im, err);
 	struct imufreq_stft_segment *seg = NULL;
 	size_t nseg = 0;
 	struct imufreq_stft *st = NULL;
@@ -590,26 +746,7 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		goto out;
 	}
 	struct imufreq_stft_options so;
-	imufreq_stft_options_init(&so);
-	so.fs_hz = fs;
-	so.window_len = a->window_len;
-	so.hop = a->hop;
-	so.window = (enum imufreq_window)o->window;
-	so.zero_pad = o->zero_pad;
-	/*
-	 * Auto: the mean. A least-squares line takes a phase-dependent part of an
-	 * oscillation of a few periods per window with it (real signal: -4 % at 2.2 periods,
-	 * imufreq(1) --detrend; complex signal: 3-9 % low near two periods on the benchmark),
-	 * the mean almost none, and the trend's leakage stays below the resolution floor
-	 * (min_cycles), where it is rejected.
-	 */
-	int dtr = o->detrend >= 0 ? o->detrend : IMUFREQ_DETREND_MEAN;
-	so.detrend = (enum imufreq_detrend)dtr;
-	a->detrend_name = dtr == IMUFREQ_DETREND_LINEAR ? "linear" :
-	                  dtr == IMUFREQ_DETREND_NONE ? "none" : "mean";
-	so.complex_input = a->complex_signal;
-	so.f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
-	so.f_max_hz = a->band_hi_hz;
+	int dtr = spectral_stft_options(a, o, &so);
 	/* Peaks from search_lo_hz; below the resolution floor they are dropped with their
 	 * leakage after the tables are made (imufreq_peak_table_resolve, and for the
 	 * complex signal imufreq_track_two_mode_tables with resolve_hz). */
@@ -641,99 +778,21 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	imufreq_track_options_init(&to);
 	to.min_pfr_db = o->min_pfr_db;
 	to.jump_cost_db_per_hz = o->jump_cost_db_per_hz;
-	size_t nf = pb.frames;
-	size_t nalloc = nf ? nf : 1;
-	a->n_frames = nf;
+	size_t nalloc = pb.frames ? pb.frames : 1;
+	a->n_frames = pb.frames;
 	a->n_modes = a->complex_signal ? 2 : 1;
-	for (size_t m = 0; m < a->n_modes; m++) {
-		a->track[m] = calloc(nalloc, sizeof *a->track[m]);
-		if (!a->track[m]) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-	}
-	a->p_frame = malloc(nalloc * sizeof(double));
-	a->omega_n = malloc(nalloc * sizeof(double));
-	a->gyro_p = malloc(nalloc * sizeof(double));
-	a->sigma_omega_n = malloc(nalloc * sizeof(double));
-	a->omega_pitch = malloc(nalloc * sizeof(double));
-	if (!a->p_frame || !a->omega_n || !a->gyro_p || !a->sigma_omega_n || !a->omega_pitch) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	if ((rc = spectral_alloc_frames(a, nalloc, err)))
 		goto out;
-	}
+	rc = a->complex_signal ? spectral_track_two(a, &pb, &to, nalloc, err) :
+	     spectral_track_one(a, &pb, &to, nalloc, err);
+	if (rc)
+		goto out;
 	const double *ft = imufreq_peak_table_times(pb.pt[0]);
-	const size_t *starts = pb.starts;
-	if (a->complex_signal) {
-		/* xi_nr is already in the non-rolling frame: no roll-rate shift (track.h). */
-		a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
-		             "positive and negative frequency";
-		to.resolve_hz = a->band_lo_hz;
-		to.leak_db = ANALYZE_LEAK_DB;
-		struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
-		if (!tm) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-		rc = imufreq_track_two_mode_tables(pb.pt[0], pb.pt[1], &to, NULL, tm, err);
-		for (size_t f = 0; f < nf && !rc; f++) {
-			from_track(&tm[f].pos, &a->track[0][f]);
-			from_track(&tm[f].neg, &a->track[1][f]);
-			a->omega_n[f] = tm[f].ok ? tm[f].omega_n : IMUFREQ_MISSING;
-			a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : IMUFREQ_MISSING;
-			a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : IMUFREQ_MISSING;
-			a->n_unresolved += tm[f].unresolved && tm[f].pos.flag != IMUFREQ_TRACK_OK &&
-			                   tm[f].neg.flag != IMUFREQ_TRACK_OK;
-		}
-		free(tm);
-		if (rc)
-			goto out;
-	} else {
-		a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
-		/* The resolution floor: what lies below it and what is only its leakage
-		 * (ANALYZE_LEAK_DB) is dropped (peak.h imufreq_peak_table_resolve). */
-		struct imufreq_peak_table *pt = pb.pt[0];
-		a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, ANALYZE_LEAK_DB);
-		struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
-		if (!tr) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-		rc = imufreq_track_ridge(pt, &to, tr, err);
-		for (size_t f = 0; f < nf && !rc; f++) {
-			from_track(&tr[f], &a->track[0][f]);
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
-		}
-		free(tr);
-		if (rc)
-			goto out;
-	}
-	reassign_times(a, imufreq_stft_window(st), starts, ft, sre, im, t + i0, dtr);
-	mark_disturbed(a, t, i0, starts);
-	for (size_t f = 0; f < nf; f++) {
-		a->p_frame[f] = mean_span(a->est.p, i0 + starts[f], a->window_len);
-		/* What each line is, from its sign and the measured roll rate (analyze.h). */
-		for (size_t m = 0; m < a->n_modes; m++) {
-			struct imufreq_analysis_point *q = &a->track[m][f];
-			q->label = q->valid ? (int)imufreq_analyze_label(
-				q->freq_hz, a->p_frame[f], a->complex_signal,
-				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, ANALYZE_HALF_BIN / o->window_s) :
-				(int)IMUFREQ_MODE_NONE;
-		}
-		/* omega_n and P come from the two free modes, not from a line at p. */
-		if (a->complex_signal && isfinite(a->omega_n[f]) &&
-		    (a->track[0][f].label == IMUFREQ_MODE_ROLL_LINE ||
-		     a->track[1][f].label == IMUFREQ_MODE_ROLL_LINE))
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
-		/* Resonance compares |p| with the mode turning with the spin (p = omega_F,
-		 * refs/theory.md 2.2); a real signal's one line is the pitch frequency. */
-		size_t m = a->complex_signal && a->p_frame[f] < 0 ? 1 : 0;
-		/* Not a line sitting at the roll rate itself (trim): |p| against it says nothing. */
-		a->omega_pitch[f] = a->track[m][f].valid &&
-		                    a->track[m][f].label != IMUFREQ_MODE_ROLL_LINE ?
-		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : IMUFREQ_MISSING;
-	}
-	rc = imufreq_analyze_resonance(ft, a->p_frame, a->omega_pitch, nf, o->resonance_tol,
-	                               o->hop_s, &a->res, &a->n_res, err);
+	reassign_times(a, imufreq_stft_window(st), pb.starts, ft, sre, im, t + i0, dtr);
+	mark_disturbed(a, t, i0, pb.starts);
+	spectral_label(a, o, i0, pb.starts);
+	rc = imufreq_analyze_resonance(ft, a->p_frame, a->omega_pitch, pb.frames,
+	                               o->resonance_tol, o->hop_s, &a->res, &a->n_res, err);
 	a->stage_s[3] = now_s() - t0;
 out:
 	peak_blocks_release(&pb);
