@@ -1010,10 +1010,231 @@ static double adiabatic_exponent(enum imufreq_signal s)
 	}
 }
 
+/* One fit's samples (fits()): the decimated signal at re + j0 (and im + j0), nd samples
+ * of dec rows each from row i0 + j0, and their RMS about the mean. */
+struct fit_samples {
+	double *re, *im;           /* the workspace (cap rows) */
+	size_t cap;
+	size_t i0, j0, nd, dec;
+	double data_rms;
+};
+
+/* A fit with no numbers (yet) for disturbance d. */
+static void fit_init(struct imufreq_fit *f, const struct imufreq_disturbance *d)
+{
+	f->dist = *d;
+	f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = IMUFREQ_MISSING;
+	f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
+	f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
+	f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
+}
+
+/*
+ * The samples of fit f over rows [i0, i1): the analysed signal (trim taken out), its
+ * first stretch of defined samples (f->t0_s, t1_s follow it), decimated
+ * (FIT_SAMPLES_PER_CYCLE; a 200 Hz log is fitted at that rate undecimated), and its RMS
+ * about the mean per real component (as the fit's residual). Returns 1 when there are
+ * enough, else 0: f->reason says why, or *rc is the failure's status.
+ */
+static int fit_samples(const struct imufreq_analysis *a, struct imufreq_fit *f, size_t i0,
+                       size_t i1, struct fit_samples *fs, int *rc, struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *t = imufreq_series_time(p->uniform);
+	double *re = fs->re, *im = fs->im;
+	*rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
+	                                  a->complex_signal ? im : NULL, err);
+	if (*rc)
+		return 0;
+	size_t j0 = 0, n = i1 - i0;
+	while (j0 < n && !(isfinite(re[j0]) && (!a->complex_signal || isfinite(im[j0]))))
+		j0++;
+	size_t j1 = j0;
+	while (j1 < n && isfinite(re[j1]) && (!a->complex_signal || isfinite(im[j1])))
+		j1++;
+	f->t0_s = t[i0 + (j0 < n ? j0 : 0)];
+	f->t1_s = t[i0 + (j1 > 0 ? j1 - 1 : 0)];
+	if (j1 < j0 + FIT_MIN_SAMPLES) {
+		snprintf(f->reason, sizeof f->reason, "fewer than %d defined samples after the "
+		         "disturbance (%s masked below the minimum airspeed?)", FIT_MIN_SAMPLES,
+		         imufreq_signal_name(a->signal));
+		return 0;
+	}
+	size_t dec = (size_t)floor(p->rate_hz / (FIT_SAMPLES_PER_CYCLE * a->band_hi_hz));
+	if (dec < 1)
+		dec = 1;
+	size_t nd = (j1 - j0) / dec;
+	if (nd < FIT_MIN_SAMPLES) {
+		dec = (j1 - j0) / FIT_MIN_SAMPLES;
+		if (dec < 1)
+			dec = 1;
+		nd = (j1 - j0) / dec;
+	}
+	for (size_t q = 0; q < nd && dec > 1; q++) {
+		double sr = 0, si = 0;
+		for (size_t u = 0; u < dec; u++) {
+			sr += re[j0 + q * dec + u];
+			if (a->complex_signal)
+				si += im[j0 + q * dec + u];
+		}
+		re[j0 + q] = sr / (double)dec;
+		if (a->complex_signal)
+			im[j0 + q] = si / (double)dec;
+	}
+	double mr = 0, mi = 0, ss = 0;
+	for (size_t q = 0; q < nd; q++) {
+		mr += re[j0 + q];
+		if (a->complex_signal)
+			mi += im[j0 + q];
+	}
+	mr /= (double)nd;
+	mi /= (double)nd;
+	for (size_t q = 0; q < nd; q++) {
+		ss += gsl_pow_2(re[j0 + q] - mr);
+		if (a->complex_signal)
+			ss += gsl_pow_2(im[j0 + q] - mi);
+	}
+	fs->i0 = i0;
+	fs->j0 = j0;
+	fs->nd = nd;
+	fs->dec = dec;
+	fs->data_rms = sqrt(ss / (double)(a->complex_signal ? 2 * nd : nd));
+	return 1;
+}
+
+/*
+ * The strongest mode of r inside the analysis band that passes the validity tests (a
+ * forced transient may be stronger than the free oscillation that follows it); the reason
+ * reported is the strongest in-band mode's. r.n_modes when none (f->reason says why);
+ * *n_in receives the count of in-band modes looked at.
+ */
+static size_t fit_pick_mode(const struct imufreq_analysis *a,
+                            const struct imufreq_analyze_options *o, struct imufreq_fit *f,
+                            const struct imufreq_dampfit_result *r,
+                            const struct fit_samples *fs, double ftr, size_t *n_in_out)
+{
+	size_t best = r->n_modes, n_in = 0;
+	double span = (double)fs->nd * (double)fs->dec / a->prep.rate_hz;
+	char why[sizeof f->reason];
+	for (size_t m = 0; m < r->n_modes && best == r->n_modes; m++) {
+		const struct imufreq_damped_mode *dm = &r->mode[m];
+		double af = fabs(dm->freq_hz);
+		/* the band as given: a 2 s fit resolves what the STFT's floor cannot */
+		if (!(af >= o->band_lo_hz && af <= a->band_hi_hz))
+			continue;
+		double ftr_s = a->complex_signal ? track_freq_near(a, f->t0_s, f->t1_s,
+		                                                   dm->freq_hz > 0 ? 1 : -1) : ftr;
+		/* below the STFT's resolution floor the track cannot confirm the fit */
+		if (af < a->band_lo_hz)
+			ftr_s = IMUFREQ_MISSING;
+		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why))
+			best = m;
+		else if (!n_in)
+			memcpy(f->reason, why, sizeof why);
+		n_in++;
+	}
+	if (!n_in)
+		snprintf(f->reason, sizeof f->reason, "the fitted modes lie outside the band "
+		         "%.3g to %.3g Hz", o->band_lo_hz, a->band_hi_hz);
+	*n_in_out = n_in;
+	return best;
+}
+
+/*
+ * Constant parameters: a free response of one mode decays with the same frequency and
+ * damping in the window's second half. A forced response, a transient at the window's end
+ * or a frequency changing fast (boost) does not. Refit the second half; reject only on a
+ * definite disagreement (its mode near the same frequency, FIT_HALF_REL_OMEGA_N and
+ * FIT_HALF_REL_ZETA); a second half lost in the noise proves nothing. Returns 1 (with
+ * f->reason) when rejected.
+ */
+static int fit_second_half(const struct imufreq_analysis *a, struct imufreq_fit *f,
+                           const struct imufreq_dampfit_result *r,
+                           const struct imufreq_damped_mode *dm, const struct fit_samples *fs,
+                           const struct imufreq_dampfit_options *dopt)
+{
+	size_t nd = fs->nd, h = nd / 2, j0 = fs->j0;
+	double rate = a->prep.rate_hz / (double)fs->dec;
+	struct imufreq_dampfit_result r2;
+	if (!(nd - h >= FIT_MIN_SAMPLES &&
+	      imufreq_dampfit(fs->re + j0 + h, a->complex_signal ? fs->im + j0 + h : NULL, nd - h,
+	                      rate, dopt, &r2, NULL) == IMUFREQ_OK))
+		return 0;
+	const struct imufreq_damped_mode *m2 = NULL;
+	for (size_t m = 0; m < r2.n_modes; m++)
+		if (r2.mode[m].freq_hz * dm->freq_hz > 0 &&
+		    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < FIT_SAME_LINE_REL &&
+		    (!m2 || r2.mode[m].rms > m2->rms))
+			m2 = &r2.mode[m];
+	if (!m2)
+		return 0;
+	double sw = hypot(isfinite(dm->sd_omega_n) ? dm->sd_omega_n : 0,
+	                  isfinite(m2->sd_omega_n) ? m2->sd_omega_n : 0);
+	double sz = hypot(isfinite(dm->sd_zeta) ? dm->sd_zeta : 0,
+	                  isfinite(m2->sd_zeta) ? m2->sd_zeta : 0);
+	/* omega_n where the second half's parameters refer to (the fitted drift carries it
+	 * there; zeta stays constant) */
+	double dt = (double)h / (a->prep.rate_hz / (double)fs->dec) + r2.t_ref_s - r->t_ref_s;
+	double wn_exp = dm->omega_n * (1 + dm->drift * dt);
+	if (!(fabs(m2->omega_n - wn_exp) >
+	      FIT_HALF_REL_OMEGA_N * wn_exp + FIT_HALF_SIGMAS * sw ||
+	      fabs(m2->zeta - dm->zeta) >
+	      FIT_HALF_REL_ZETA * dm->zeta + FIT_HALF_SIGMAS * sz))
+		return 0;
+	snprintf(f->reason, sizeof f->reason,
+	         "rejected: not constant over the window (omega_n %.3g, "
+	         "zeta %.3g; second half %.3g, %.3g): forced, chirping or "
+	         "cut by a transient", dm->omega_n, dm->zeta,
+	         m2->omega_n, m2->zeta);
+	return 1;
+}
+
+/* The accepted fit's numbers: mode best of r, and the second mode's frequency and
+ * damping. */
+static void fit_store(struct imufreq_fit *f, const struct imufreq_dampfit_result *r,
+                      size_t best, enum imufreq_signal signal)
+{
+	const struct imufreq_damped_mode *dm = &r->mode[best];
+	f->ok = 1;
+	f->freq_hz = dm->freq_hz;
+	f->freq_sigma_hz = dm->sd_freq_hz;
+	f->omega_n_rad_s = dm->omega_n;
+	f->omega_n_sigma_rad_s = dm->sd_omega_n;
+	f->zeta = dm->zeta;
+	f->zeta_sigma = dm->sd_zeta;
+	f->amplitude = dm->amplitude;
+	if (r->drift_fitted) {
+		f->drift_per_s = dm->drift;
+		f->drift_sigma_per_s = dm->sd_drift;
+		/*
+		 * The envelope of a slowly varying oscillator is not e^{-int zeta w} alone: the
+		 * adiabatic invariant (WKB: x'' + c x' + w^2 x = 0 has x ~ w^{-1/2} e^{-int c/2}
+		 * cos int w) scales an angle's amplitude by w^{-1/2}, a rate's (~ d angle / dt) by
+		 * w^{1/2}, a lateral specific force's (~ N_alpha alpha, N_alpha ~ qbar ~ w^2) by
+		 * w^{3/2}. The fitted decay is sigma_env = zeta w_n - gamma rho (rho = w'/w);
+		 * zeta is the damping ratio of the instantaneous system (the theory's), so
+		 * gamma rho goes back in. Measured in bench/accuracy.py: the rate signal's zeta
+		 * 3-7 % high at 18-26 s (rho -0.085/s) without it.
+		 */
+		double gamma = adiabatic_exponent(signal);
+		double sg = dm->sigma + gamma * dm->drift;
+		double wn = hypot(sg, dm->omega);
+		f->omega_n_rad_s = wn;
+		f->zeta = sg / wn;
+		f->zeta_sigma = hypot(dm->sd_zeta, gamma * dm->sd_drift / wn);
+	}
+	for (size_t m = 0; m < r->n_modes; m++)
+		if (m != best) {
+			f->freq2_hz = r->mode[m].freq_hz;
+			f->zeta2 = r->mode[m].zeta;
+			break;
+		}
+}
+
 /*
  * A damped-oscillation fit (imufreq/dampfit.h, matrix pencil + NLS) of the analysed signal
- * after each disturbance: from FIT_START_AFTER_S after it to fit_window_s, or to the next disturbance
- * or the end of the span, over the first stretch of defined samples; at most
+ * after each disturbance: from FIT_START_AFTER_S after it to fit_window_s, or to the next
+ * disturbance or the end of the span, over the first stretch of defined samples; at most
  * fit_max_cycles cycles of the tracked frequency (more adds cost, and frequency drift,
  * not information about one decay). The detected time of an impulse is the strongest
  * edge of its pulse, often the onset: the fit starts where the free response does
@@ -1040,11 +1261,13 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	 * thrust tail lasts tenths of a second); samples are taken back while they raise the
 	 * common tail's residual by at most 1 % of its energy (dampfit.h). */
 	const double free_start_max = 0.3, free_start_tol = 0.01;
-	size_t cap = (size_t)ceil(o->fit_window_s * p->rate_hz) + 2;
-	double *re = malloc(cap * sizeof *re), *im = malloc(cap * sizeof *im);
-	if (!re || !im) {
-		free(re);
-		free(im);
+	struct fit_samples fs = {0};
+	fs.cap = (size_t)ceil(o->fit_window_s * p->rate_hz) + 2;
+	fs.re = malloc(fs.cap * sizeof *fs.re);
+	fs.im = malloc(fs.cap * sizeof *fs.im);
+	if (!fs.re || !fs.im) {
+		free(fs.re);
+		free(fs.im);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
 	struct imufreq_dampfit_options dopt;
@@ -1054,11 +1277,7 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	int rc = IMUFREQ_OK;
 	for (size_t k = 0; k < a->n_dist && !rc; k++) {
 		struct imufreq_fit *f = &a->fits[a->n_fits++];
-		f->dist = a->dist[k];
-		f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = IMUFREQ_MISSING;
-		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
-		f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
-		f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
+		fit_init(f, &a->dist[k]);
 		double t0 = a->dist[k].t_s + FIT_START_AFTER_S;
 		double t1 = fmin(a->dist[k].t_s + o->fit_window_s, a->t_to_s);
 		if (k + 1 < a->n_dist)
@@ -1072,72 +1291,17 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		size_t i0 = imufreq_prepare_row_at(p, t0), i1 = imufreq_prepare_row_at(p, t1);
 		if (i1 > a->est.i1)
 			i1 = a->est.i1;
-		if (i1 <= i0 + 12 || i1 - i0 > cap) {
+		if (i1 <= i0 + 12 || i1 - i0 > fs.cap) {
 			snprintf(f->reason, sizeof f->reason, "window of %.3g s too short to fit", t1 - t0);
 			continue;
 		}
-		rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
-		                                 a->complex_signal ? im : NULL, err);
-		if (rc)
-			break;
-		/* The first stretch of defined samples. */
-		size_t j0 = 0, n = i1 - i0;
-		while (j0 < n && !(isfinite(re[j0]) && (!a->complex_signal || isfinite(im[j0]))))
-			j0++;
-		size_t j1 = j0;
-		while (j1 < n && isfinite(re[j1]) && (!a->complex_signal || isfinite(im[j1])))
-			j1++;
-		f->t0_s = t[i0 + (j0 < n ? j0 : 0)];
-		f->t1_s = t[i0 + (j1 > 0 ? j1 - 1 : 0)];
-		if (j1 < j0 + FIT_MIN_SAMPLES) {
-			snprintf(f->reason, sizeof f->reason, "fewer than %d defined samples after the "
-			         "disturbance (%s masked below the minimum airspeed?)", FIT_MIN_SAMPLES,
-			         imufreq_signal_name(a->signal));
+		if (!fit_samples(a, f, i0, i1, &fs, &rc, err))
 			continue;
-		}
-		/* Decimate (FIT_SAMPLES_PER_CYCLE; a 200 Hz log is fitted at that rate
-		 * undecimated). */
-		size_t dec = (size_t)floor(p->rate_hz / (FIT_SAMPLES_PER_CYCLE * a->band_hi_hz));
-		if (dec < 1)
-			dec = 1;
-		size_t nd = (j1 - j0) / dec;
-		if (nd < FIT_MIN_SAMPLES) {
-			dec = (j1 - j0) / FIT_MIN_SAMPLES;
-			if (dec < 1)
-				dec = 1;
-			nd = (j1 - j0) / dec;
-		}
-		for (size_t q = 0; q < nd && dec > 1; q++) {
-			double sr = 0, si = 0;
-			for (size_t u = 0; u < dec; u++) {
-				sr += re[j0 + q * dec + u];
-				if (a->complex_signal)
-					si += im[j0 + q * dec + u];
-			}
-			re[j0 + q] = sr / (double)dec;
-			if (a->complex_signal)
-				im[j0 + q] = si / (double)dec;
-		}
-		/* RMS about the mean, per real component (as the fit's residual). */
-		double mr = 0, mi = 0, ss = 0;
-		for (size_t q = 0; q < nd; q++) {
-			mr += re[j0 + q];
-			if (a->complex_signal)
-				mi += im[j0 + q];
-		}
-		mr /= (double)nd;
-		mi /= (double)nd;
-		for (size_t q = 0; q < nd; q++) {
-			ss += gsl_pow_2(re[j0 + q] - mr);
-			if (a->complex_signal)
-				ss += gsl_pow_2(im[j0 + q] - mi);
-		}
-		double data_rms = sqrt(ss / (double)(a->complex_signal ? 2 * nd : nd));
 		struct imufreq_dampfit_result r;
 		struct imufreq_error e2 = {0};
-		size_t skip = 0;
-		int frc = imufreq_dampfit_free_start(re + j0, a->complex_signal ? im + j0 : NULL, nd,
-		                                     p->rate_hz / (double)dec,
+		size_t skip = 0, j0 = fs.j0, nd = fs.nd;
+		int frc = imufreq_dampfit_free_start(fs.re + j0, a->complex_signal ? fs.im + j0 : NULL,
+		                                     nd, p->rate_hz / (double)fs.dec,
 		                                     (size_t)(free_start_max * (double)nd),
 		                                     free_start_tol, &dopt, &skip, &r, &e2);
 		if (frc == IMUFREQ_ENOMEM) {
@@ -1146,126 +1310,25 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		}
 		/* The fitted span starts at the free start the fit found. */
 		if (frc == IMUFREQ_OK)
-			f->t0_s = t[i0 + j0 + skip * dec];
+			f->t0_s = t[i0 + j0 + skip * fs.dec];
 		if (frc || r.n_modes == 0) {
 			snprintf(f->reason, sizeof f->reason, "no damped oscillation found: %.120s",
 			         e2.msg[0] ? e2.msg : "no oscillatory mode");
 			continue;
 		}
-		/*
-		 * The strongest mode inside the analysis band that passes the validity tests (a forced
-		 * transient may be stronger than the free oscillation that follows it); the
-		 * reason reported is the strongest in-band mode's.
-		 */
-		size_t best = r.n_modes, n_in = 0;
-		double span = (double)nd * (double)dec / p->rate_hz;
-		char why[sizeof f->reason];
-		for (size_t m = 0; m < r.n_modes && best == r.n_modes; m++) {
-			const struct imufreq_damped_mode *dm = &r.mode[m];
-			double af = fabs(dm->freq_hz);
-			/* the band as given: a 2 s fit resolves what the STFT's floor cannot */
-			if (!(af >= o->band_lo_hz && af <= a->band_hi_hz))
-				continue;
-			double ftr_s = a->complex_signal ? track_freq_near(a, f->t0_s, f->t1_s,
-			                                                   dm->freq_hz > 0 ? 1 : -1) : ftr;
-			/* below the STFT's resolution floor the track cannot confirm the fit */
-			if (af < a->band_lo_hz)
-				ftr_s = IMUFREQ_MISSING;
-			if (imufreq_analyze_fit_valid(dm, &r, span, data_rms, ftr_s, why, sizeof why))
-				best = m;
-			else if (!n_in)
-				memcpy(f->reason, why, sizeof why);
-			n_in++;
-		}
-		if (!n_in) {
-			snprintf(f->reason, sizeof f->reason, "the fitted modes lie outside the band "
-			         "%.3g to %.3g Hz", o->band_lo_hz, a->band_hi_hz);
+		size_t n_in, best = fit_pick_mode(a, o, f, &r, &fs, ftr, &n_in);
+		if (!n_in)
 			continue;
-		}
 		f->n_modes = r.n_modes;
 		if (best == r.n_modes)
 			continue;
 		f->reason[0] = 0;
-		const struct imufreq_damped_mode *dm = &r.mode[best];
-		/*
-		 * Constant parameters: a free response of one mode decays with the same
-		 * frequency and damping in the window's second half. A forced response, a
-		 * transient at the window's end or a frequency changing fast (boost) does not.
-		 * Refit the second half; reject only on a definite disagreement (its mode near
-		 * the same frequency, FIT_HALF_REL_OMEGA_N and FIT_HALF_REL_ZETA); a second
-		 * half lost in the noise proves nothing.
-		 */
-		size_t h = nd / 2;
-		struct imufreq_dampfit_result r2;
-		if (nd - h >= FIT_MIN_SAMPLES && imufreq_dampfit(re + j0 + h, a->complex_signal ? im + j0 + h : NULL,
-		                                    nd - h, p->rate_hz / (double)dec, &dopt, &r2,
-		                                    NULL) == IMUFREQ_OK) {
-			const struct imufreq_damped_mode *m2 = NULL;
-			for (size_t m = 0; m < r2.n_modes; m++)
-				if (r2.mode[m].freq_hz * dm->freq_hz > 0 &&
-				    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < FIT_SAME_LINE_REL &&
-				    (!m2 || r2.mode[m].rms > m2->rms))
-					m2 = &r2.mode[m];
-			if (m2) {
-				double sw = hypot(isfinite(dm->sd_omega_n) ? dm->sd_omega_n : 0,
-				                  isfinite(m2->sd_omega_n) ? m2->sd_omega_n : 0);
-				double sz = hypot(isfinite(dm->sd_zeta) ? dm->sd_zeta : 0,
-				                  isfinite(m2->sd_zeta) ? m2->sd_zeta : 0);
-				/* omega_n where the second half's parameters refer to (the
-				 * fitted drift carries it there; zeta stays constant) */
-				double dt = (double)h / (p->rate_hz / (double)dec) + r2.t_ref_s - r.t_ref_s;
-				double wn_exp = dm->omega_n * (1 + dm->drift * dt);
-				if (fabs(m2->omega_n - wn_exp) >
-				    FIT_HALF_REL_OMEGA_N * wn_exp + FIT_HALF_SIGMAS * sw ||
-				    fabs(m2->zeta - dm->zeta) >
-				    FIT_HALF_REL_ZETA * dm->zeta + FIT_HALF_SIGMAS * sz) {
-					snprintf(f->reason, sizeof f->reason,
-					         "rejected: not constant over the window (omega_n %.3g, "
-					         "zeta %.3g; second half %.3g, %.3g): forced, chirping or "
-					         "cut by a transient", dm->omega_n, dm->zeta,
-					         m2->omega_n, m2->zeta);
-					continue;
-				}
-			}
-		}
-		f->ok = 1;
-		f->freq_hz = dm->freq_hz;
-		f->freq_sigma_hz = dm->sd_freq_hz;
-		f->omega_n_rad_s = dm->omega_n;
-		f->omega_n_sigma_rad_s = dm->sd_omega_n;
-		f->zeta = dm->zeta;
-		f->zeta_sigma = dm->sd_zeta;
-		f->amplitude = dm->amplitude;
-		if (r.drift_fitted) {
-			f->drift_per_s = dm->drift;
-			f->drift_sigma_per_s = dm->sd_drift;
-			/*
-			 * The envelope of a slowly varying oscillator is not e^{-int zeta w}
-			 * alone: the adiabatic invariant (WKB: x'' + c x' + w^2 x = 0 has
-			 * x ~ w^{-1/2} e^{-int c/2} cos int w) scales an angle's amplitude by
-			 * w^{-1/2}, a rate's (~ d angle / dt) by w^{1/2}, a lateral specific
-			 * force's (~ N_alpha alpha, N_alpha ~ qbar ~ w^2) by w^{3/2}. The fitted
-			 * decay is sigma_env = zeta w_n - gamma rho (rho = w'/w); zeta is
-			 * the damping ratio of the instantaneous system (the theory's), so
-			 * gamma rho goes back in. Measured in bench/accuracy.py: the rate
-			 * signal's zeta 3-7 % high at 18-26 s (rho -0.085/s) without it.
-			 */
-			double gamma = adiabatic_exponent(a->signal);
-			double sg = dm->sigma + gamma * dm->drift;
-			double wn = hypot(sg, dm->omega);
-			f->omega_n_rad_s = wn;
-			f->zeta = sg / wn;
-			f->zeta_sigma = hypot(dm->sd_zeta, gamma * dm->sd_drift / wn);
-		}
-		for (size_t m = 0; m < r.n_modes; m++)
-			if (m != best) {
-				f->freq2_hz = r.mode[m].freq_hz;
-				f->zeta2 = r.mode[m].zeta;
-				break;
-			}
+		if (fit_second_half(a, f, &r, &r.mode[best], &fs, &dopt))
+			continue;
+		fit_store(f, &r, best, a->signal);
 	}
-	free(re);
-	free(im);
+	free(fs.re);
+	free(fs.im);
 	return rc;
 }
 
