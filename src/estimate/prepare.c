@@ -216,6 +216,141 @@ static int resample_channel(const double *t, const double *y, size_t a, size_t b
 	return IMUFREQ_OK;
 }
 
+/*
+ * 1 when every row is already on the uniform grid (within 1e-4 of a step), none skipped:
+ * the log is then its own uniform series and no copy is made (a 1 kHz hour is 230 MB a
+ * copy).
+ */
+static int log_on_grid(const double *t, size_t n, const struct span *sp, size_t nsp, double dt)
+{
+	int all_on_grid = sp[0].a == 0 && sp[nsp - 1].b == n;
+	for (size_t s = 0; s < nsp && all_on_grid; s++) {
+		if (s && sp[s].a != sp[s - 1].b)
+			all_on_grid = 0;
+		double t0 = t[sp[s].a];
+		for (size_t j = sp[s].a; j < sp[s].b && all_on_grid; j++)
+			all_on_grid = fabs(t[j] - (t0 + (double)(j - sp[s].a) * dt)) <= 1e-4 * dt;
+	}
+	return all_on_grid;
+}
+
+/* The log's channels (present[c]) added to the uniform series uo, with their columns,
+ * units and the reader's saturation counts. */
+static int uniform_channels(const struct imufreq_series *log, struct imufreq_series *uo,
+                            int present[IMUFREQ_CH_COUNT], struct imufreq_error *err)
+{
+	for (int c = 0; c < IMUFREQ_CH_COUNT; c++) {
+		present[c] = imufreq_series_has(log, (enum imufreq_channel)c);
+		if (!present[c])
+			continue;
+		const struct imufreq_channel_info *inf = imufreq_series_info(log, (enum imufreq_channel)c);
+		int rc = imufreq_series_add_channel(uo, (enum imufreq_channel)c,
+		                                    inf ? inf->column : NULL, inf ? inf->unit : NULL,
+		                                    err);
+		if (rc)
+			return rc;
+		struct imufreq_channel_info *ni = imufreq_series_info_mut(uo, (enum imufreq_channel)c);
+		if (inf && ni) {
+			ni->n_saturated = inf->n_saturated;
+			ni->n_saturation_runs = inf->n_saturation_runs;
+			ni->saturation_value = inf->saturation_value;
+		}
+	}
+	return IMUFREQ_OK;
+}
+
+/* The uniform time rows of every span (p->segments), counted first so that the series is
+ * filled in one allocation; *longest_src receives the longest span's source rows. */
+static int uniform_rows(const double *t, const struct span *sp, size_t nsp, double dt,
+                        struct imufreq_series *uo, struct imufreq_prepared *p,
+                        size_t *longest_src, struct imufreq_error *err)
+{
+	size_t total = 0;
+	*longest_src = 0;
+	for (size_t s = 0; s < nsp; s++) {
+		double span = t[sp[s].b - 1] - t[sp[s].a];
+		size_t m = (size_t)floor(span / dt + 1e-9) + 1;
+		if (total > SIZE_MAX - m)
+			return imufreq_error_set(err, IMUFREQ_ELIMIT, "too many rows");
+		total += m;
+		if (sp[s].b - sp[s].a > *longest_src)
+			*longest_src = sp[s].b - sp[s].a;
+	}
+	int rc = imufreq_series_reserve(uo, total, err);
+	if (rc)
+		return rc;
+	/* Push time-only rows; the channel arrays are overwritten in place after. */
+	size_t row = 0;
+	for (size_t s = 0; s < nsp; s++) {
+		double t0 = t[sp[s].a];
+		double span = t[sp[s].b - 1] - t0;
+		size_t m = (size_t)floor(span / dt + 1e-9) + 1;
+		p->segments[s].start = row;
+		p->segments[s].count = m;
+		for (size_t j = 0; j < m; j++) {
+			rc = imufreq_series_push(uo, t0 + (double)j * dt, NULL, err);
+			if (rc)
+				return rc;
+		}
+		row += m;
+	}
+	p->n_segments = nsp;
+	return IMUFREQ_OK;
+}
+
+/*
+ * The uniform channels' values, span by span: a span whose samples already sit on the
+ * uniform grid (within 1e-4 of a step, no repeated stamps) is copied, since interpolation
+ * would return the samples themselves; the others are interpolated (resample_channel).
+ */
+static int uniform_fill(const struct imufreq_series *log, struct imufreq_series *uo,
+                        const struct imufreq_prepared *p, const struct span *sp, size_t nsp,
+                        double dt, double gap, size_t longest_src,
+                        const int present[IMUFREQ_CH_COUNT], struct imufreq_error *err)
+{
+	const double *t = imufreq_series_time(log);
+	double *wx = malloc(longest_src * sizeof *wx);
+	double *wy = malloc(longest_src * sizeof *wy);
+	if (!wx || !wy) {
+		free(wx);
+		free(wy);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	const double *tu = imufreq_series_time(p->uniform);
+	unsigned char *on_grid = calloc(nsp, 1);
+	if (!on_grid) {
+		free(wx);
+		free(wy);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	for (size_t s = 0; s < nsp; s++) {
+		const struct imufreq_segment *g = &p->segments[s];
+		int ok = sp[s].b - sp[s].a == g->count;
+		for (size_t j = 0; ok && j < g->count; j++)
+			ok = fabs(t[sp[s].a + j] - tu[g->start + j]) <= 1e-4 * dt;
+		on_grid[s] = (unsigned char)ok;
+	}
+	int rc = IMUFREQ_OK;
+	for (int c = 0; c < IMUFREQ_CH_COUNT && !rc; c++) {
+		if (!present[c])
+			continue;
+		const double *y = imufreq_series_data(log, (enum imufreq_channel)c);
+		double *o = imufreq_series_data_mut(uo, (enum imufreq_channel)c);
+		for (size_t s = 0; s < nsp && !rc; s++) {
+			const struct imufreq_segment *g = &p->segments[s];
+			if (on_grid[s])
+				memcpy(o + g->start, y + sp[s].a, g->count * sizeof *o);
+			else
+				rc = resample_channel(t, y, sp[s].a, sp[s].b, tu + g->start, g->count, gap,
+				                      o + g->start, wx, wy, err);
+		}
+	}
+	free(on_grid);
+	free(wx);
+	free(wy);
+	return rc;
+}
+
 /* Build the uniform series segment by segment. */
 static int resample(const struct imufreq_series *log, double dt, double gap,
                     struct imufreq_prepared *p, struct imufreq_error *err)
@@ -237,19 +372,7 @@ static int resample(const struct imufreq_series *log, double dt, double gap,
 		free(sp);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
-	/*
-	 * Every row already on the uniform grid (within 1e-4 of a step), none skipped: the log
-	 * is its own uniform series and no copy is made (a 1 kHz hour is 230 MB a copy).
-	 */
-	int all_on_grid = sp[0].a == 0 && sp[nsp - 1].b == n;
-	for (size_t s = 0; s < nsp && all_on_grid; s++) {
-		if (s && sp[s].a != sp[s - 1].b)
-			all_on_grid = 0;
-		double t0 = t[sp[s].a];
-		for (size_t j = sp[s].a; j < sp[s].b && all_on_grid; j++)
-			all_on_grid = fabs(t[j] - (t0 + (double)(j - sp[s].a) * dt)) <= 1e-4 * dt;
-	}
-	if (all_on_grid) {
+	if (log_on_grid(t, n, sp, nsp, dt)) {
 		for (size_t s = 0; s < nsp; s++) {
 			p->segments[s].start = sp[s].a;
 			p->segments[s].count = sp[s].b - sp[s].a;
@@ -267,100 +390,10 @@ static int resample(const struct imufreq_series *log, double dt, double gap,
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
 	int present[IMUFREQ_CH_COUNT];
-	for (int c = 0; c < IMUFREQ_CH_COUNT; c++) {
-		present[c] = imufreq_series_has(log, (enum imufreq_channel)c);
-		if (!present[c])
-			continue;
-		const struct imufreq_channel_info *inf = imufreq_series_info(log, (enum imufreq_channel)c);
-		rc = imufreq_series_add_channel(uo, (enum imufreq_channel)c,
-		                                inf ? inf->column : NULL, inf ? inf->unit : NULL, err);
-		if (rc)
-			goto out;
-		struct imufreq_channel_info *ni = imufreq_series_info_mut(uo, (enum imufreq_channel)c);
-		if (inf && ni) {
-			ni->n_saturated = inf->n_saturated;
-			ni->n_saturation_runs = inf->n_saturation_runs;
-			ni->saturation_value = inf->saturation_value;
-		}
-	}
-	/* Count output rows first so that the series is filled in one allocation. */
-	size_t total = 0;
-	size_t longest_src = 0;
-	for (size_t s = 0; s < nsp; s++) {
-		double span = t[sp[s].b - 1] - t[sp[s].a];
-		size_t m = (size_t)floor(span / dt + 1e-9) + 1;
-		if (total > SIZE_MAX - m) {
-			rc = imufreq_error_set(err, IMUFREQ_ELIMIT, "too many rows");
-			goto out;
-		}
-		total += m;
-		if (sp[s].b - sp[s].a > longest_src)
-			longest_src = sp[s].b - sp[s].a;
-	}
-	rc = imufreq_series_reserve(uo, total, err);
-	if (rc)
-		goto out;
-	/* Push time-only rows, then overwrite the channel arrays in place. */
-	size_t row = 0;
-	for (size_t s = 0; s < nsp; s++) {
-		double t0 = t[sp[s].a];
-		double span = t[sp[s].b - 1] - t0;
-		size_t m = (size_t)floor(span / dt + 1e-9) + 1;
-		p->segments[s].start = row;
-		p->segments[s].count = m;
-		for (size_t j = 0; j < m; j++) {
-			rc = imufreq_series_push(uo, t0 + (double)j * dt, NULL, err);
-			if (rc)
-				goto out;
-		}
-		row += m;
-	}
-	p->n_segments = nsp;
-	double *wx = malloc(longest_src * sizeof *wx);
-	double *wy = malloc(longest_src * sizeof *wy);
-	if (!wx || !wy) {
-		free(wx);
-		free(wy);
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-		goto out;
-	}
-	const double *tu = imufreq_series_time(p->uniform);
-	/*
-	 * A segment whose samples already sit on the uniform grid (within 1e-4 of a step, no
-	 * repeated stamps) is copied: interpolation would return the samples themselves.
-	 */
-	unsigned char *on_grid = calloc(nsp, 1);
-	if (!on_grid) {
-		free(wx);
-		free(wy);
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-		goto out;
-	}
-	for (size_t s = 0; s < nsp; s++) {
-		const struct imufreq_segment *g = &p->segments[s];
-		int ok = sp[s].b - sp[s].a == g->count;
-		for (size_t j = 0; ok && j < g->count; j++)
-			ok = fabs(t[sp[s].a + j] - tu[g->start + j]) <= 1e-4 * dt;
-		on_grid[s] = (unsigned char)ok;
-	}
-	for (int c = 0; c < IMUFREQ_CH_COUNT && !rc; c++) {
-		if (!present[c])
-			continue;
-		const double *y = imufreq_series_data(log, (enum imufreq_channel)c);
-		double *o = imufreq_series_data_mut(uo, (enum imufreq_channel)c);
-		for (size_t s = 0; s < nsp && !rc; s++) {
-			const struct imufreq_segment *g = &p->segments[s];
-			if (on_grid[s])
-				memcpy(o + g->start, y + sp[s].a, g->count * sizeof *o);
-			else
-				rc = resample_channel(t, y, sp[s].a, sp[s].b, tu + g->start, g->count, gap,
-				                      o + g->start, wx, wy, err);
-		}
-	}
-	free(on_grid);
-	free(wx);
-	free(wy);
-out:
+	size_t longest_src;
+	if (!(rc = uniform_channels(log, uo, present, err)) &&
+	    !(rc = uniform_rows(t, sp, nsp, dt, uo, p, &longest_src, err)))
+		rc = uniform_fill(log, uo, p, sp, nsp, dt, gap, longest_src, present, err);
 	free(sp);
 	return rc;
 }
