@@ -200,42 +200,21 @@ static void hankel_gram(const double *re, const double *im, size_t n, size_t L, 
 			gsl_matrix_set(G, r, c, gsl_matrix_get(G, c, r));
 }
 
-/* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
-static int pencil_poles(const double *re, const double *im, size_t n,
-                        const struct imufreq_dampfit_options *o, double complex *z,
-                        size_t *order, struct imufreq_error *err)
+/*
+ * The triangular R of the stacked Hankel matrix Y = Q R (into X, cols x cols) for
+ * pencil_poles; 0 or -status. Only the singular values and V are needed: those of the
+ * small square R (R = U' S V^T), so the tall U is never formed. R comes from the Cholesky
+ * factor of the Gram matrix Y^T Y, which the Hankel structure gives in O(n L)
+ * (hankel_gram): a QR of Y was most of an analysis's fitting time. Squaring the condition
+ * number costs nothing that is used: the poles come from the singular vectors whose
+ * values are at least sv_threshold of the largest, accurate to about eps (s0 / s_M)^2.
+ * Where the Gram matrix is not numerically positive definite (a noise-free signal of few
+ * modes: Y is rank-deficient), the QR of Y is taken.
+ */
+static int pencil_r(const double *re, const double *im, size_t n, size_t L, gsl_matrix *X,
+                    struct imufreq_error *err)
 {
-	size_t L = (size_t)(o->pencil_fraction * (double)n);
-	if (L > o->max_pencil_len)
-		L = o->max_pencil_len;
-	if (L < 3)
-		L = 3;
 	size_t nch = im ? 2 : 1, rows = nch * (n - L), cols = L + 1;
-	if (rows < cols) {
-		imufreq_error_set(err, IMUFREQ_EINVAL,
-				  "dampfit: pencil %zu too long for %zu samples", L, n);
-		return -IMUFREQ_EINVAL;
-	}
-	int rc = -IMUFREQ_ENOMEM;
-	gsl_matrix *Y = NULL, *V = gsl_matrix_alloc(cols, cols);
-	gsl_matrix *X = gsl_matrix_alloc(cols, cols);
-	gsl_vector *S = gsl_vector_alloc(cols), *work = gsl_vector_alloc(cols);
-	gsl_matrix *B = NULL, *Cm = NULL;
-	gsl_vector *tau = NULL;
-	gsl_eigen_nonsymm_workspace *ew = NULL;
-	gsl_vector_complex *ev = NULL;
-	if (!V || !X || !S || !work)
-		goto nomem;
-	/*
-	 * Only the singular values and V are needed: those of the small square R with
-	 * Y = Q R (R = U' S V^T), so the tall U is never formed. R comes from the Cholesky
-	 * factor of the Gram matrix Y^T Y, which the Hankel structure gives in O(n L)
-	 * (hankel_gram): a QR of Y was most of an analysis's fitting time. Squaring the
-	 * condition number costs nothing that is used: the poles come from the singular
-	 * vectors whose values are at least sv_threshold of the largest, accurate to about
-	 * eps (s0 / s_M)^2. Where the Gram matrix is not numerically positive definite (a
-	 * noise-free signal of few modes: Y is rank-deficient), the QR of Y is taken.
-	 */
 	hankel_gram(re, im, n, L, X);
 	int chol = gsl_linalg_cholesky_decomp1(X);
 	if (chol == GSL_SUCCESS) { /* G = L L^T with L in the lower triangle: R = L^T */
@@ -244,33 +223,45 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 				gsl_matrix_set(X, r, c, gsl_matrix_get(X, c, r));
 				gsl_matrix_set(X, c, r, 0.0);
 			}
-	} else {
-		Y = gsl_matrix_alloc(rows, cols);
-		if (!Y)
-			goto nomem;
-		for (size_t r = 0; r < n - L; r++)
-			for (size_t c = 0; c < cols; c++) {
-				gsl_matrix_set(Y, r, c, re[r + c]);
-				if (im)
-					gsl_matrix_set(Y, n - L + r, c, im[r + c]);
-			}
-		tau = gsl_vector_alloc(cols);
-		if (!tau)
-			goto nomem;
-		if (gsl_linalg_QR_decomp(Y, tau)) {
-			imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
-			rc = -IMUFREQ_ENUMERIC;
-			goto done;
-		}
-		for (size_t r = 0; r < cols; r++)
-			for (size_t c = 0; c < cols; c++)
-				gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
+		return 0;
 	}
-	if (gsl_linalg_SV_decomp(X, V, S, work)) {
-		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: SVD failed");
+	int rc = 0;
+	gsl_matrix *Y = gsl_matrix_alloc(rows, cols);
+	gsl_vector *tau = NULL;
+	if (!Y)
+		goto nomem;
+	for (size_t r = 0; r < n - L; r++)
+		for (size_t c = 0; c < cols; c++) {
+			gsl_matrix_set(Y, r, c, re[r + c]);
+			if (im)
+				gsl_matrix_set(Y, n - L + r, c, im[r + c]);
+		}
+	tau = gsl_vector_alloc(cols);
+	if (!tau)
+		goto nomem;
+	if (gsl_linalg_QR_decomp(Y, tau)) {
+		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
 		rc = -IMUFREQ_ENUMERIC;
 		goto done;
 	}
+	for (size_t r = 0; r < cols; r++)
+		for (size_t c = 0; c < cols; c++)
+			gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
+	goto done;
+nomem:
+	imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+	rc = -IMUFREQ_ENOMEM;
+done:
+	gsl_matrix_free(Y);
+	gsl_vector_free(tau);
+	return rc;
+}
+
+/* The model order: o->order, else the singular values S (of cols) at least sv_threshold
+ * of the largest; at most max_order, L - 1 and MAX_POLES. */
+static size_t pencil_order(const gsl_vector *S, size_t cols, size_t L,
+                           const struct imufreq_dampfit_options *o)
+{
 	double s0 = gsl_vector_get(S, 0);
 	size_t M = 0;
 	if (o->order)
@@ -284,18 +275,24 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 		M = L - 1;
 	if (M > MAX_POLES)
 		M = MAX_POLES;
-	*order = M;
-	if (M == 0) {
-		rc = 0;
+	return M;
+}
+
+/* The M poles z from the right singular vectors V (rows 0..L): the eigenvalues of
+ * A = pinv(V1) V2 = (V1^T V1)^-1 V1^T V2 (V1^T V1 is SPD and well conditioned). M or
+ * -status. */
+static int pencil_eigen(const gsl_matrix *V, size_t L, size_t M, double complex *z,
+                        struct imufreq_error *err)
+{
+	int rc = -IMUFREQ_ENOMEM;
+	gsl_matrix *B = gsl_matrix_alloc(M, M);
+	gsl_matrix *Cm = gsl_matrix_alloc(M, M);
+	gsl_eigen_nonsymm_workspace *ew = gsl_eigen_nonsymm_alloc(M);
+	gsl_vector_complex *ev = gsl_vector_complex_alloc(M);
+	if (!B || !Cm || !ew || !ev) {
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
 		goto done;
 	}
-	/* A = pinv(V1) V2 = (V1^T V1)^-1 V1^T V2, V1^T V1 is SPD and well conditioned. */
-	B = gsl_matrix_alloc(M, M);
-	Cm = gsl_matrix_alloc(M, M);
-	ew = gsl_eigen_nonsymm_alloc(M);
-	ev = gsl_vector_complex_alloc(M);
-	if (!B || !Cm || !ew || !ev)
-		goto nomem;
 	gsl_matrix_const_view V1 = gsl_matrix_const_submatrix(V, 0, 0, L, M);
 	gsl_matrix_const_view V2 = gsl_matrix_const_submatrix(V, 1, 0, L, M);
 	gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &V1.matrix, &V1.matrix, 0.0, B);
@@ -319,22 +316,54 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 		z[i] = CMPLX(GSL_REAL(e), GSL_IMAG(e));
 	}
 	rc = (int)M;
-	goto done;
-nomem:
-	imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
-	rc = -IMUFREQ_ENOMEM;
 done:
-	gsl_matrix_free(Y);
-	gsl_matrix_free(V);
-	gsl_matrix_free(X);
-	gsl_vector_free(S);
-	gsl_vector_free(work);
-	gsl_vector_free(tau);
 	gsl_matrix_free(B);
 	gsl_matrix_free(Cm);
 	if (ew)
 		gsl_eigen_nonsymm_free(ew);
 	gsl_vector_complex_free(ev);
+	return rc;
+}
+
+/* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
+static int pencil_poles(const double *re, const double *im, size_t n,
+                        const struct imufreq_dampfit_options *o, double complex *z,
+                        size_t *order, struct imufreq_error *err)
+{
+	size_t L = (size_t)(o->pencil_fraction * (double)n);
+	if (L > o->max_pencil_len)
+		L = o->max_pencil_len;
+	if (L < 3)
+		L = 3;
+	size_t nch = im ? 2 : 1, rows = nch * (n - L), cols = L + 1;
+	if (rows < cols) {
+		imufreq_error_set(err, IMUFREQ_EINVAL,
+				  "dampfit: pencil %zu too long for %zu samples", L, n);
+		return -IMUFREQ_EINVAL;
+	}
+	int rc = -IMUFREQ_ENOMEM;
+	gsl_matrix *V = gsl_matrix_alloc(cols, cols);
+	gsl_matrix *X = gsl_matrix_alloc(cols, cols);
+	gsl_vector *S = gsl_vector_alloc(cols), *work = gsl_vector_alloc(cols);
+	if (!V || !X || !S || !work) {
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+		goto done;
+	}
+	if ((rc = pencil_r(re, im, n, L, X, err)))
+		goto done;
+	if (gsl_linalg_SV_decomp(X, V, S, work)) {
+		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: SVD failed");
+		rc = -IMUFREQ_ENUMERIC;
+		goto done;
+	}
+	size_t M = pencil_order(S, cols, L, o);
+	*order = M;
+	rc = M ? pencil_eigen(V, L, M, z, err) : 0;
+done:
+	gsl_matrix_free(V);
+	gsl_matrix_free(X);
+	gsl_vector_free(S);
+	gsl_vector_free(work);
 	return rc;
 }
 
