@@ -646,13 +646,10 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 	return IMUFREQ_OK;
 }
 
-int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
-                    const struct imufreq_dampfit_options *o,
-                    struct imufreq_dampfit_result *r, struct imufreq_error *err)
+/* The options and the sample count imufreq_dampfit needs (EINVAL, ENODATA). */
+static int dampfit_check(size_t n, double fs_hz, const struct imufreq_dampfit_options *o,
+                         struct imufreq_error *err)
 {
-	if (!re || !o || !r)
-		return imufreq_error_set(err, IMUFREQ_EINVAL, "dampfit: NULL argument");
-	memset(r, 0, sizeof *r);
 	if (!(fs_hz > 0) || !(o->sv_threshold > 0 && o->sv_threshold < 1) ||
 	    !(o->pencil_fraction > 0 && o->pencil_fraction < 1) || o->max_order < 1 ||
 	    !(o->min_rel_amplitude >= 0 && o->min_rel_amplitude < 1) || !(o->max_zeta > 0))
@@ -662,6 +659,13 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	if (n < 12)
 		return imufreq_error_set(err, IMUFREQ_ENODATA,
 		                         "dampfit: %zu samples are too few (need 12)", n);
+	return IMUFREQ_OK;
+}
+
+/* The means of re and im (*mi = 0 without im); ENODATA at a missing sample. */
+static int dampfit_means(const double *re, const double *im, size_t n, double *mr_out,
+                         double *mi_out, struct imufreq_error *err)
+{
 	double mr = 0, mi = 0;
 	for (size_t j = 0; j < n; j++) {
 		if (!isfinite(re[j]) || (im && !isfinite(im[j])))
@@ -670,41 +674,32 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 		mr += re[j];
 		mi += im ? im[j] : 0.0;
 	}
-	mr /= (double)n;
-	mi /= (double)n;
-	/* With the trend, the least-squares line about the centre (the mean and the slope
-	 * sum tau x / sum tau^2, tau = t - t_c) comes out before the pencil. */
-	const double tc = 0.5 * (double)(n - 1) / fs_hz;
-	double br = 0, bi = 0;
-	if (o->trend) {
-		double stt = 0;
-		for (size_t j = 0; j < n; j++) {
-			double tau = (double)j / fs_hz - tc;
-			stt += tau * tau;
-			br += tau * re[j];
-			bi += im ? tau * im[j] : 0.0;
-		}
-		br /= stt;
-		bi /= stt;
-	}
-	double *y = malloc(2 * n * sizeof *y);
-	if (!y)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
-	double *yr = y, *yi = im ? y + n : NULL;
+	*mr_out = mr / (double)n;
+	*mi_out = mi / (double)n;
+	return IMUFREQ_OK;
+}
+
+/* The slopes sum tau x / sum tau^2 (tau = t - tc) of re and im. */
+static void dampfit_slopes(const double *re, const double *im, size_t n, double fs_hz,
+                           double tc, double *br_out, double *bi_out)
+{
+	double stt = 0, br = 0, bi = 0;
 	for (size_t j = 0; j < n; j++) {
 		double tau = (double)j / fs_hz - tc;
-		yr[j] = re[j] - mr - br * tau;
-		if (yi)
-			yi[j] = im[j] - mi - bi * tau;
+		stt += tau * tau;
+		br += tau * re[j];
+		bi += im ? tau * im[j] : 0.0;
 	}
-	double complex z[MAX_POLES], keep[MAX_POLES + 1];
-	int rc = IMUFREQ_OK;
-	int npole = pencil_poles(yr, yi, n, o, z, &r->pencil_order, err);
-	if (npole < 0) {
-		rc = -npole;
-		goto done;
-	}
-	/* Oscillatory poles only: at least half a cycle in the window. */
+	*br_out = br / stt;
+	*bi_out = bi / stt;
+}
+
+/* Of the npole pencil poles z, the oscillatory ones (at least half a cycle in the
+ * window of n samples) into keep; their count. */
+static size_t oscillatory_poles(const double complex *z, int npole, int cplx, size_t n,
+                                double fs_hz, const struct imufreq_dampfit_options *o,
+                                double complex *keep)
+{
 	const double T = (double)n / fs_hz;
 	size_t P = 0;
 	for (int i = 0; i < npole; i++) {
@@ -716,34 +711,59 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 			continue;
 		/* Real data: one member of each conjugate pair (paired below); a real negative
 		 * eigenvalue is no pair and no oscillation (it sits at Nyquist, dropped above). */
-		if (!im && !(cimag(z[i]) > 1e-9 * cabs(z[i])))
+		if (!cplx && !(cimag(z[i]) > 1e-9 * cabs(z[i])))
 			continue;
 		keep[P++] = z[i];
 	}
-	if (P == 0) {
-		rc = imufreq_error_set(err, IMUFREQ_ENODATA,
-		                       "dampfit: no oscillatory mode (pencil order %zu)",
-		                       r->pencil_order);
-		goto done;
+	return P;
+}
+
+/* The RMS residual of the pencil model: the nb basis poles with amplitudes cb and offset
+ * cb[nb], against yr, yi. */
+static double pencil_residual(const double *yr, const double *yi, size_t n,
+                              const double complex *basis, size_t nb, const double complex *cb)
+{
+	double ss = 0;
+	double complex pw[2 * MAX_POLES];
+	for (size_t i = 0; i < nb; i++)
+		pw[i] = 1.0;
+	for (size_t j = 0; j < n; j++) {
+		double complex m = cb[nb];
+		for (size_t i = 0; i < nb; i++) {
+			m += cb[i] * pw[i];
+			pw[i] *= basis[i];
+		}
+		ss += gsl_pow_2(creal(m) - yr[j]) +
+		      (yi ? gsl_pow_2(cimag(m) - yi[j]) : 0.0);
 	}
+	return sqrt(ss / (double)(yi ? 2 * n : n));
+}
+
+/* The modes of the P kept poles (r->mode, strongest first, those of at least
+ * min_rel_amplitude of the strongest RMS), their amplitudes by linear least squares,
+ * the offset and the residual. */
+static int pencil_modes(const double *yr, const double *yi, size_t n, double fs_hz,
+                        const struct imufreq_dampfit_options *o, const double complex *keep,
+                        size_t P, struct imufreq_dampfit_result *r, struct imufreq_error *err)
+{
 	/* For real data the amplitude fit needs both members of each pair. */
 	double complex basis[2 * MAX_POLES + 1];
 	size_t nb = 0;
 	for (size_t i = 0; i < P; i++) {
 		basis[nb++] = keep[i];
-		if (!im)
+		if (!yi)
 			basis[nb++] = conj(keep[i]);
 	}
 	double complex cb[2 * MAX_POLES + 2];
-	rc = ls_amplitudes(yr, yi, n, basis, nb, cb, err);
+	int rc = ls_amplitudes(yr, yi, n, basis, nb, cb, err);
 	if (rc)
-		goto done;
+		return rc;
 	struct imufreq_damped_mode modes[MAX_POLES];
 	double rms[MAX_POLES], amax = 0;
 	for (size_t i = 0; i < P; i++) {
 		double complex s = clog(keep[i]) * fs_hz;
-		double complex ci = im ? cb[i] : cb[2 * i];
-		double amp = im ? cabs(ci) : 2.0 * cabs(ci);
+		double complex ci = yi ? cb[i] : cb[2 * i];
+		double amp = yi ? cabs(ci) : 2.0 * cabs(ci);
 		fill_mode(&modes[i], amp, carg(ci), -creal(s), cimag(s));
 		rms[i] = amp * window_rms(-creal(s), fs_hz, n);
 		modes[i].rms = rms[i];
@@ -755,23 +775,53 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	for (size_t i = 0; i < P && r->n_modes < IMUFREQ_DAMPFIT_MAX_MODES; i++)
 		if (modes[i].rms >= o->min_rel_amplitude * amax)
 			r->mode[r->n_modes++] = modes[i];
-	/* Residual of the pencil model (replaced by the refined one below). */
-	{
-		double ss = 0;
-		double complex pw[2 * MAX_POLES];
-		for (size_t i = 0; i < nb; i++)
-			pw[i] = 1.0;
-		for (size_t j = 0; j < n; j++) {
-			double complex m = cb[nb];
-			for (size_t i = 0; i < nb; i++) {
-				m += cb[i] * pw[i];
-				pw[i] *= basis[i];
-			}
-			ss += gsl_pow_2(creal(m) - yr[j]) +
-			      (yi ? gsl_pow_2(cimag(m) - yi[j]) : 0.0);
-		}
-		r->rms_residual = sqrt(ss / (double)(yi ? 2 * n : n));
+	/* Residual of the pencil model (replaced by the refined one). */
+	r->rms_residual = pencil_residual(yr, yi, n, basis, nb, cb);
+	return IMUFREQ_OK;
+}
+
+int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
+                    const struct imufreq_dampfit_options *o,
+                    struct imufreq_dampfit_result *r, struct imufreq_error *err)
+{
+	if (!re || !o || !r)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "dampfit: NULL argument");
+	memset(r, 0, sizeof *r);
+	double mr = 0, mi = 0;
+	int rc = dampfit_check(n, fs_hz, o, err);
+	if (rc || (rc = dampfit_means(re, im, n, &mr, &mi, err)))
+		return rc;
+	/* With the trend, the least-squares line about the centre (the mean and the slope
+	 * sum tau x / sum tau^2, tau = t - t_c) comes out before the pencil. */
+	const double tc = 0.5 * (double)(n - 1) / fs_hz;
+	double br = 0, bi = 0;
+	if (o->trend)
+		dampfit_slopes(re, im, n, fs_hz, tc, &br, &bi);
+	double *y = malloc(2 * n * sizeof *y);
+	if (!y)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+	double *yr = y, *yi = im ? y + n : NULL;
+	for (size_t j = 0; j < n; j++) {
+		double tau = (double)j / fs_hz - tc;
+		yr[j] = re[j] - mr - br * tau;
+		if (yi)
+			yi[j] = im[j] - mi - bi * tau;
 	}
+	double complex z[MAX_POLES], keep[MAX_POLES + 1];
+	int npole = pencil_poles(yr, yi, n, o, z, &r->pencil_order, err);
+	if (npole < 0) {
+		rc = -npole;
+		goto done;
+	}
+	size_t P = oscillatory_poles(z, npole, im != NULL, n, fs_hz, o, keep);
+	if (P == 0) {
+		rc = imufreq_error_set(err, IMUFREQ_ENODATA,
+		                       "dampfit: no oscillatory mode (pencil order %zu)",
+		                       r->pencil_order);
+		goto done;
+	}
+	if ((rc = pencil_modes(yr, yi, n, fs_hz, o, keep, P, r, err)))
+		goto done;
 	if (o->refine) {
 		rc = refine(yr, yi, n, fs_hz, o, r);
 		if (rc) {
