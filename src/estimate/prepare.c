@@ -756,6 +756,46 @@ static void initial_attitude(struct imufreq_prepared *p, const struct imufreq_pr
 	}
 }
 
+/* The pad event: the still segment find_pad found, or the means before lift-off. */
+static void pad_event(struct imufreq_prepared *out, const struct imufreq_prepare_options *o)
+{
+	if (out->has_pad && out->pad_still)
+		set_event(&out->events[IMUFREQ_EV_PAD], out->pad_t1_s,
+		          "still segment %.3f to %.3f s (gyro within %.3g rad/s, |f| within %.3g "
+		          "m/s^2 of their means)", out->pad_t0_s, out->pad_t1_s,
+		          o->still_gyro_tol_rad_s, o->still_accel_tol_mps2);
+	else if (out->has_pad)
+		set_event(&out->events[IMUFREQ_EV_PAD], out->pad_t1_s,
+		          "no still segment of %.3g s: means over %.3f to %.3f s before lift-off "
+		          "(not still: bias and attitude less certain)", o->still_min_s,
+		          out->pad_t0_s, out->pad_t1_s);
+	else
+		set_event(&out->events[IMUFREQ_EV_PAD], IMUFREQ_MISSING,
+		          "no still segment of %.3g s before lift-off: gyro bias 0, elevation "
+		          "assumed 90 deg", o->still_min_s);
+}
+
+/* The ground pressure and altitude (means over the pad, else from the segment's start to
+ * lift-off) and the high-range accelerometer's offset against the low-range one. */
+static void ground_reference(struct imufreq_prepared *out, double t_lift)
+{
+	const double *tu = imufreq_series_time(out->uniform);
+	if (out->has_pad) {
+		out->ground_pressure_pa = mean_over(out, IMUFREQ_CH_PRESSURE, out->pad_t0_s, out->pad_t1_s);
+		out->ground_alt_m = mean_over(out, IMUFREQ_CH_BARO_ALT, out->pad_t0_s, out->pad_t1_s);
+	} else {
+		double t0 = tu[out->segments[out->flight_segment].start];
+		out->ground_pressure_pa = mean_over(out, IMUFREQ_CH_PRESSURE, t0, t_lift);
+		out->ground_alt_m = mean_over(out, IMUFREQ_CH_BARO_ALT, t0, t_lift);
+	}
+	/* The high-range channel is put on the low-range one's footing on the pad (a
+	 * gravity-removed axial acceleration reads ~0 there, specific force ~g). */
+	double ta = out->has_pad ? out->pad_t0_s : tu[out->segments[out->flight_segment].start];
+	double tb = out->has_pad ? out->pad_t1_s : t_lift;
+	out->accel_high_offset_mps2 = mean_over(out, IMUFREQ_CH_AX, ta, tb) -
+	                              mean_over(out, IMUFREQ_CH_ACCEL_HIGH, ta, tb);
+}
+
 int imufreq_prepare_run(const struct imufreq_series *log,
                         const struct imufreq_prepare_options *o,
                         struct imufreq_prepared *out, struct imufreq_error *err)
@@ -792,7 +832,6 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	if (rc)
 		goto fail;
 
-	const double *tu = imufreq_series_time(out->uniform);
 	out->ax_clip_mps2 = clip_level(out, imufreq_series_data(out->uniform, IMUFREQ_CH_AX), 0,
 	                               imufreq_series_rows(out->uniform), o->sat_margin);
 	/*
@@ -825,36 +864,8 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 		goto fail;
 	}
 	find_pad(out, o, t_lift);
-	if (out->has_pad && out->pad_still)
-		set_event(&out->events[IMUFREQ_EV_PAD], out->pad_t1_s,
-		          "still segment %.3f to %.3f s (gyro within %.3g rad/s, |f| within %.3g "
-		          "m/s^2 of their means)", out->pad_t0_s, out->pad_t1_s,
-		          o->still_gyro_tol_rad_s, o->still_accel_tol_mps2);
-	else if (out->has_pad)
-		set_event(&out->events[IMUFREQ_EV_PAD], out->pad_t1_s,
-		          "no still segment of %.3g s: means over %.3f to %.3f s before lift-off "
-		          "(not still: bias and attitude less certain)", o->still_min_s,
-		          out->pad_t0_s, out->pad_t1_s);
-	else
-		set_event(&out->events[IMUFREQ_EV_PAD], IMUFREQ_MISSING,
-		          "no still segment of %.3g s before lift-off: gyro bias 0, elevation "
-		          "assumed 90 deg", o->still_min_s);
-	if (out->has_pad) {
-		out->ground_pressure_pa = mean_over(out, IMUFREQ_CH_PRESSURE, out->pad_t0_s, out->pad_t1_s);
-		out->ground_alt_m = mean_over(out, IMUFREQ_CH_BARO_ALT, out->pad_t0_s, out->pad_t1_s);
-	} else {
-		double t0 = tu[out->segments[out->flight_segment].start];
-		out->ground_pressure_pa = mean_over(out, IMUFREQ_CH_PRESSURE, t0, t_lift);
-		out->ground_alt_m = mean_over(out, IMUFREQ_CH_BARO_ALT, t0, t_lift);
-	}
-	/* The high-range channel is put on the low-range one's footing on the pad (a
-	 * gravity-removed axial acceleration reads ~0 there, specific force ~g). */
-	{
-		double ta = out->has_pad ? out->pad_t0_s : tu[out->segments[out->flight_segment].start];
-		double tb = out->has_pad ? out->pad_t1_s : t_lift;
-		out->accel_high_offset_mps2 = mean_over(out, IMUFREQ_CH_AX, ta, tb) -
-		                              mean_over(out, IMUFREQ_CH_ACCEL_HIGH, ta, tb);
-	}
+	pad_event(out, o);
+	ground_reference(out, t_lift);
 	out->ground_pressure_alt_m = ussa76_alt_from_p(out->ground_pressure_pa);
 	if (imufreq_series_has(out->uniform, IMUFREQ_CH_PRESSURE) && !isfinite(out->ground_pressure_alt_m))
 		out->ground_pressure_pa = IMUFREQ_MISSING; /* unusable: the vertical aid falls back */
