@@ -49,41 +49,25 @@ static void point_blank(struct imufreq_track_point *p, double t, int flag)
 	p->candidate = -1;
 }
 
-int imufreq_track_ridge(const struct imufreq_peak_table *pt,
-                        const struct imufreq_track_options *o,
-                        struct imufreq_track_point *out, struct imufreq_error *err)
+/* The ridge graph's nodes (ridge_*): per frame i and candidate j (K a frame), the score
+ * (NaN = not a node), the best path value ending there and its back pointer. */
+struct ridge {
+	const struct imufreq_peak_table *pt;
+	const struct imufreq_track_options *o;
+	size_t F, K;
+	double *score, *best;
+	size_t *bf;                /* SIZE_MAX: none */
+	int *bc;
+};
+
+/* The nodes' scores: a candidate's peak-to-floor ratio above min_pfr_db; a frame with
+ * one is OFF_RIDGE until the path takes it. */
+static void ridge_scores(const struct ridge *g, struct imufreq_track_point *out)
 {
-	if (!pt || !o || !out)
-		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: NULL argument");
-	if (isnan(o->min_pfr_db) || !(o->jump_cost_db_per_hz >= 0) || !(o->max_jump_hz > 0) ||
-	    !(o->skip_cost_db >= 0) || !(o->restart_cost_db >= 0) || o->max_gap_frames > 1000)
-		return imufreq_error_set(err, IMUFREQ_EINVAL,
-		                         "track: bad options (jump cost %g, max jump %g, skip %g, "
-		                         "restart %g, gap %zu)", o->jump_cost_db_per_hz,
-		                         o->max_jump_hz, o->skip_cost_db, o->restart_cost_db,
-		                         o->max_gap_frames);
-	const size_t F = imufreq_peak_table_frames(pt);
-	const double *t = imufreq_peak_table_times(pt);
-	const double hop = imufreq_peak_table_hop_s(pt);
-	size_t K = 0;
-	for (size_t i = 0; i < F; i++)
-		K = imufreq_peak_table_count(pt, i) > K ? imufreq_peak_table_count(pt, i) : K;
-	for (size_t i = 0; i < F; i++)
-		point_blank(&out[i], t[i], imufreq_peak_table_valid(pt, i) ? IMUFREQ_TRACK_LOW_SNR
-		                                                           : IMUFREQ_TRACK_NO_DATA);
-	if (F == 0 || K == 0)
-		return IMUFREQ_OK;
-	if (F > SIZE_MAX / K / (2 * sizeof(double) + sizeof(size_t) + sizeof(int)))
-		return imufreq_error_set(err, IMUFREQ_ELIMIT, "track: %zu frames too many", F);
-	/* Per node: score (NaN = not a node), best path value ending there, back pointer. */
-	double *score = imufreq_spectral_big_alloc(F * K * sizeof *score);
-	double *best = imufreq_spectral_big_alloc(F * K * sizeof *best);
-	size_t *bf = imufreq_spectral_big_alloc(F * K * sizeof *bf);   /* SIZE_MAX: none */
-	int *bc = imufreq_spectral_big_alloc(F * K * sizeof *bc);
-	if (!score || !best || !bf || !bc) {
-		free(score); free(best); free(bf); free(bc);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "track: out of memory");
-	}
+	const struct imufreq_peak_table *pt = g->pt;
+	const struct imufreq_track_options *o = g->o;
+	size_t F = g->F, K = g->K;
+	double *score = g->score;
 	for (size_t i = 0; i < F; i++) {
 		const struct imufreq_peak *p = imufreq_peak_table_get(pt, i);
 		size_t n = imufreq_peak_table_count(pt, i);
@@ -98,7 +82,25 @@ int imufreq_track_ridge(const struct imufreq_peak_table *pt,
 		if (any)
 			out[i].flag = IMUFREQ_TRACK_OFF_RIDGE;
 	}
+}
 
+/*
+ * The best path value ending at each node (dynamic programming, frame by frame): a new
+ * ridge, a restart from the best path so far (restart_cost_db), or a step from a node of
+ * the max_gap_frames + 1 frames before (jump and skip costs). *end_f, *end_c receive the
+ * best node of all.
+ */
+static void ridge_forward(const struct ridge *g, size_t *end_f, int *end_c)
+{
+	const struct imufreq_peak_table *pt = g->pt;
+	const struct imufreq_track_options *o = g->o;
+	size_t F = g->F, K = g->K;
+	const double *t = imufreq_peak_table_times(pt);
+	const double hop = imufreq_peak_table_hop_s(pt);
+	const double *score = g->score;
+	double *best = g->best;
+	size_t *bf = g->bf;
+	int *bc = g->bc;
 	double run_best = -INFINITY;     /* best path value over frames already done */
 	size_t run_f = SIZE_MAX;
 	int run_c = -1;
@@ -138,7 +140,7 @@ int imufreq_track_ridge(const struct imufreq_peak_table *pt,
 						v = c;
 						bf[id] = ip;
 						bc[id] = (int)jp;
-								}
+					}
 				}
 			}
 			best[id] = v + score[id];
@@ -150,9 +152,18 @@ int imufreq_track_ridge(const struct imufreq_peak_table *pt,
 				run_c = (int)j;
 			}
 	}
-	/* Backtrack from the best node of all. */
-	size_t f = run_f;
-	int c = run_c;
+	*end_f = run_f;
+	*end_c = run_c;
+}
+
+/* Backtrack from node (f, c): the path's frames are OK with their candidate's numbers. */
+static void ridge_backtrack(const struct ridge *g, size_t f, int c,
+                            struct imufreq_track_point *out)
+{
+	const struct imufreq_peak_table *pt = g->pt;
+	size_t K = g->K;
+	const size_t *bf = g->bf;
+	const int *bc = g->bc;
 	while (f != SIZE_MAX && c >= 0) {
 		const struct imufreq_peak *p = &imufreq_peak_table_get(pt, f)[c];
 		struct imufreq_track_point *q = &out[f];
@@ -168,7 +179,48 @@ int imufreq_track_ridge(const struct imufreq_peak_table *pt,
 		f = bf[id];
 		c = bc[id];
 	}
-	free(score); free(best); free(bf); free(bc);
+}
+
+int imufreq_track_ridge(const struct imufreq_peak_table *pt,
+                        const struct imufreq_track_options *o,
+                        struct imufreq_track_point *out, struct imufreq_error *err)
+{
+	if (!pt || !o || !out)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "track: NULL argument");
+	if (isnan(o->min_pfr_db) || !(o->jump_cost_db_per_hz >= 0) || !(o->max_jump_hz > 0) ||
+	    !(o->skip_cost_db >= 0) || !(o->restart_cost_db >= 0) || o->max_gap_frames > 1000)
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "track: bad options (jump cost %g, max jump %g, skip %g, "
+		                         "restart %g, gap %zu)", o->jump_cost_db_per_hz,
+		                         o->max_jump_hz, o->skip_cost_db, o->restart_cost_db,
+		                         o->max_gap_frames);
+	const size_t F = imufreq_peak_table_frames(pt);
+	const double *t = imufreq_peak_table_times(pt);
+	size_t K = 0;
+	for (size_t i = 0; i < F; i++)
+		K = imufreq_peak_table_count(pt, i) > K ? imufreq_peak_table_count(pt, i) : K;
+	for (size_t i = 0; i < F; i++)
+		point_blank(&out[i], t[i], imufreq_peak_table_valid(pt, i) ? IMUFREQ_TRACK_LOW_SNR
+		                                                           : IMUFREQ_TRACK_NO_DATA);
+	if (F == 0 || K == 0)
+		return IMUFREQ_OK;
+	if (F > SIZE_MAX / K / (2 * sizeof(double) + sizeof(size_t) + sizeof(int)))
+		return imufreq_error_set(err, IMUFREQ_ELIMIT, "track: %zu frames too many", F);
+	struct ridge g = {.pt = pt, .o = o, .F = F, .K = K};
+	g.score = imufreq_spectral_big_alloc(F * K * sizeof *g.score);
+	g.best = imufreq_spectral_big_alloc(F * K * sizeof *g.best);
+	g.bf = imufreq_spectral_big_alloc(F * K * sizeof *g.bf);
+	g.bc = imufreq_spectral_big_alloc(F * K * sizeof *g.bc);
+	if (!g.score || !g.best || !g.bf || !g.bc) {
+		free(g.score); free(g.best); free(g.bf); free(g.bc);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "track: out of memory");
+	}
+	ridge_scores(&g, out);
+	size_t f;
+	int c;
+	ridge_forward(&g, &f, &c);
+	ridge_backtrack(&g, f, c, out);
+	free(g.score); free(g.best); free(g.bf); free(g.bc);
 	return IMUFREQ_OK;
 }
 
