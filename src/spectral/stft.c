@@ -229,29 +229,22 @@ static int check_options(const struct imufreq_stft_options *o, struct imufreq_er
 	return IMUFREQ_OK;
 }
 
-struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
-                                        struct imufreq_error *err)
+/* "stft: out of memory" */
+static int stft_enomem(struct imufreq_error *err)
 {
-	if (!opt) {
-		imufreq_error_set(err, IMUFREQ_EINVAL, "stft: no options");
-		return NULL;
-	}
-	if (check_options(opt, err))
-		return NULL;
-	struct imufreq_stft *st = calloc(1, sizeof *st);
-	if (!st)
-		goto enomem;
-	st->o = *opt;
-	if (st->o.hop == 0)
-		st->o.hop = st->o.window_len / 4 ? st->o.window_len / 4 : 1;
+	return imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory");
+}
+
+/* The window and its sums (s1, s2, and those of j and j^2 for the detrend). */
+static int stft_window(struct imufreq_stft *st, struct imufreq_error *err)
+{
 	const size_t L = st->o.window_len;
-	const size_t nfft = L * st->o.zero_pad;
-	st->nfft = nfft;
 	st->win = malloc(L * sizeof *st->win);
 	if (!st->win)
-		goto enomem;
-	if (imufreq_window_fill(st->o.window, st->o.kaiser_beta, L, st->win, err))
-		goto fail;
+		return stft_enomem(err);
+	int rc = imufreq_window_fill(st->o.window, st->o.kaiser_beta, L, st->win, err);
+	if (rc)
+		return rc;
 	st->s1 = st->s2 = 0;
 	for (size_t j = 0; j < L; j++) {
 		st->s1 += st->win[j];
@@ -259,12 +252,16 @@ struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
 		st->sum_j += (double)j;
 		st->sum_jj += (double)j * (double)j;
 	}
-	if (!(st->s1 > 0)) {
-		imufreq_error_set(err, IMUFREQ_EINVAL, "stft: window sums to zero");
-		goto fail;
-	}
+	if (!(st->s1 > 0))
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "stft: window sums to zero");
+	return IMUFREQ_OK;
+}
 
-	/* Kept columns: FFT indices k in [klo, khi] (signed for complex input). */
+/* The kept columns: FFT indices k in [klo, khi] (signed for complex input) within the
+ * band, their frequencies and source bins, and the calibrated window (below). */
+static int stft_columns(struct imufreq_stft *st, struct imufreq_error *err)
+{
+	const size_t L = st->o.window_len, nfft = st->nfft;
 	const double df = st->o.fs_hz / (double)nfft;
 	long klo, khi;
 	if (st->o.complex_input) {
@@ -278,19 +275,17 @@ struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
 		klo = (long)ceil(st->o.f_min_hz / df - 1e-9);
 	if (isfinite(st->o.f_max_hz) && st->o.f_max_hz / df < (double)khi)
 		khi = (long)floor(st->o.f_max_hz / df + 1e-9);
-	if (khi < klo) {
-		imufreq_error_set(err, IMUFREQ_EINVAL,
-		                  "stft: band [%g, %g] Hz holds no FFT bin (bin spacing %g Hz)",
-		                  st->o.f_min_hz, st->o.f_max_hz, df);
-		goto fail;
-	}
+	if (khi < klo)
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "stft: band [%g, %g] Hz holds no FFT bin (bin spacing %g Hz)",
+		                         st->o.f_min_hz, st->o.f_max_hz, df);
 	st->k0 = klo;
 	st->nbins = (size_t)(khi - klo + 1);
 	st->freqs = malloc(st->nbins * sizeof *st->freqs);
 	st->wf = malloc(L * sizeof *st->wf);
 	st->src = malloc(st->nbins * sizeof *st->src);
 	if (!st->freqs || !st->wf || !st->src)
-		goto enomem;
+		return stft_enomem(err);
 	/*
 	 * The amplitude calibration (1/S1, or 2/S1 for real bins other than DC and Nyquist)
 	 * is folded into the window, so no pass over the output is needed; the two real edge
@@ -318,12 +313,19 @@ struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
 		if (!st->o.complex_input && nfft % 2 == 0 && (size_t)k == nfft / 2)
 			st->nyq_col = (long)c;
 	}
+	return IMUFREQ_OK;
+}
 
+/* The FFTW buffers (zeroed: the padding stays zero) and the plan (FFTW_ESTIMATE: the
+ * same results from run to run). */
+static int stft_plan(struct imufreq_stft *st, struct imufreq_error *err)
+{
+	const size_t nfft = st->nfft;
 	if (st->o.complex_input) {
 		st->cin = fftw_malloc(nfft * sizeof *st->cin);
 		st->cout = fftw_malloc(nfft * sizeof *st->cout);
 		if (!st->cin || !st->cout)
-			goto enomem;
+			return stft_enomem(err);
 		st->plan =
 			fftw_plan_dft_1d((int)nfft, st->cin, st->cout, FFTW_FORWARD, FFTW_ESTIMATE);
 		for (size_t j = 0; j < nfft; j++)
@@ -332,22 +334,40 @@ struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
 		st->rin = fftw_malloc(nfft * sizeof *st->rin);
 		st->cout = fftw_malloc((nfft / 2 + 1) * sizeof *st->cout);
 		if (!st->rin || !st->cout)
-			goto enomem;
+			return stft_enomem(err);
 		st->plan = fftw_plan_dft_r2c_1d((int)nfft, st->rin, st->cout, FFTW_ESTIMATE);
 		for (size_t j = 0; j < nfft; j++)
 			st->rin[j] = 0;
 	}
-	if (!st->plan) {
-		imufreq_error_set(err, IMUFREQ_ENUMERIC, "stft: FFTW could not plan %zu points",
-				  nfft);
-		goto fail;
+	if (!st->plan)
+		return imufreq_error_set(err, IMUFREQ_ENUMERIC, "stft: FFTW could not plan %zu points",
+		                         nfft);
+	return IMUFREQ_OK;
+}
+
+struct imufreq_stft *imufreq_stft_alloc(const struct imufreq_stft_options *opt,
+                                        struct imufreq_error *err)
+{
+	if (!opt) {
+		imufreq_error_set(err, IMUFREQ_EINVAL, "stft: no options");
+		return NULL;
+	}
+	if (check_options(opt, err))
+		return NULL;
+	struct imufreq_stft *st = calloc(1, sizeof *st);
+	if (!st) {
+		stft_enomem(err);
+		return NULL;
+	}
+	st->o = *opt;
+	if (st->o.hop == 0)
+		st->o.hop = st->o.window_len / 4 ? st->o.window_len / 4 : 1;
+	st->nfft = st->o.window_len * st->o.zero_pad;
+	if (stft_window(st, err) || stft_columns(st, err) || stft_plan(st, err)) {
+		imufreq_stft_free(st);
+		return NULL;
 	}
 	return st;
-enomem:
-	imufreq_error_set(err, IMUFREQ_ENOMEM, "stft: out of memory");
-fail:
-	imufreq_stft_free(st);
-	return NULL;
 }
 
 size_t imufreq_stft_nfft(const struct imufreq_stft *st) { return st->nfft; }
