@@ -457,36 +457,14 @@ static double window_rms(double sigma, double fs, size_t n)
 	return sqrt(sum / (double)n);
 }
 
-/*
- * One NLS stage over r->mode[0..n_modes-1] and the offset, the parameters referred to the
- * window's centre t_ref (the modes in r, as everywhere in the result, are referred to the
- * first sample for amplitude and phase): with drift, each mode's relative drift rho
- * too, started at r's drift. Returns IMUFREQ_ENOMEM, else OK with *ok = 1 when the
- * stage converged to finite values and r was replaced.
- */
-static int nls_stage(const double *re, const double *im, size_t n, double fs,
-                     const struct imufreq_dampfit_options *o, int drift,
-                     struct imufreq_dampfit_result *r, int *ok)
+/* The NLS start x from r (parameters per mode at the centre t_ref, the drift, the offset
+ * and slope). */
+static void nls_start(const struct fitdata *d, const struct imufreq_dampfit_result *r,
+                      size_t noff, gsl_vector *x)
 {
-	const int cplx = im != NULL;
-	const size_t nm = r->n_modes, npm = 4, noff = cplx ? 2 : 1,
-	             np = npm * nm + (o->trend ? 2 : 1) * noff + (drift ? 1 : 0),
-	             nr = cplx ? 2 * n : n, ri = np - 1;
-	*ok = 0;
-	if (nr <= np + 2)
-		return IMUFREQ_OK;
-	const double t_ref = 0.5 * (double)(n - 1) / fs;
-	struct fitdata d = {re, im, n, fs, t_ref, nm, npm, cplx, o->trend, drift, ri};
-	gsl_vector *x = gsl_vector_alloc(np);
-	gsl_matrix *cov = gsl_matrix_alloc(np, np);
-	gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
-	gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust,
-	                                                               &par, nr, np);
-	int rc = IMUFREQ_OK;
-	if (!x || !cov || !w) {
-		rc = IMUFREQ_ENOMEM;
-		goto done;
-	}
+	const size_t nm = d->nm, npm = d->npm;
+	const double t_ref = d->t_ref;
+	const int cplx = d->cplx, drift = d->drift;
 	for (size_t k = 0; k < nm; k++) {
 		const struct imufreq_damped_mode *m = &r->mode[k];
 		/* From the first sample (u = u0) to the centre (u = 0). */
@@ -500,39 +478,25 @@ static int nls_stage(const double *re, const double *im, size_t n, double fs,
 		gsl_vector_set(x, b + 3, m->omega);
 	}
 	if (drift)
-		gsl_vector_set(x, ri, r->mode[0].drift);
+		gsl_vector_set(x, d->ri, r->mode[0].drift);
 	gsl_vector_set(x, npm * nm, r->offset_re);
 	if (cplx)
 		gsl_vector_set(x, npm * nm + 1, r->offset_im);
-	if (o->trend) {
+	if (d->trend) {
 		gsl_vector_set(x, npm * nm + noff, r->slope_re);
 		if (cplx)
 			gsl_vector_set(x, npm * nm + noff + 1, r->slope_im);
 	}
-	gsl_multifit_nlinear_fdf fdf;
-	fdf.f = fit_f;
-	fdf.df = fit_df;
-	fdf.fvv = NULL;
-	fdf.n = nr;
-	fdf.p = np;
-	fdf.params = &d;
-	if (gsl_multifit_nlinear_init(x, &fdf, w))
-		goto done;
-	int info;
-	int st = gsl_multifit_nlinear_driver(o->max_iter, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
-	r->iterations += gsl_multifit_nlinear_niter(w);
-	if (st != GSL_SUCCESS)
-		goto done;
-	const gsl_vector *xs = gsl_multifit_nlinear_position(w);
-	const gsl_vector *fr = gsl_multifit_nlinear_residual(w);
-	double chisq;
-	gsl_blas_ddot(fr, fr, &chisq);
-	if (gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov))
-		goto done;
-	double s2 = chisq / (double)(nr - np);
-	for (size_t i = 0; i < np; i++)
-		if (!isfinite(gsl_vector_get(xs, i)))
-			goto done;
+}
+
+/* The converged parameters xs (covariance cov scaled by s2) back into r: per mode at the
+ * first sample with its standard errors, the offset and slope. */
+static void nls_results(const struct fitdata *d, const gsl_vector *xs, const gsl_matrix *cov,
+                        double s2, size_t noff, struct imufreq_dampfit_result *r)
+{
+	const size_t nm = d->nm, npm = d->npm, ri = d->ri, n = d->n;
+	const double t_ref = d->t_ref, fs = d->fs;
+	const int cplx = d->cplx, drift = d->drift;
 	for (size_t k = 0; k < nm; k++) {
 		const size_t b = npm * k;
 		double p0 = gsl_vector_get(xs, b), p1 = gsl_vector_get(xs, b + 1);
@@ -570,10 +534,68 @@ static int nls_stage(const double *re, const double *im, size_t n, double fs,
 	}
 	r->offset_re = gsl_vector_get(xs, npm * nm);
 	r->offset_im = cplx ? gsl_vector_get(xs, npm * nm + 1) : 0.0;
-	if (o->trend) {
+	if (d->trend) {
 		r->slope_re = gsl_vector_get(xs, npm * nm + noff);
 		r->slope_im = cplx ? gsl_vector_get(xs, npm * nm + noff + 1) : 0.0;
 	}
+}
+
+/*
+ * One NLS stage over r->mode[0..n_modes-1] and the offset, the parameters referred to the
+ * window's centre t_ref (the modes in r, as everywhere in the result, are referred to the
+ * first sample for amplitude and phase): with drift, each mode's relative drift rho
+ * too, started at r's drift. Returns IMUFREQ_ENOMEM, else OK with *ok = 1 when the
+ * stage converged to finite values and r was replaced.
+ */
+static int nls_stage(const double *re, const double *im, size_t n, double fs,
+                     const struct imufreq_dampfit_options *o, int drift,
+                     struct imufreq_dampfit_result *r, int *ok)
+{
+	const int cplx = im != NULL;
+	const size_t nm = r->n_modes, npm = 4, noff = cplx ? 2 : 1,
+	             np = npm * nm + (o->trend ? 2 : 1) * noff + (drift ? 1 : 0),
+	             nr = cplx ? 2 * n : n, ri = np - 1;
+	*ok = 0;
+	if (nr <= np + 2)
+		return IMUFREQ_OK;
+	const double t_ref = 0.5 * (double)(n - 1) / fs;
+	struct fitdata d = {re, im, n, fs, t_ref, nm, npm, cplx, o->trend, drift, ri};
+	gsl_vector *x = gsl_vector_alloc(np);
+	gsl_matrix *cov = gsl_matrix_alloc(np, np);
+	gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
+	gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust,
+	                                                               &par, nr, np);
+	int rc = IMUFREQ_OK;
+	if (!x || !cov || !w) {
+		rc = IMUFREQ_ENOMEM;
+		goto done;
+	}
+	nls_start(&d, r, noff, x);
+	gsl_multifit_nlinear_fdf fdf;
+	fdf.f = fit_f;
+	fdf.df = fit_df;
+	fdf.fvv = NULL;
+	fdf.n = nr;
+	fdf.p = np;
+	fdf.params = &d;
+	if (gsl_multifit_nlinear_init(x, &fdf, w))
+		goto done;
+	int info;
+	int st = gsl_multifit_nlinear_driver(o->max_iter, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
+	r->iterations += gsl_multifit_nlinear_niter(w);
+	if (st != GSL_SUCCESS)
+		goto done;
+	const gsl_vector *xs = gsl_multifit_nlinear_position(w);
+	const gsl_vector *fr = gsl_multifit_nlinear_residual(w);
+	double chisq;
+	gsl_blas_ddot(fr, fr, &chisq);
+	if (gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov))
+		goto done;
+	double s2 = chisq / (double)(nr - np);
+	for (size_t i = 0; i < np; i++)
+		if (!isfinite(gsl_vector_get(xs, i)))
+			goto done;
+	nls_results(&d, xs, cov, s2, noff, r);
 	r->rms_residual = sqrt(chisq / (double)nr);
 	r->t_ref_s = t_ref;
 	*ok = 1;
