@@ -386,22 +386,16 @@ static const double *subtract_leakage(struct imufreq_peak_finder *pf,
 	return pf->npw;
 }
 
-int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
-                      struct imufreq_peak *out, size_t max, size_t *found,
-                      struct imufreq_error *err)
+/*
+ * The local maxima of |X|^2 (pf->pw over the band's columns) as candidates, then up to max
+ * of them (at most 64) into picked by greedy selection, strongest first, honouring the
+ * minimum separation; their count.
+ */
+static size_t pick_peaks(struct imufreq_peak_finder *pf, const double complex *row,
+                         size_t max, size_t *picked)
 {
-	if (!pf || !row || !found || (max && !out))
-		return imufreq_error_set(err, IMUFREQ_EINVAL, "peak: NULL argument");
-	*found = 0;
-	if (max > pf->o.max_peaks)
-		max = pf->o.max_peaks;
 	const size_t lo = pf->c_lo, hi = pf->c_hi;
-	double *pw = pf->pw;
-	for (size_t c = lo; c <= hi; c++) {
-		pw[c] = creal(row[c]) * creal(row[c]) + cimag(row[c]) * cimag(row[c]);
-		if (isnan(pw[c]))
-			return IMUFREQ_OK;
-	}
+	const double *pw = pf->pw;
 	/* The neighbours of the band's end columns, needed by the three-point formulas. */
 	size_t first = lo > 0 ? lo : 1, last = hi + 1 < pf->bins ? hi : hi - 1;
 	double p_before = lo > 0 ? cabs(row[lo - 1]) : (double)INFINITY;
@@ -414,9 +408,7 @@ int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
 		if (pw[c] > l && pw[c] >= r)
 			pf->cand[nc++] = c;
 	}
-	/* Greedy selection, strongest first, honouring the minimum separation. */
 	size_t np = 0;
-	size_t picked[64];
 	if (max > 64)
 		max = 64;
 	while (np < max) {
@@ -433,15 +425,23 @@ int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
 			break;
 		picked[np++] = best;
 	}
-	/*
-	 * Noise floor. A preliminary floor m0 is the median of (at most 64 evenly spaced
-	 * columns of) the band over ln 2; the regions of picked peaks more than
-	 * PEAK_EXCL_FACTOR x m0 strong (noise exceeds that with probability e^-4 = 1.8 %) are
-	 * then left out and the median of the rest taken. Noise-level candidates are not
-	 * excluded: they are the noise, and excluding them would leave too few columns in a
-	 * narrow band. The subsample only decides which peaks are real, so it may be coarse.
-	 */
-	const double *npw = pw;
+	return np;
+}
+
+/*
+ * Noise floor. A preliminary floor m0 is the median of (at most 64 evenly spaced
+ * columns of) the band over ln 2; the regions of picked peaks more than
+ * PEAK_EXCL_FACTOR x m0 strong (noise exceeds that with probability e^-4 = 1.8 %) are
+ * then left out and the median of the rest taken. Noise-level candidates are not
+ * excluded: they are the noise, and excluding them would leave too few columns in a
+ * narrow band. The subsample only decides which peaks are real, so it may be coarse.
+ * NaN when the band has fewer than MIN_NOISE_COLUMNS columns.
+ */
+static double noise_floor(struct imufreq_peak_finder *pf, const double complex *row,
+                          const size_t *picked, size_t np)
+{
+	const size_t lo = pf->c_lo, hi = pf->c_hi;
+	const double *pw = pf->pw, *npw = pw;
 	if (np > 0 && pf->info.window == IMUFREQ_WINDOW_RECT)
 		npw = subtract_leakage(pf, row, picked[0]);
 	size_t nb = hi - lo + 1, stride = nb > 64 ? nb / 64 : 1, ns = 0;
@@ -469,35 +469,62 @@ int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
 		floor_p = imufreq_median_inplace(pf->noise, nn) / M_LN2;
 	if (nb < MIN_NOISE_COLUMNS)
 		floor_p = NAN;
+	return floor_p;
+}
+
+/* The peak at column c: interpolated offset, frequency, amplitude (scalloping
+ * corrected), and against the floor its PFR, SNR, CRLB and confidence. */
+static void describe_peak(struct imufreq_peak_finder *pf, const double complex *row, size_t c,
+                          double floor_p, struct imufreq_peak *p)
+{
 	const struct imufreq_spectrogram_info *in = &pf->info;
-	const double M = (double)(hi - lo + 1);
-	for (size_t q = 0; q < np; q++) {
-		size_t c = picked[q];
-		double d = raw_delta(pf->interp, row[c - 1], row[c], row[c + 1]);
-		if (!isfinite(d))
-			d = 0.0;
-		d = correct_delta(pf, d);
-		if (!isfinite(d) || fabs(d) > 1.0)
-			d = 0.0;
-		struct imufreq_peak *p = &out[q];
-		p->bin = (double)c + d;
-		p->freq_hz = pf->freqs[c] + d * in->df_hz;
-		p->amplitude = cabs(row[c]) / scallop(pf, d);
-		double a2 = p->amplitude * p->amplitude;
-		p->floor = floor_p;
-		p->pfr_db = 10.0 * log10(a2 / floor_p);
-		if (in->complex_input) {
-			double sigma2 = floor_p * in->s1 * in->s1 / in->s2;
-			p->snr = a2 / sigma2;
-			p->crlb_hz = imufreq_crlb_std_complex(p->snr, in->window_len, in->fs_hz);
-		} else {
-			double sigma2 = floor_p * in->s1 * in->s1 / (4.0 * in->s2);
-			p->snr = a2 / (2.0 * sigma2);
-			p->crlb_hz = imufreq_crlb_std_real(p->snr, in->window_len, in->fs_hz);
-		}
-		p->snr_db = 10.0 * log10(p->snr);
-		p->confidence = isnan(floor_p) ? (double)NAN : pow(-expm1(-a2 / floor_p), M);
+	const double M = (double)(pf->c_hi - pf->c_lo + 1);
+	double d = raw_delta(pf->interp, row[c - 1], row[c], row[c + 1]);
+	if (!isfinite(d))
+		d = 0.0;
+	d = correct_delta(pf, d);
+	if (!isfinite(d) || fabs(d) > 1.0)
+		d = 0.0;
+	p->bin = (double)c + d;
+	p->freq_hz = pf->freqs[c] + d * in->df_hz;
+	p->amplitude = cabs(row[c]) / scallop(pf, d);
+	double a2 = p->amplitude * p->amplitude;
+	p->floor = floor_p;
+	p->pfr_db = 10.0 * log10(a2 / floor_p);
+	if (in->complex_input) {
+		double sigma2 = floor_p * in->s1 * in->s1 / in->s2;
+		p->snr = a2 / sigma2;
+		p->crlb_hz = imufreq_crlb_std_complex(p->snr, in->window_len, in->fs_hz);
+	} else {
+		double sigma2 = floor_p * in->s1 * in->s1 / (4.0 * in->s2);
+		p->snr = a2 / (2.0 * sigma2);
+		p->crlb_hz = imufreq_crlb_std_real(p->snr, in->window_len, in->fs_hz);
 	}
+	p->snr_db = 10.0 * log10(p->snr);
+	p->confidence = isnan(floor_p) ? (double)NAN : pow(-expm1(-a2 / floor_p), M);
+}
+
+int imufreq_peak_find(struct imufreq_peak_finder *pf, const double complex *row,
+                      struct imufreq_peak *out, size_t max, size_t *found,
+                      struct imufreq_error *err)
+{
+	if (!pf || !row || !found || (max && !out))
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "peak: NULL argument");
+	*found = 0;
+	if (max > pf->o.max_peaks)
+		max = pf->o.max_peaks;
+	const size_t lo = pf->c_lo, hi = pf->c_hi;
+	double *pw = pf->pw;
+	for (size_t c = lo; c <= hi; c++) {
+		pw[c] = creal(row[c]) * creal(row[c]) + cimag(row[c]) * cimag(row[c]);
+		if (isnan(pw[c]))
+			return IMUFREQ_OK;
+	}
+	size_t picked[64];
+	size_t np = pick_peaks(pf, row, max, picked);
+	double floor_p = noise_floor(pf, row, picked, np);
+	for (size_t q = 0; q < np; q++)
+		describe_peak(pf, row, picked[q], floor_p, &out[q]);
 	*found = np;
 	return IMUFREQ_OK;
 }
