@@ -12,8 +12,6 @@
 #include <time.h>
 
 #include <gsl/gsl_math.h>
-#include <gsl/gsl_sort.h>
-#include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/analyze.h"
 #include "imufreq/dampfit.h"
@@ -23,9 +21,66 @@
 #include "imufreq/track.h"
 
 #include "analyze_internal.h"
+#include "analyze_tuning.h"
 #include "cmplx.h"
+#include "median.h"
 #include "mem.h"
 #include "imufreq/prepare.h"
+
+/*
+ * Per-sample SNR (dB) from which a tracked line counts as above the noise when frames are
+ * counted (free_mode_frames) and a fit's frequency is checked against the track
+ * (track_freq_near): a decayed mode leaves the ridge on whatever else is there. Not the
+ * tracker's min_pfr_db (an option, 10 dB by default), which is a peak-to-floor ratio
+ * that lets a candidate onto the ridge at all; this is fixed so that the choice between
+ * the two trim passes and the fits' check do not move with --min-pfr.
+ */
+#define LINE_SNR_DB 10
+
+/* Lines at the roll rate (labelled roll_line) in at least this many frames make the
+ * automatic trim try a second pass with the trim taken out (spectral_trim). */
+#define TRIM_MIN_ROLL_LINES 5
+
+/*
+ * The validity tests of a damped fit (imufreq_analyze_fit_valid; each is necessary for a
+ * free decaying response, none tuned to a flight): the share of the data's variance the
+ * model must explain, and the largest standard errors of zeta and of the frequency,
+ * relative to their values, that count as determined.
+ */
+#define FIT_MIN_EXPLAINED 0.5
+#define FIT_MAX_REL_SD_ZETA 0.5
+#define FIT_MAX_REL_SD_FREQ 0.05
+
+/*
+ * Two frequencies within this relative difference are the same line: the fit against
+ * the STFT track (whose estimate of a decaying or chirping line is biased by a few
+ * percent; a fit that locked onto another line is off by far more), and the second
+ * half's mode against the whole window's.
+ */
+#define FIT_SAME_LINE_REL 0.15
+
+/*
+ * The second half of a fit window disagrees definitely (not a free response of one
+ * mode) when omega_n is off by more than this share (the drift of a coasting rocket over
+ * a 2 s window is a few percent) or zeta by more than its share, each plus
+ * FIT_HALF_SIGMAS combined standard errors.
+ */
+#define FIT_HALF_REL_OMEGA_N 0.1
+#define FIT_HALF_REL_ZETA 0.3
+#define FIT_HALF_SIGMAS 3
+
+/* A fit starts this long after the detected disturbance (s), and needs at least
+ * FIT_MIN_SAMPLES defined samples after decimation (and in each half refitted). */
+#define FIT_START_AFTER_S 0.05
+#define FIT_MIN_SAMPLES 24
+
+/*
+ * Decimation before a fit keeps at least this many samples per cycle of the band's top:
+ * block means are a boxcar anti-alias filter whose gain at band_hi is then above
+ * sinc(pi / 10) = 0.984, and the pencil and the least squares see a few hundred
+ * samples, not thousands.
+ */
+#define FIT_SAMPLES_PER_CYCLE 10
 
 
 void imufreq_analyze_options_init(struct imufreq_analyze_options *o)
@@ -266,7 +321,6 @@ static int finite_segments(const double *re, const double *im, size_t n,
 	return IMUFREQ_OK;
 }
 
-/* Copy a tracker point into the analysis' own frame record. */
 /*
  * The reassigned time of each valid frame's peak (analyze.h t_centroid_s): the frame
  * detrended as the STFT did (mean or line), X_h = sum x_k h_k e^{-i w t_k} and X_th the
@@ -341,6 +395,7 @@ static void reassign_times(struct imufreq_analysis *a, const double *h, const si
 	}
 }
 
+/* Copy a tracker point into the analysis' own frame record. */
 static void from_track(const struct imufreq_track_point *t, struct imufreq_analysis_point *o)
 {
 	o->t_s = t->t_s;
@@ -472,15 +527,18 @@ static void release_spectral(struct imufreq_analysis *a)
 	a->n_unresolved = 0;
 }
 
-static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
-                    struct imufreq_error *err)
+/*
+ * The analysed rows [i0, i0 + n) and the STFT's window, hop and band (a->window_len, hop,
+ * band_lo_hz, search_lo_hz, band_hi_hz) for window o->window_s.
+ */
+static size_t spectral_span(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                            size_t *i0_out)
 {
 	const struct imufreq_prepared *p = &a->prep;
 	size_t i0 = imufreq_prepare_row_at(p, a->t_from_s);
 	size_t i1 = imufreq_prepare_row_at(p, a->t_to_s) + 1;
 	if (i1 > a->est.i1)
 		i1 = a->est.i1;
-	size_t n = i1 > i0 ? i1 - i0 : 0;
 	double fs = p->rate_hz;
 	a->window_s = o->window_s;
 	a->window_len = (size_t)lround(o->window_s * fs);
@@ -499,32 +557,185 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	 * drift, a steady line 1 Hz above it, was tracked through the last 8 s to apogee.
 	 */
 	a->band_lo_hz = fmax(o->band_lo_hz, o->min_cycles / o->window_s);
-	a->search_lo_hz = fmin(o->band_lo_hz, 0.5 / o->window_s);
-	a->band_hi_hz = fmin(o->band_hi_hz, 0.45 * fs);
+	a->search_lo_hz = fmin(o->band_lo_hz, ANALYZE_HALF_BIN / o->window_s);
+	a->band_hi_hz = fmin(o->band_hi_hz, ANALYZE_BAND_HI_RATE * fs);
+	*i0_out = i0;
+	return i1 > i0 ? i1 - i0 : 0;
+}
+
+/*
+ * The STFT's options (so) and the per-frame detrend (returned; a->detrend_name). Auto:
+ * the mean. A least-squares line takes a phase-dependent part of an oscillation of a few
+ * periods per window with it (real signal: -4 % at 2.2 periods, imufreq(1) --detrend;
+ * complex signal: 3-9 % low near two periods on the benchmark), the mean almost none,
+ * and the trend's leakage stays below the resolution floor (min_cycles), where it is
+ * rejected.
+ */
+static int spectral_stft_options(struct imufreq_analysis *a,
+                                 const struct imufreq_analyze_options *o,
+                                 struct imufreq_stft_options *so)
+{
+	imufreq_stft_options_init(so);
+	so->fs_hz = a->prep.rate_hz;
+	so->window_len = a->window_len;
+	so->hop = a->hop;
+	so->window = (enum imufreq_window)o->window;
+	so->zero_pad = o->zero_pad;
+	int dtr = o->detrend >= 0 ? o->detrend : IMUFREQ_DETREND_MEAN;
+	so->detrend = (enum imufreq_detrend)dtr;
+	a->detrend_name = dtr == IMUFREQ_DETREND_LINEAR ? "linear" :
+	                  dtr == IMUFREQ_DETREND_NONE ? "none" : "mean";
+	so->complex_input = a->complex_signal;
+	so->f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
+	so->f_max_hz = a->band_hi_hz;
+	return dtr;
+}
+
+/* The per-frame arrays for nalloc frames (the tracks, p, omega_n, P, its sigma, the
+ * pitch frequency); ENOMEM. */
+static int spectral_alloc_frames(struct imufreq_analysis *a, size_t nalloc,
+                                 struct imufreq_error *err)
+{
+	for (size_t m = 0; m < a->n_modes; m++) {
+		a->track[m] = calloc(nalloc, sizeof *a->track[m]);
+		if (!a->track[m])
+			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	a->p_frame = malloc(nalloc * sizeof(double));
+	a->omega_n = malloc(nalloc * sizeof(double));
+	a->gyro_p = malloc(nalloc * sizeof(double));
+	a->sigma_omega_n = malloc(nalloc * sizeof(double));
+	a->omega_pitch = malloc(nalloc * sizeof(double));
+	if (!a->p_frame || !a->omega_n || !a->gyro_p || !a->sigma_omega_n || !a->omega_pitch)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	return IMUFREQ_OK;
+}
+
+/* Complex signal: the two modes tracked together over both tables. xi_nr is already in
+ * the non-rolling frame: no roll-rate shift (track.h). */
+static int spectral_track_two(struct imufreq_analysis *a, struct peak_blocks *pb,
+                              struct imufreq_track_options *to, size_t nalloc,
+                              struct imufreq_error *err)
+{
+	a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
+	             "positive and negative frequency";
+	to->resolve_hz = a->band_lo_hz;
+	to->leak_db = ANALYZE_LEAK_DB;
+	struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
+	if (!tm)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	int rc = imufreq_track_two_mode_tables(pb->pt[0], pb->pt[1], to, NULL, tm, err);
+	for (size_t f = 0; f < pb->frames && !rc; f++) {
+		from_track(&tm[f].pos, &a->track[0][f]);
+		from_track(&tm[f].neg, &a->track[1][f]);
+		a->omega_n[f] = tm[f].ok ? tm[f].omega_n : IMUFREQ_MISSING;
+		a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : IMUFREQ_MISSING;
+		a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : IMUFREQ_MISSING;
+		a->n_unresolved += tm[f].unresolved && tm[f].pos.flag != IMUFREQ_TRACK_OK &&
+		                   tm[f].neg.flag != IMUFREQ_TRACK_OK;
+	}
+	free(tm);
+	return rc;
+}
+
+/* Real signal: one ridge, after the resolution floor has dropped what lies below it and
+ * what is only its leakage (ANALYZE_LEAK_DB; peak.h imufreq_peak_table_resolve). */
+static int spectral_track_one(struct imufreq_analysis *a, struct peak_blocks *pb,
+                              const struct imufreq_track_options *to, size_t nalloc,
+                              struct imufreq_error *err)
+{
+	a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
+	struct imufreq_peak_table *pt = pb->pt[0];
+	a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, ANALYZE_LEAK_DB);
+	struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
+	if (!tr)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	int rc = imufreq_track_ridge(pt, to, tr, err);
+	for (size_t f = 0; f < pb->frames && !rc; f++) {
+		from_track(&tr[f], &a->track[0][f]);
+		a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
+	}
+	free(tr);
+	return rc;
+}
+
+/* Per frame: the mean roll rate over its window, what each line is (from its sign and
+ * the roll rate, analyze.h), and the pitch frequency the resonance compares |p| with. */
+static void spectral_label(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                           size_t i0, const size_t *starts)
+{
+	for (size_t f = 0; f < a->n_frames; f++) {
+		a->p_frame[f] = mean_span(a->est.p, i0 + starts[f], a->window_len);
+		for (size_t m = 0; m < a->n_modes; m++) {
+			struct imufreq_analysis_point *q = &a->track[m][f];
+			q->label = q->valid ? (int)imufreq_analyze_label(
+				q->freq_hz, a->p_frame[f], a->complex_signal,
+				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, ANALYZE_HALF_BIN / o->window_s) :
+				(int)IMUFREQ_MODE_NONE;
+		}
+		/* omega_n and P come from the two free modes, not from a line at p. */
+		if (a->complex_signal && isfinite(a->omega_n[f]) &&
+		    (a->track[0][f].label == IMUFREQ_MODE_ROLL_LINE ||
+		     a->track[1][f].label == IMUFREQ_MODE_ROLL_LINE))
+			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
+		/* Resonance compares |p| with the mode turning with the spin (p = omega_F,
+		 * refs/theory.md 2.2); a real signal's one line is the pitch frequency. */
+		size_t m = a->complex_signal && a->p_frame[f] < 0 ? 1 : 0;
+		/* Not a line sitting at the roll rate itself (trim): |p| against it says nothing. */
+		a->omega_pitch[f] = a->track[m][f].valid &&
+		                    a->track[m][f].label != IMUFREQ_MODE_ROLL_LINE ?
+		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : IMUFREQ_MISSING;
+	}
+}
+
+/*
+ * The analysed signal over [i0, i0 + n): a real signal that is an array already is read
+ * in place (*sre, no copy of the span); else it is made (with the trim taken out) into
+ * *re and *im (complex signal), which the caller frees.
+ */
+static int spectral_signal(const struct imufreq_analysis *a, size_t i0, size_t n,
+                           const double **sre, double **re, double **im,
+                           struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *arr = a->complex_signal ? NULL :
+	                    imufreq_analyze_signal_data(p, &a->est, a->signal);
+	*re = *im = NULL;
+	*sre = arr ? arr + i0 : NULL;
+	if (arr)
+		return IMUFREQ_OK;
+	*re = malloc(n * sizeof **re);
+	*im = a->complex_signal ? malloc(n * sizeof **im) : NULL;
+	if (!*re || (a->complex_signal && !*im)) {
+		free(*re);
+		free(*im);
+		*re = *im = NULL;
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	imufreq_mem_hint_huge(*re, n * sizeof **re);
+	imufreq_mem_hint_huge(*im, *im ? n * sizeof **im : 0);
+	*sre = *re;
+	return imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i0 + n, a->trim_rows, *re,
+	                                   *im, err);
+}
+
+/*
+ * The spectral stage: the STFT of the analysed signal in blocks, the peak tables, the
+ * tracks (one ridge, or the two modes of a complex signal), the reassigned times, the
+ * disturbed frames, the labels, and the roll resonance.
+ */
+static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                    struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	size_t i0, n = spectral_span(a, o, &i0);
 	if (a->window_len < 8 || n < a->window_len) {
 		return warn(a, err, "too short to analyse: %zu samples in the analysed span, the "
 		            "window needs %zu (--window)", n, a->window_len);
 	}
-	/* A real signal that is an array already is read in place (no copy of the span). */
-	const double *arr = a->complex_signal ? NULL :
-	                    imufreq_analyze_signal_data(p, &a->est, a->signal);
-	double *re = NULL, *im = NULL;
-	const double *sre = arr ? arr + i0 : NULL;
-	int rc = IMUFREQ_OK;
-	if (!arr) {
-		re = malloc(n * sizeof *re);
-		im = a->complex_signal ? malloc(n * sizeof *im) : NULL;
-		if (!re || (a->complex_signal && !im)) {
-			free(re);
-			free(im);
-			return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-		}
-		imufreq_mem_hint_huge(re, n * sizeof *re);
-		imufreq_mem_hint_huge(im, im ? n * sizeof *im : 0);
-		rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
-		                                 im, err);
-		sre = re;
-	}
+	const double *sre;
+	double *re, *im;
+	int rc = spectral_signal(a, i0, n, &sre, &re, &im, err);
 	struct imufreq_stft_segment *seg = NULL;
 	size_t nseg = 0;
 	struct imufreq_stft *st = NULL;
@@ -536,31 +747,12 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 		goto out;
 	}
 	struct imufreq_stft_options so;
-	imufreq_stft_options_init(&so);
-	so.fs_hz = fs;
-	so.window_len = a->window_len;
-	so.hop = a->hop;
-	so.window = (enum imufreq_window)o->window;
-	so.zero_pad = o->zero_pad;
-	/*
-	 * Auto: the mean. A least-squares line takes a phase-dependent part of an
-	 * oscillation of a few periods per window with it (real signal: -4 % at 2.2 periods,
-	 * imufreq(1) --detrend; complex signal: 3-9 % low near two periods on the benchmark),
-	 * the mean almost none, and the trend's leakage stays below the resolution floor
-	 * (min_cycles), where it is rejected.
-	 */
-	int dtr = o->detrend >= 0 ? o->detrend : IMUFREQ_DETREND_MEAN;
-	so.detrend = (enum imufreq_detrend)dtr;
-	a->detrend_name = dtr == IMUFREQ_DETREND_LINEAR ? "linear" :
-	                  dtr == IMUFREQ_DETREND_NONE ? "none" : "mean";
-	so.complex_input = a->complex_signal;
-	so.f_min_hz = a->complex_signal ? -a->band_hi_hz : 0;
-	so.f_max_hz = a->band_hi_hz;
+	int dtr = spectral_stft_options(a, o, &so);
 	/* Peaks from search_lo_hz; below the resolution floor they are dropped with their
 	 * leakage after the tables are made (imufreq_peak_table_resolve, and for the
 	 * complex signal imufreq_track_two_mode_tables with resolve_hz). */
 	imufreq_peak_options_init(&pb.po);
-	pb.po.max_peaks = 6;
+	pb.po.max_peaks = ANALYZE_MAX_PEAKS;
 	pb.po.f_lo_hz = a->search_lo_hz;
 	pb.po.f_hi_hz = a->band_hi_hz;
 	pb.complex_signal = a->complex_signal;
@@ -587,100 +779,21 @@ static int spectral(struct imufreq_analysis *a, const struct imufreq_analyze_opt
 	imufreq_track_options_init(&to);
 	to.min_pfr_db = o->min_pfr_db;
 	to.jump_cost_db_per_hz = o->jump_cost_db_per_hz;
-	size_t nf = pb.frames;
-	size_t nalloc = nf ? nf : 1;
-	a->n_frames = nf;
+	size_t nalloc = pb.frames ? pb.frames : 1;
+	a->n_frames = pb.frames;
 	a->n_modes = a->complex_signal ? 2 : 1;
-	for (size_t m = 0; m < a->n_modes; m++) {
-		a->track[m] = calloc(nalloc, sizeof *a->track[m]);
-		if (!a->track[m]) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-	}
-	a->p_frame = malloc(nalloc * sizeof(double));
-	a->omega_n = malloc(nalloc * sizeof(double));
-	a->gyro_p = malloc(nalloc * sizeof(double));
-	a->sigma_omega_n = malloc(nalloc * sizeof(double));
-	a->omega_pitch = malloc(nalloc * sizeof(double));
-	if (!a->p_frame || !a->omega_n || !a->gyro_p || !a->sigma_omega_n || !a->omega_pitch) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	if ((rc = spectral_alloc_frames(a, nalloc, err)))
 		goto out;
-	}
+	rc = a->complex_signal ? spectral_track_two(a, &pb, &to, nalloc, err) :
+	     spectral_track_one(a, &pb, &to, nalloc, err);
+	if (rc)
+		goto out;
 	const double *ft = imufreq_peak_table_times(pb.pt[0]);
-	const size_t *starts = pb.starts;
-	if (a->complex_signal) {
-		/* xi_nr is already in the non-rolling frame: no roll-rate shift (track.h). */
-		a->tracker = "two-mode ridge tracking (dynamic programming over candidate peaks), "
-		             "positive and negative frequency";
-		to.resolve_hz = a->band_lo_hz;
-		to.leak_db = 20.0;
-		struct imufreq_two_mode_point *tm = calloc(nalloc, sizeof *tm);
-		if (!tm) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-		rc = imufreq_track_two_mode_tables(pb.pt[0], pb.pt[1], &to, NULL, tm, err);
-		for (size_t f = 0; f < nf && !rc; f++) {
-			from_track(&tm[f].pos, &a->track[0][f]);
-			from_track(&tm[f].neg, &a->track[1][f]);
-			a->omega_n[f] = tm[f].ok ? tm[f].omega_n : IMUFREQ_MISSING;
-			a->gyro_p[f] = tm[f].ok ? tm[f].p_sum : IMUFREQ_MISSING;
-			a->sigma_omega_n[f] = tm[f].ok ? tm[f].sigma_omega_n : IMUFREQ_MISSING;
-			a->n_unresolved += tm[f].unresolved && tm[f].pos.flag != IMUFREQ_TRACK_OK &&
-			                   tm[f].neg.flag != IMUFREQ_TRACK_OK;
-		}
-		free(tm);
-		if (rc)
-			goto out;
-	} else {
-		a->tracker = "ridge tracking (dynamic programming over candidate peaks)";
-		/* The resolution floor: what lies below it and what is only its leakage (20 dB:
-		 * above Hann's -31.5 dB first sidelobe plus noise) is dropped (peak.h
-		 * imufreq_peak_table_resolve). */
-		struct imufreq_peak_table *pt = pb.pt[0];
-		a->n_unresolved = imufreq_peak_table_resolve(pt, a->band_lo_hz, 20.0);
-		struct imufreq_track_point *tr = calloc(nalloc, sizeof *tr);
-		if (!tr) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-			goto out;
-		}
-		rc = imufreq_track_ridge(pt, &to, tr, err);
-		for (size_t f = 0; f < nf && !rc; f++) {
-			from_track(&tr[f], &a->track[0][f]);
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
-		}
-		free(tr);
-		if (rc)
-			goto out;
-	}
-	reassign_times(a, imufreq_stft_window(st), starts, ft, sre, im, t + i0, dtr);
-	mark_disturbed(a, t, i0, starts);
-	for (size_t f = 0; f < nf; f++) {
-		a->p_frame[f] = mean_span(a->est.p, i0 + starts[f], a->window_len);
-		/* What each line is, from its sign and the measured roll rate (analyze.h). */
-		for (size_t m = 0; m < a->n_modes; m++) {
-			struct imufreq_analysis_point *q = &a->track[m][f];
-			q->label = q->valid ? (int)imufreq_analyze_label(
-				q->freq_hz, a->p_frame[f], a->complex_signal,
-				fabs(a->p_frame[f]) > o->roll_threshold_rad_s, 0.5 / o->window_s) :
-				(int)IMUFREQ_MODE_NONE;
-		}
-		/* omega_n and P come from the two free modes, not from a line at p. */
-		if (a->complex_signal && isfinite(a->omega_n[f]) &&
-		    (a->track[0][f].label == IMUFREQ_MODE_ROLL_LINE ||
-		     a->track[1][f].label == IMUFREQ_MODE_ROLL_LINE))
-			a->omega_n[f] = a->gyro_p[f] = a->sigma_omega_n[f] = IMUFREQ_MISSING;
-		/* Resonance compares |p| with the mode turning with the spin (p = omega_F,
-		 * refs/theory.md 2.2); a real signal's one line is the pitch frequency. */
-		size_t m = a->complex_signal && a->p_frame[f] < 0 ? 1 : 0;
-		/* Not a line sitting at the roll rate itself (trim): |p| against it says nothing. */
-		a->omega_pitch[f] = a->track[m][f].valid &&
-		                    a->track[m][f].label != IMUFREQ_MODE_ROLL_LINE ?
-		                    2 * M_PI * fabs(a->track[m][f].freq_hz) : IMUFREQ_MISSING;
-	}
-	rc = imufreq_analyze_resonance(ft, a->p_frame, a->omega_pitch, nf, o->resonance_tol,
-	                               o->hop_s, &a->res, &a->n_res, err);
+	reassign_times(a, imufreq_stft_window(st), pb.starts, ft, sre, im, t + i0, dtr);
+	mark_disturbed(a, t, i0, pb.starts);
+	spectral_label(a, o, i0, pb.starts);
+	rc = imufreq_analyze_resonance(ft, a->p_frame, a->omega_pitch, pb.frames,
+	                               o->resonance_tol, o->hop_s, &a->res, &a->n_res, err);
 	a->stage_s[3] = now_s() - t0;
 out:
 	peak_blocks_release(&pb);
@@ -692,7 +805,8 @@ out:
 }
 
 /*
- * Frames whose line is a free mode above the noise (on the ridge, per-sample SNR >= 10 dB,
+ * Frames whose line is a free mode above the noise (on the ridge, per-sample SNR >=
+ * LINE_SNR_DB,
  * labelled short_period, nutation or precession), and those whose spin line sits at the
  * roll rate, among rolling frames.
  */
@@ -706,7 +820,7 @@ static size_t free_mode_frames(const struct imufreq_analysis *a, size_t *n_roll_
 			if (!q->valid)
 				continue;
 			*n_roll_line += q->label == IMUFREQ_MODE_ROLL_LINE;
-			n += q->snr_db >= 10 && (q->label == IMUFREQ_MODE_SHORT_PERIOD ||
+			n += q->snr_db >= LINE_SNR_DB && (q->label == IMUFREQ_MODE_SHORT_PERIOD ||
 			                         q->label == IMUFREQ_MODE_NUTATION ||
 			                         q->label == IMUFREQ_MODE_PRECESSION);
 		}
@@ -716,8 +830,8 @@ static size_t free_mode_frames(const struct imufreq_analysis *a, size_t *n_roll_
 /*
  * The spectral stage, with the body-frame trim taken out of a complex signal when asked
  * (--trim-window S > 0) or, by default, when the data show one: a first pass keeps the
- * signal as it is; if lines sit at the roll rate (labelled roll_line) in at least 5
- * frames, a second pass takes out a moving average over the STFT window in the body
+ * signal as it is; if lines sit at the roll rate (labelled roll_line) in at least
+ * TRIM_MIN_ROLL_LINES frames, a second pass takes out a moving average over the STFT window in the body
  * frame (imufreq_analyze_signal_trim), and the pass with more free-mode frames above
  * the noise is kept. Removing a trim that is not there only costs: it also weakens
  * free-mode lines that sit within about 2 / window of p in the non-rolling frame (a
@@ -743,9 +857,9 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 	if (rc)
 		return rc;
 	size_t rl0, n0 = free_mode_frames(a, &rl0);
-	if (rl0 < 5) {
+	if (rl0 < TRIM_MIN_ROLL_LINES) {
 		snprintf(a->trim_reason, sizeof a->trim_reason, "auto: none (%zu lines at the roll "
-		         "rate, fewer than 5)", rl0);
+		         "rate, fewer than %d)", rl0, TRIM_MIN_ROLL_LINES);
 		return IMUFREQ_OK;
 	}
 	struct imufreq_analysis b = *a;
@@ -786,8 +900,7 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 
 /*
  * The tracked |frequency| (Hz) near [t0, t1]: the median over the track's valid frames
- * with an SNR of at least 10 dB (a line above the noise; a decayed mode leaves the ridge
- * on whatever else is there) whose centre lies in the span widened by half a window, of the
+ * with an SNR of at least LINE_SNR_DB whose centre lies in the span widened by half a window, of the
  * mode with the sign sgn (complex signal; 0 = either, real signal). NaN when none.
  */
 static double track_freq_near(const struct imufreq_analysis *a, double t0, double t1, int sgn)
@@ -802,15 +915,14 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
 			continue;
 		for (size_t f = 0; f < a->n_frames && n < 64; f++) {
 			const struct imufreq_analysis_point *tp = &a->track[m][f];
-			if (tp->valid && tp->snr_db >= 10 && tp->t_s >= t0 - half &&
+			if (tp->valid && tp->snr_db >= LINE_SNR_DB && tp->t_s >= t0 - half &&
 			    tp->t_s <= t1 + half)
 				v[n++] = fabs(tp->freq_hz);
 		}
 	}
 	if (!n)
 		return IMUFREQ_MISSING;
-	gsl_sort(v, 1, n);
-	return gsl_stats_median_from_sorted_data(v, 1, n);
+	return imufreq_median_inplace(v, n);
 }
 
 /*
@@ -821,12 +933,12 @@ static double track_freq_near(const struct imufreq_analysis *a, double t0, doubl
  *   at least min_cycles cycles in the window, and as many before the envelope falls to
  *     the residual level, ln(A / rms_res) omega / (2 pi sigma): otherwise the decay rate
  *     and the frequency are not separable (a heavily damped fit is a transient);
- *   the model explains at least half of the data's variance: a thrust transient, a
- *     trend or a forced response leaves most of it in the residual;
- *   uncertainty (when refined): zeta known to 50 %, the frequency to 5 %;
- *   the frequency agrees within 15 % with the STFT track over the window, when there is
- *     one (the STFT of a decaying or chirping line is biased by a few percent; a fit that
- *     locked onto another line is off by far more).
+ *   the model explains at least FIT_MIN_EXPLAINED of the data's variance: a thrust
+ *     transient, a trend or a forced response leaves most of it in the residual;
+ *   uncertainty (when refined): zeta known to FIT_MAX_REL_SD_ZETA, the frequency to
+ *     FIT_MAX_REL_SD_FREQ;
+ *   the frequency agrees within FIT_SAME_LINE_REL with the STFT track over the window,
+ *     when there is one.
  */
 int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
                               const struct imufreq_dampfit_result *r, double span_s,
@@ -859,25 +971,25 @@ int imufreq_analyze_fit_valid(const struct imufreq_damped_mode *dm,
 		return 0;
 	}
 	double expl = data_rms > 0 ? 1 - gsl_pow_2(r->rms_residual / data_rms) : 0;
-	if (expl < 0.5) {
+	if (expl < FIT_MIN_EXPLAINED) {
 		snprintf(why, whylen, "rejected: the damped-oscillation model explains %.0f %% of "
-		         "the variance (at least 50 %%): forced response, transient or noise",
-		         100 * expl);
+		         "the variance (at least %.0f %%): forced response, transient or noise",
+		         100 * expl, 100 * FIT_MIN_EXPLAINED);
 		return 0;
 	}
-	if (r->refined && isfinite(dm->sd_zeta) && !(dm->sd_zeta <= 0.5 * dm->zeta)) {
-		snprintf(why, whylen, "rejected: zeta %.3g +- %.3g not determined (sigma above 50 %%)",
-		         dm->zeta, dm->sd_zeta);
+	if (r->refined && isfinite(dm->sd_zeta) && !(dm->sd_zeta <= FIT_MAX_REL_SD_ZETA * dm->zeta)) {
+		snprintf(why, whylen, "rejected: zeta %.3g +- %.3g not determined (sigma above "
+		         "%.0f %%)", dm->zeta, dm->sd_zeta, 100 * FIT_MAX_REL_SD_ZETA);
 		return 0;
 	}
-	if (r->refined && isfinite(dm->sd_freq_hz) && !(dm->sd_freq_hz <= 0.05 * af)) {
+	if (r->refined && isfinite(dm->sd_freq_hz) && !(dm->sd_freq_hz <= FIT_MAX_REL_SD_FREQ * af)) {
 		snprintf(why, whylen, "rejected: frequency %.3g +- %.3g Hz not determined (sigma "
-		         "above 5 %%)", af, dm->sd_freq_hz);
+		         "above %.0f %%)", af, dm->sd_freq_hz, 100 * FIT_MAX_REL_SD_FREQ);
 		return 0;
 	}
-	if (isfinite(f_track) && fabs(af / f_track - 1) > 0.15) {
+	if (isfinite(f_track) && fabs(af / f_track - 1) > FIT_SAME_LINE_REL) {
 		snprintf(why, whylen, "rejected: %.3g Hz disagrees with the STFT track (%.3g Hz) by "
-		         "more than 15 %%", af, f_track);
+		         "more than %.0f %%", af, f_track, 100 * FIT_SAME_LINE_REL);
 		return 0;
 	}
 	return 1;
@@ -899,10 +1011,231 @@ static double adiabatic_exponent(enum imufreq_signal s)
 	}
 }
 
+/* One fit's samples (fits()): the decimated signal at re + j0 (and im + j0), nd samples
+ * of dec rows each from row i0 + j0, and their RMS about the mean. */
+struct fit_samples {
+	double *re, *im;           /* the workspace (cap rows) */
+	size_t cap;
+	size_t i0, j0, nd, dec;
+	double data_rms;
+};
+
+/* A fit with no numbers (yet) for disturbance d. */
+static void fit_init(struct imufreq_fit *f, const struct imufreq_disturbance *d)
+{
+	f->dist = *d;
+	f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = IMUFREQ_MISSING;
+	f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
+	f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
+	f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
+}
+
+/*
+ * The samples of fit f over rows [i0, i1): the analysed signal (trim taken out), its
+ * first stretch of defined samples (f->t0_s, t1_s follow it), decimated
+ * (FIT_SAMPLES_PER_CYCLE; a 200 Hz log is fitted at that rate undecimated), and its RMS
+ * about the mean per real component (as the fit's residual). Returns 1 when there are
+ * enough, else 0: f->reason says why, or *rc is the failure's status.
+ */
+static int fit_samples(const struct imufreq_analysis *a, struct imufreq_fit *f, size_t i0,
+                       size_t i1, struct fit_samples *fs, int *rc, struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *t = imufreq_series_time(p->uniform);
+	double *re = fs->re, *im = fs->im;
+	*rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
+	                                  a->complex_signal ? im : NULL, err);
+	if (*rc)
+		return 0;
+	size_t j0 = 0, n = i1 - i0;
+	while (j0 < n && !(isfinite(re[j0]) && (!a->complex_signal || isfinite(im[j0]))))
+		j0++;
+	size_t j1 = j0;
+	while (j1 < n && isfinite(re[j1]) && (!a->complex_signal || isfinite(im[j1])))
+		j1++;
+	f->t0_s = t[i0 + (j0 < n ? j0 : 0)];
+	f->t1_s = t[i0 + (j1 > 0 ? j1 - 1 : 0)];
+	if (j1 < j0 + FIT_MIN_SAMPLES) {
+		snprintf(f->reason, sizeof f->reason, "fewer than %d defined samples after the "
+		         "disturbance (%s masked below the minimum airspeed?)", FIT_MIN_SAMPLES,
+		         imufreq_signal_name(a->signal));
+		return 0;
+	}
+	size_t dec = (size_t)floor(p->rate_hz / (FIT_SAMPLES_PER_CYCLE * a->band_hi_hz));
+	if (dec < 1)
+		dec = 1;
+	size_t nd = (j1 - j0) / dec;
+	if (nd < FIT_MIN_SAMPLES) {
+		dec = (j1 - j0) / FIT_MIN_SAMPLES;
+		if (dec < 1)
+			dec = 1;
+		nd = (j1 - j0) / dec;
+	}
+	for (size_t q = 0; q < nd && dec > 1; q++) {
+		double sr = 0, si = 0;
+		for (size_t u = 0; u < dec; u++) {
+			sr += re[j0 + q * dec + u];
+			if (a->complex_signal)
+				si += im[j0 + q * dec + u];
+		}
+		re[j0 + q] = sr / (double)dec;
+		if (a->complex_signal)
+			im[j0 + q] = si / (double)dec;
+	}
+	double mr = 0, mi = 0, ss = 0;
+	for (size_t q = 0; q < nd; q++) {
+		mr += re[j0 + q];
+		if (a->complex_signal)
+			mi += im[j0 + q];
+	}
+	mr /= (double)nd;
+	mi /= (double)nd;
+	for (size_t q = 0; q < nd; q++) {
+		ss += gsl_pow_2(re[j0 + q] - mr);
+		if (a->complex_signal)
+			ss += gsl_pow_2(im[j0 + q] - mi);
+	}
+	fs->i0 = i0;
+	fs->j0 = j0;
+	fs->nd = nd;
+	fs->dec = dec;
+	fs->data_rms = sqrt(ss / (double)(a->complex_signal ? 2 * nd : nd));
+	return 1;
+}
+
+/*
+ * The strongest mode of r inside the analysis band that passes the validity tests (a
+ * forced transient may be stronger than the free oscillation that follows it); the reason
+ * reported is the strongest in-band mode's. r.n_modes when none (f->reason says why);
+ * *n_in receives the count of in-band modes looked at.
+ */
+static size_t fit_pick_mode(const struct imufreq_analysis *a,
+                            const struct imufreq_analyze_options *o, struct imufreq_fit *f,
+                            const struct imufreq_dampfit_result *r,
+                            const struct fit_samples *fs, double ftr, size_t *n_in_out)
+{
+	size_t best = r->n_modes, n_in = 0;
+	double span = (double)fs->nd * (double)fs->dec / a->prep.rate_hz;
+	char why[sizeof f->reason];
+	for (size_t m = 0; m < r->n_modes && best == r->n_modes; m++) {
+		const struct imufreq_damped_mode *dm = &r->mode[m];
+		double af = fabs(dm->freq_hz);
+		/* the band as given: a 2 s fit resolves what the STFT's floor cannot */
+		if (!(af >= o->band_lo_hz && af <= a->band_hi_hz))
+			continue;
+		double ftr_s = a->complex_signal ? track_freq_near(a, f->t0_s, f->t1_s,
+		                                                   dm->freq_hz > 0 ? 1 : -1) : ftr;
+		/* below the STFT's resolution floor the track cannot confirm the fit */
+		if (af < a->band_lo_hz)
+			ftr_s = IMUFREQ_MISSING;
+		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why))
+			best = m;
+		else if (!n_in)
+			memcpy(f->reason, why, sizeof why);
+		n_in++;
+	}
+	if (!n_in)
+		snprintf(f->reason, sizeof f->reason, "the fitted modes lie outside the band "
+		         "%.3g to %.3g Hz", o->band_lo_hz, a->band_hi_hz);
+	*n_in_out = n_in;
+	return best;
+}
+
+/*
+ * Constant parameters: a free response of one mode decays with the same frequency and
+ * damping in the window's second half. A forced response, a transient at the window's end
+ * or a frequency changing fast (boost) does not. Refit the second half; reject only on a
+ * definite disagreement (its mode near the same frequency, FIT_HALF_REL_OMEGA_N and
+ * FIT_HALF_REL_ZETA); a second half lost in the noise proves nothing. Returns 1 (with
+ * f->reason) when rejected.
+ */
+static int fit_second_half(const struct imufreq_analysis *a, struct imufreq_fit *f,
+                           const struct imufreq_dampfit_result *r,
+                           const struct imufreq_damped_mode *dm, const struct fit_samples *fs,
+                           const struct imufreq_dampfit_options *dopt)
+{
+	size_t nd = fs->nd, h = nd / 2, j0 = fs->j0;
+	double rate = a->prep.rate_hz / (double)fs->dec;
+	struct imufreq_dampfit_result r2;
+	if (!(nd - h >= FIT_MIN_SAMPLES &&
+	      imufreq_dampfit(fs->re + j0 + h, a->complex_signal ? fs->im + j0 + h : NULL, nd - h,
+	                      rate, dopt, &r2, NULL) == IMUFREQ_OK))
+		return 0;
+	const struct imufreq_damped_mode *m2 = NULL;
+	for (size_t m = 0; m < r2.n_modes; m++)
+		if (r2.mode[m].freq_hz * dm->freq_hz > 0 &&
+		    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < FIT_SAME_LINE_REL &&
+		    (!m2 || r2.mode[m].rms > m2->rms))
+			m2 = &r2.mode[m];
+	if (!m2)
+		return 0;
+	double sw = hypot(isfinite(dm->sd_omega_n) ? dm->sd_omega_n : 0,
+	                  isfinite(m2->sd_omega_n) ? m2->sd_omega_n : 0);
+	double sz = hypot(isfinite(dm->sd_zeta) ? dm->sd_zeta : 0,
+	                  isfinite(m2->sd_zeta) ? m2->sd_zeta : 0);
+	/* omega_n where the second half's parameters refer to (the fitted drift carries it
+	 * there; zeta stays constant) */
+	double dt = (double)h / (a->prep.rate_hz / (double)fs->dec) + r2.t_ref_s - r->t_ref_s;
+	double wn_exp = dm->omega_n * (1 + dm->drift * dt);
+	if (!(fabs(m2->omega_n - wn_exp) >
+	      FIT_HALF_REL_OMEGA_N * wn_exp + FIT_HALF_SIGMAS * sw ||
+	      fabs(m2->zeta - dm->zeta) >
+	      FIT_HALF_REL_ZETA * dm->zeta + FIT_HALF_SIGMAS * sz))
+		return 0;
+	snprintf(f->reason, sizeof f->reason,
+	         "rejected: not constant over the window (omega_n %.3g, "
+	         "zeta %.3g; second half %.3g, %.3g): forced, chirping or "
+	         "cut by a transient", dm->omega_n, dm->zeta,
+	         m2->omega_n, m2->zeta);
+	return 1;
+}
+
+/* The accepted fit's numbers: mode best of r, and the second mode's frequency and
+ * damping. */
+static void fit_store(struct imufreq_fit *f, const struct imufreq_dampfit_result *r,
+                      size_t best, enum imufreq_signal signal)
+{
+	const struct imufreq_damped_mode *dm = &r->mode[best];
+	f->ok = 1;
+	f->freq_hz = dm->freq_hz;
+	f->freq_sigma_hz = dm->sd_freq_hz;
+	f->omega_n_rad_s = dm->omega_n;
+	f->omega_n_sigma_rad_s = dm->sd_omega_n;
+	f->zeta = dm->zeta;
+	f->zeta_sigma = dm->sd_zeta;
+	f->amplitude = dm->amplitude;
+	if (r->drift_fitted) {
+		f->drift_per_s = dm->drift;
+		f->drift_sigma_per_s = dm->sd_drift;
+		/*
+		 * The envelope of a slowly varying oscillator is not e^{-int zeta w} alone: the
+		 * adiabatic invariant (WKB: x'' + c x' + w^2 x = 0 has x ~ w^{-1/2} e^{-int c/2}
+		 * cos int w) scales an angle's amplitude by w^{-1/2}, a rate's (~ d angle / dt) by
+		 * w^{1/2}, a lateral specific force's (~ N_alpha alpha, N_alpha ~ qbar ~ w^2) by
+		 * w^{3/2}. The fitted decay is sigma_env = zeta w_n - gamma rho (rho = w'/w);
+		 * zeta is the damping ratio of the instantaneous system (the theory's), so
+		 * gamma rho goes back in. Measured in bench/accuracy.py: the rate signal's zeta
+		 * 3-7 % high at 18-26 s (rho -0.085/s) without it.
+		 */
+		double gamma = adiabatic_exponent(signal);
+		double sg = dm->sigma + gamma * dm->drift;
+		double wn = hypot(sg, dm->omega);
+		f->omega_n_rad_s = wn;
+		f->zeta = sg / wn;
+		f->zeta_sigma = hypot(dm->sd_zeta, gamma * dm->sd_drift / wn);
+	}
+	for (size_t m = 0; m < r->n_modes; m++)
+		if (m != best) {
+			f->freq2_hz = r->mode[m].freq_hz;
+			f->zeta2 = r->mode[m].zeta;
+			break;
+		}
+}
+
 /*
  * A damped-oscillation fit (imufreq/dampfit.h, matrix pencil + NLS) of the analysed signal
- * after each disturbance: from 0.05 s after it to fit_window_s, or to the next disturbance
- * or the end of the span, over the first stretch of defined samples; at most
+ * after each disturbance: from FIT_START_AFTER_S after it to fit_window_s, or to the next
+ * disturbance or the end of the span, over the first stretch of defined samples; at most
  * fit_max_cycles cycles of the tracked frequency (more adds cost, and frequency drift,
  * not information about one decay). The detected time of an impulse is the strongest
  * edge of its pulse, often the onset: the fit starts where the free response does
@@ -929,11 +1262,13 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	 * thrust tail lasts tenths of a second); samples are taken back while they raise the
 	 * common tail's residual by at most 1 % of its energy (dampfit.h). */
 	const double free_start_max = 0.3, free_start_tol = 0.01;
-	size_t cap = (size_t)ceil(o->fit_window_s * p->rate_hz) + 2;
-	double *re = malloc(cap * sizeof *re), *im = malloc(cap * sizeof *im);
-	if (!re || !im) {
-		free(re);
-		free(im);
+	struct fit_samples fs = {0};
+	fs.cap = (size_t)ceil(o->fit_window_s * p->rate_hz) + 2;
+	fs.re = malloc(fs.cap * sizeof *fs.re);
+	fs.im = malloc(fs.cap * sizeof *fs.im);
+	if (!fs.re || !fs.im) {
+		free(fs.re);
+		free(fs.im);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
 	struct imufreq_dampfit_options dopt;
@@ -943,12 +1278,8 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 	int rc = IMUFREQ_OK;
 	for (size_t k = 0; k < a->n_dist && !rc; k++) {
 		struct imufreq_fit *f = &a->fits[a->n_fits++];
-		f->dist = a->dist[k];
-		f->freq_hz = f->freq_sigma_hz = f->zeta = f->zeta_sigma = IMUFREQ_MISSING;
-		f->omega_n_rad_s = f->omega_n_sigma_rad_s = f->amplitude = IMUFREQ_MISSING;
-		f->freq2_hz = f->zeta2 = IMUFREQ_MISSING;
-		f->drift_per_s = f->drift_sigma_per_s = IMUFREQ_MISSING;
-		double t0 = a->dist[k].t_s + 0.05;
+		fit_init(f, &a->dist[k]);
+		double t0 = a->dist[k].t_s + FIT_START_AFTER_S;
 		double t1 = fmin(a->dist[k].t_s + o->fit_window_s, a->t_to_s);
 		if (k + 1 < a->n_dist)
 			t1 = fmin(t1, a->dist[k + 1].t_s);
@@ -961,76 +1292,17 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		size_t i0 = imufreq_prepare_row_at(p, t0), i1 = imufreq_prepare_row_at(p, t1);
 		if (i1 > a->est.i1)
 			i1 = a->est.i1;
-		if (i1 <= i0 + 12 || i1 - i0 > cap) {
+		if (i1 <= i0 + 12 || i1 - i0 > fs.cap) {
 			snprintf(f->reason, sizeof f->reason, "window of %.3g s too short to fit", t1 - t0);
 			continue;
 		}
-		rc = imufreq_analyze_signal_trim(p, &a->est, a->signal, i0, i1, a->trim_rows, re,
-		                                 a->complex_signal ? im : NULL, err);
-		if (rc)
-			break;
-		/* The first stretch of defined samples. */
-		size_t j0 = 0, n = i1 - i0;
-		while (j0 < n && !(isfinite(re[j0]) && (!a->complex_signal || isfinite(im[j0]))))
-			j0++;
-		size_t j1 = j0;
-		while (j1 < n && isfinite(re[j1]) && (!a->complex_signal || isfinite(im[j1])))
-			j1++;
-		f->t0_s = t[i0 + (j0 < n ? j0 : 0)];
-		f->t1_s = t[i0 + (j1 > 0 ? j1 - 1 : 0)];
-		if (j1 < j0 + 24) {
-			snprintf(f->reason, sizeof f->reason, "fewer than 24 defined samples after the "
-			         "disturbance (%s masked below the minimum airspeed?)",
-			         imufreq_signal_name(a->signal));
+		if (!fit_samples(a, f, i0, i1, &fs, &rc, err))
 			continue;
-		}
-		/*
-		 * Decimate to at least 6 samples per cycle of the band's top (block means: a
-		 * boxcar anti-alias filter whose gain at band_hi is above sinc(pi/6) = 0.955),
-		 * so that the pencil and the least squares see a few hundred samples, not
-		 * thousands (a 200 Hz log is fitted at that rate undecimated).
-		 */
-		size_t dec = (size_t)floor(p->rate_hz / (10 * a->band_hi_hz));
-		if (dec < 1)
-			dec = 1;
-		size_t nd = (j1 - j0) / dec;
-		if (nd < 24) {
-			dec = (j1 - j0) / 24;
-			if (dec < 1)
-				dec = 1;
-			nd = (j1 - j0) / dec;
-		}
-		for (size_t q = 0; q < nd && dec > 1; q++) {
-			double sr = 0, si = 0;
-			for (size_t u = 0; u < dec; u++) {
-				sr += re[j0 + q * dec + u];
-				if (a->complex_signal)
-					si += im[j0 + q * dec + u];
-			}
-			re[j0 + q] = sr / (double)dec;
-			if (a->complex_signal)
-				im[j0 + q] = si / (double)dec;
-		}
-		/* RMS about the mean, per real component (as the fit's residual). */
-		double mr = 0, mi = 0, ss = 0;
-		for (size_t q = 0; q < nd; q++) {
-			mr += re[j0 + q];
-			if (a->complex_signal)
-				mi += im[j0 + q];
-		}
-		mr /= (double)nd;
-		mi /= (double)nd;
-		for (size_t q = 0; q < nd; q++) {
-			ss += gsl_pow_2(re[j0 + q] - mr);
-			if (a->complex_signal)
-				ss += gsl_pow_2(im[j0 + q] - mi);
-		}
-		double data_rms = sqrt(ss / (double)(a->complex_signal ? 2 * nd : nd));
 		struct imufreq_dampfit_result r;
 		struct imufreq_error e2 = {0};
-		size_t skip = 0;
-		int frc = imufreq_dampfit_free_start(re + j0, a->complex_signal ? im + j0 : NULL, nd,
-		                                     p->rate_hz / (double)dec,
+		size_t skip = 0, j0 = fs.j0, nd = fs.nd;
+		int frc = imufreq_dampfit_free_start(fs.re + j0, a->complex_signal ? fs.im + j0 : NULL,
+		                                     nd, p->rate_hz / (double)fs.dec,
 		                                     (size_t)(free_start_max * (double)nd),
 		                                     free_start_tol, &dopt, &skip, &r, &e2);
 		if (frc == IMUFREQ_ENOMEM) {
@@ -1039,125 +1311,25 @@ static int fits(struct imufreq_analysis *a, const struct imufreq_analyze_options
 		}
 		/* The fitted span starts at the free start the fit found. */
 		if (frc == IMUFREQ_OK)
-			f->t0_s = t[i0 + j0 + skip * dec];
+			f->t0_s = t[i0 + j0 + skip * fs.dec];
 		if (frc || r.n_modes == 0) {
 			snprintf(f->reason, sizeof f->reason, "no damped oscillation found: %.120s",
 			         e2.msg[0] ? e2.msg : "no oscillatory mode");
 			continue;
 		}
-		/*
-		 * The strongest mode inside the analysis band that passes the validity tests (a forced
-		 * transient may be stronger than the free oscillation that follows it); the
-		 * reason reported is the strongest in-band mode's.
-		 */
-		size_t best = r.n_modes, n_in = 0;
-		double span = (double)nd * (double)dec / p->rate_hz;
-		char why[sizeof f->reason];
-		for (size_t m = 0; m < r.n_modes && best == r.n_modes; m++) {
-			const struct imufreq_damped_mode *dm = &r.mode[m];
-			double af = fabs(dm->freq_hz);
-			/* the band as given: a 2 s fit resolves what the STFT's floor cannot */
-			if (!(af >= o->band_lo_hz && af <= a->band_hi_hz))
-				continue;
-			double ftr_s = a->complex_signal ? track_freq_near(a, f->t0_s, f->t1_s,
-			                                                   dm->freq_hz > 0 ? 1 : -1) : ftr;
-			/* below the STFT's resolution floor the track cannot confirm the fit */
-			if (af < a->band_lo_hz)
-				ftr_s = IMUFREQ_MISSING;
-			if (imufreq_analyze_fit_valid(dm, &r, span, data_rms, ftr_s, why, sizeof why))
-				best = m;
-			else if (!n_in)
-				memcpy(f->reason, why, sizeof why);
-			n_in++;
-		}
-		if (!n_in) {
-			snprintf(f->reason, sizeof f->reason, "the fitted modes lie outside the band "
-			         "%.3g to %.3g Hz", o->band_lo_hz, a->band_hi_hz);
+		size_t n_in, best = fit_pick_mode(a, o, f, &r, &fs, ftr, &n_in);
+		if (!n_in)
 			continue;
-		}
 		f->n_modes = r.n_modes;
 		if (best == r.n_modes)
 			continue;
 		f->reason[0] = 0;
-		const struct imufreq_damped_mode *dm = &r.mode[best];
-		/*
-		 * Constant parameters: a free response of one mode decays with the same
-		 * frequency and damping in the window's second half. A forced response, a
-		 * transient at the window's end or a frequency changing fast (boost) does not.
-		 * Refit the second half; reject only on a definite disagreement (its mode near
-		 * the same frequency, omega_n off by more than 10 % + 3 sigma (the drift of a
-		 * coasting rocket over a 2 s window is a few percent) or zeta by more
-		 * than 30 % + 3 sigma); a second half lost in the noise proves nothing.
-		 */
-		size_t h = nd / 2;
-		struct imufreq_dampfit_result r2;
-		if (nd - h >= 24 && imufreq_dampfit(re + j0 + h, a->complex_signal ? im + j0 + h : NULL,
-		                                    nd - h, p->rate_hz / (double)dec, &dopt, &r2,
-		                                    NULL) == IMUFREQ_OK) {
-			const struct imufreq_damped_mode *m2 = NULL;
-			for (size_t m = 0; m < r2.n_modes; m++)
-				if (r2.mode[m].freq_hz * dm->freq_hz > 0 &&
-				    fabs(r2.mode[m].freq_hz / dm->freq_hz - 1) < 0.15 &&
-				    (!m2 || r2.mode[m].rms > m2->rms))
-					m2 = &r2.mode[m];
-			if (m2) {
-				double sw = hypot(isfinite(dm->sd_omega_n) ? dm->sd_omega_n : 0,
-				                  isfinite(m2->sd_omega_n) ? m2->sd_omega_n : 0);
-				double sz = hypot(isfinite(dm->sd_zeta) ? dm->sd_zeta : 0,
-				                  isfinite(m2->sd_zeta) ? m2->sd_zeta : 0);
-				/* omega_n where the second half's parameters refer to (the
-				 * fitted drift carries it there; zeta stays constant) */
-				double dt = (double)h / (p->rate_hz / (double)dec) + r2.t_ref_s - r.t_ref_s;
-				double wn_exp = dm->omega_n * (1 + dm->drift * dt);
-				if (fabs(m2->omega_n - wn_exp) > 0.1 * wn_exp + 3 * sw ||
-				    fabs(m2->zeta - dm->zeta) > 0.3 * dm->zeta + 3 * sz) {
-					snprintf(f->reason, sizeof f->reason,
-					         "rejected: not constant over the window (omega_n %.3g, "
-					         "zeta %.3g; second half %.3g, %.3g): forced, chirping or "
-					         "cut by a transient", dm->omega_n, dm->zeta,
-					         m2->omega_n, m2->zeta);
-					continue;
-				}
-			}
-		}
-		f->ok = 1;
-		f->freq_hz = dm->freq_hz;
-		f->freq_sigma_hz = dm->sd_freq_hz;
-		f->omega_n_rad_s = dm->omega_n;
-		f->omega_n_sigma_rad_s = dm->sd_omega_n;
-		f->zeta = dm->zeta;
-		f->zeta_sigma = dm->sd_zeta;
-		f->amplitude = dm->amplitude;
-		if (r.drift_fitted) {
-			f->drift_per_s = dm->drift;
-			f->drift_sigma_per_s = dm->sd_drift;
-			/*
-			 * The envelope of a slowly varying oscillator is not e^{-int zeta w}
-			 * alone: the adiabatic invariant (WKB: x'' + c x' + w^2 x = 0 has
-			 * x ~ w^{-1/2} e^{-int c/2} cos int w) scales an angle's amplitude by
-			 * w^{-1/2}, a rate's (~ d angle / dt) by w^{1/2}, a lateral specific
-			 * force's (~ N_alpha alpha, N_alpha ~ qbar ~ w^2) by w^{3/2}. The fitted
-			 * decay is sigma_env = zeta w_n - gamma rho (rho = w'/w); zeta is
-			 * the damping ratio of the instantaneous system (the theory's), so
-			 * gamma rho goes back in. Measured in bench/accuracy.py: the rate
-			 * signal's zeta 3-7 % high at 18-26 s (rho -0.085/s) without it.
-			 */
-			double gamma = adiabatic_exponent(a->signal);
-			double sg = dm->sigma + gamma * dm->drift;
-			double wn = hypot(sg, dm->omega);
-			f->omega_n_rad_s = wn;
-			f->zeta = sg / wn;
-			f->zeta_sigma = hypot(dm->sd_zeta, gamma * dm->sd_drift / wn);
-		}
-		for (size_t m = 0; m < r.n_modes; m++)
-			if (m != best) {
-				f->freq2_hz = r.mode[m].freq_hz;
-				f->zeta2 = r.mode[m].zeta;
-				break;
-			}
+		if (fit_second_half(a, f, &r, &r.mode[best], &fs, &dopt))
+			continue;
+		fit_store(f, &r, best, a->signal);
 	}
-	free(re);
-	free(im);
+	free(fs.re);
+	free(fs.im);
 	return rc;
 }
 

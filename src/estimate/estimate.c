@@ -13,6 +13,7 @@
 #include "imufreq/atmosphere.h"
 
 #include "imufreq/estimate.h"
+#include "median.h"
 #include "mem.h"
 #include "imufreq/prepare.h"
 #include "cmplx.h"
@@ -426,21 +427,48 @@ static void drop_position(struct imufreq_estimate *e)
 	e->pos_ned = NULL;
 }
 
-/*
- * One integration into *out. spare (may be NULL) holds a released earlier pass's arrays
- * (estimate_run's second pass after the aerodynamic-zero fit): those of the same rows
- * are taken over instead of allocated, since first-touching fresh pages is what costs
- * (1.3-1.6 ms of CPU per MB with huge pages on the VM we measured, 40 times a write to
- * memory already mapped); every row they hold is written again.
- */
-static int estimate_core(const struct imufreq_prepared *prep,
-                         const struct imufreq_estimate_options *o,
-                         const struct sensor_corr *corr, double *fb_store,
-                         size_t fb_lo, size_t fb_hi, struct imufreq_estimate *spare,
-                         struct imufreq_estimate *out, struct imufreq_error *err)
+/* What the steps of one integration (estimate_core) share: its inputs, its rows, the pad
+ * calibration and the barometric restoration that pass 0 hands to pass 1. */
+struct core {
+	const struct imufreq_prepared *prep;
+	const struct imufreq_estimate_options *o;
+	const struct sensor_corr *corr;
+	struct imufreq_estimate *out;
+	double *fb_store;          /* the aerodynamic-zero fit's rows [fb_lo, fb_hi), or NULL */
+	size_t fb_lo, fb_hi;
+	const double *t, *ax, *ay, *az, *ah, *gx, *gy, *gz;
+	size_t a, b;               /* the flight segment's rows */
+	size_t lift, i0, istart;   /* lift-off, pad start, first integrated row */
+	double t_lift, dt;
+	double gbias[3], ab[3], elev, roll, g_pad; /* the pad calibration, corrected */
+	int lever, aid, npass, nav, posn;
+	double clip, ah_off, wind_n[3];
+	size_t lever_m;
+	size_t ia_given;           /* the given apogee's row (SIZE_MAX: none) */
+	double rail2, clear2;      /* squared distances of the rail exit and pad clearance */
+	/* The barometric restoration of a clipped axial channel (found after pass 0). */
+	double sat_dv, sat_u[3], sat_acc, sat_t0, sat_t1;
+	size_t sat_row;
+};
+
+/* The state of one pass, row to row, and what the last pass hands to the summaries. */
+struct pass {
+	int aid_now;
+	double q[4], x[3], v[3];
+	double dth_prev[3], fn_prev[3], phi;
+	double h_in, v_in;         /* unaided vertical channel, for the drift indicator */
+	double t_bo, t_baro_ok;
+	double res2, resmax;       /* barometer residuals */
+	size_t nres;
+	double t_apo_est, h_apo_in;
+	size_t i_apo_est;
+	double down_given, down_est;
+	double t_rail, t_clear;
+};
+
+/* The options one integration needs (EINVAL otherwise). */
+static int core_check(const struct imufreq_estimate_options *o, struct imufreq_error *err)
 {
-	memset(out, 0, sizeof *out);
-	out->t_rail_exit_s = out->t_pad_clear_s = IMUFREQ_MISSING;
 	if (!(o->min_airspeed_mps >= 0) || !(o->baro_omega_rad_s > 0) ||
 	    !(o->sat_baro_omega_rad_s > 0) || !(o->wind_speed_mps >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
@@ -454,398 +482,434 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	if (lever && !(o->lever_half_span_s >= 0))
 		return imufreq_error_set(err, IMUFREQ_EINVAL,
 		                         "estimate: the lever-arm derivative span must not be negative");
-	const struct imufreq_series *u = prep->uniform;
-	size_t n = imufreq_series_rows(u);
-	out->rows = n;
-	const double *t = imufreq_series_time(u);
-	const double *ax = imufreq_series_data(u, IMUFREQ_CH_AX);
-	const double *ay = imufreq_series_data(u, IMUFREQ_CH_AY);
-	const double *az = imufreq_series_data(u, IMUFREQ_CH_AZ);
-	const double *ah = imufreq_series_data(u, IMUFREQ_CH_ACCEL_HIGH);
-	const double *gx = imufreq_series_data(u, IMUFREQ_CH_GX);
-	const double *gy = imufreq_series_data(u, IMUFREQ_CH_GY);
-	const double *gz = imufreq_series_data(u, IMUFREQ_CH_GZ);
+	return IMUFREQ_OK;
+}
+
+/* The flight segment, the lift-off and pad rows, and where the integration starts. */
+static void core_rows(struct core *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
 	const struct imufreq_segment *seg = &prep->segments[prep->flight_segment];
-	size_t a = seg->start, b = seg->start + seg->count;
-	double t_lift = prep->events[IMUFREQ_EV_LIFTOFF].t_s;
-	size_t lift = imufreq_prepare_row_at(prep, t_lift);
-	if (lift < a)
-		lift = a;
-	size_t i0 = a;
+	c->a = seg->start;
+	c->b = seg->start + seg->count;
+	c->t_lift = prep->events[IMUFREQ_EV_LIFTOFF].t_s;
+	c->lift = imufreq_prepare_row_at(prep, c->t_lift);
+	if (c->lift < c->a)
+		c->lift = c->a;
+	c->i0 = c->a;
 	if (prep->has_pad)
-		i0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
-	if (i0 < a || i0 > lift)
-		i0 = a;
+		c->i0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
+	if (c->i0 < c->a || c->i0 > c->lift)
+		c->i0 = c->a;
 	/*
 	 * Integration starts where the pad segment ends: up to there the rocket is known to be
 	 * still, while the lift-off time is a threshold crossing that comes a little after
 	 * first motion.
 	 */
-	size_t istart = lift;
+	c->istart = c->lift;
 	if (prep->has_pad) {
 		size_t pe = imufreq_prepare_row_at(prep, prep->pad_t1_s);
-		if (pe >= i0 && pe < lift)
-			istart = pe;
+		if (pe >= c->i0 && pe < c->lift)
+			c->istart = pe;
 	}
-	out->i0 = i0;
-	out->i1 = b;
-	double dt = prep->dt_s;
-	/* The pad calibration, with the aerodynamic-zero corrections when given. */
-	double gbias[3], ab[3] = {0, 0, 0};
-	double elev = prep->elevation_rad, roll = prep->roll_rad, g_pad = prep->g_local_mps2;
+}
+
+/* The pad calibration, with the aerodynamic-zero corrections when given. */
+static void core_calibration(struct core *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	const struct sensor_corr *corr = c->corr;
+	c->ab[0] = c->ab[1] = c->ab[2] = 0;
+	c->elev = prep->elevation_rad;
+	c->roll = prep->roll_rad;
+	c->g_pad = prep->g_local_mps2;
 	for (int k = 0; k < 3; k++)
-		gbias[k] = prep->gyro_bias_rad_s[k] + (corr->active ? corr->gyro_rad_s[k] : 0);
+		c->gbias[k] = prep->gyro_bias_rad_s[k] + (corr->active ? corr->gyro_rad_s[k] : 0);
 	if (corr->active && prep->has_pad) {
 		/* prepare.c initial_attitude on the corrected pad specific force */
 		double fp[3];
 		for (int k = 0; k < 3; k++) {
-			ab[k] = corr->accel_mps2[k];
-			fp[k] = prep->pad_specific_force_mps2[k] - ab[k];
+			c->ab[k] = corr->accel_mps2[k];
+			fp[k] = prep->pad_specific_force_mps2[k] - c->ab[k];
 		}
 		fp[1] -= corr->cross_yz[0] * prep->pad_specific_force_mps2[0];
 		fp[2] -= corr->cross_yz[1] * prep->pad_specific_force_mps2[0];
-		elev = atan2(fp[0], hypot(fp[1], fp[2]));
-		roll = hypot(fp[1], fp[2]) > 1e-9 ? atan2(-fp[1], -fp[2]) : 0.0;
-		g_pad = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
+		c->elev = atan2(fp[0], hypot(fp[1], fp[2]));
+		c->roll = hypot(fp[1], fp[2]) > 1e-9 ? atan2(-fp[1], -fp[2]) : 0.0;
+		c->g_pad = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
 	}
-	memcpy(out->gyro_bias_rad_s, gbias, sizeof out->gyro_bias_rad_s);
+	memcpy(c->out->gyro_bias_rad_s, c->gbias, sizeof c->out->gyro_bias_rad_s);
+}
 
-	/* Vertical aid. */
-	int have_p = imufreq_series_has(u, IMUFREQ_CH_PRESSURE) && isfinite(prep->ground_pressure_pa);
-	int have_b = imufreq_series_has(u, IMUFREQ_CH_BARO_ALT) && isfinite(prep->ground_alt_m);
-	int aid = o->use_baro && (have_p || have_b);
-	out->vertical_aid = !aid ? "none" : have_p ? "pressure (USSA76)" : "baro altitude";
-
-	/* Saturation of the axial channel. */
-	double clip = prep->ax_clip_mps2;
-	const char *sat_src = ah ? "accel_high" : aid ? "baro" : "clipped";
+/* The intervals where the axial channel clips, from lift-off (out->sat); ENOMEM. */
+static int core_saturation(struct core *c)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *ax = c->ax, *t = c->t;
+	double clip = c->clip;
+	const char *sat_src = c->ah ? "accel_high" : c->aid ? "baro" : "clipped";
 	out->accel_source = "ax";
 	size_t sat_cap = 0;
-	if (isfinite(clip)) {
-		out->accel_source = sat_src;
-		double start = IMUFREQ_MISSING;
-		for (size_t i = lift; i <= b; i++) {
-			int c = i < b && isfinite(ax[i]) && fabs(ax[i]) >= clip;
-			if (c && !isfinite(start))
-				start = t[i];
-			if (!c && isfinite(start)) {
-				if (push_sat(out, &sat_cap, start, t[i - 1], sat_src)) {
-					imufreq_estimate_release(out);
-					return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-				}
-				start = IMUFREQ_MISSING;
-			}
+	if (!isfinite(clip))
+		return IMUFREQ_OK;
+	out->accel_source = sat_src;
+	double start = IMUFREQ_MISSING;
+	for (size_t i = c->lift; i <= c->b; i++) {
+		int cl = i < c->b && isfinite(ax[i]) && fabs(ax[i]) >= clip;
+		if (cl && !isfinite(start))
+			start = t[i];
+		if (!cl && isfinite(start)) {
+			if (push_sat(out, &sat_cap, start, t[i - 1], sat_src))
+				return IMUFREQ_ENOMEM;
+			start = IMUFREQ_MISSING;
 		}
 	}
+	return IMUFREQ_OK;
+}
 
-	/*
-	 * The navigation arrays are also needed by the two-pass barometric restoration
-	 * (clip_deficit reads pass 0's attitude and velocity); without them they are freed
-	 * at the end. The aerodynamic-zero fit reads its own copy over its span (fb_store).
-	 */
-	int npass = (out->n_sat && !ah && aid) ? 2 : 1;
-	int nav = o->keep_navigation || npass == 2;
-	int posn = o->keep_position || npass == 2;
-	if (alloc_arrays(out, n, nav, posn, o->keep_navigation, aid, spare)) {
-		imufreq_estimate_release(out);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+/*
+ * Row i's body rate w and specific force f as integrated (stored in p, q, r): bias
+ * corrected, the high-range channel where the axial one clips, the aerodynamic-zero
+ * corrections, pass 1's restoration, the lever arm, and a missing sample held. Returns 1
+ * when the axial channel clips at row i.
+ */
+static int row_input(const struct core *c, size_t i, double w[3], double f[3])
+{
+	const double *ax = c->ax, *t = c->t, *ah = c->ah;
+	const struct sensor_corr *corr = c->corr;
+	struct imufreq_estimate *out = c->out;
+	w[0] = c->gx[i] - c->gbias[0];
+	w[1] = c->gy[i] - c->gbias[1];
+	w[2] = c->gz[i] - c->gbias[2];
+	f[0] = ax[i] - c->ab[0];
+	f[1] = c->ay[i] - c->ab[1];
+	f[2] = c->az[i] - c->ab[2];
+	int clipped = isfinite(c->clip) && isfinite(ax[i]) &&
+	              fabs(ax[i]) >= c->clip;
+	if (clipped && ah && isfinite(ah[i]))
+		f[0] = ah[i] + c->ah_off;
+	if (corr->active) {
+		f[1] -= corr->cross_yz[0] * f[0];
+		f[2] -= corr->cross_yz[1] * f[0];
+		w[1] -= corr->gscale_yz[0] * w[1];
+		w[2] -= corr->gscale_yz[1] * w[2];
 	}
-	if (aid)
-		for (size_t i = i0; i < b; i++)
-			out->baro_alt[i] = imufreq_prepare_altitude(prep, i);
-	double wind_n[3] = {-o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0),
-	                    -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0), 0};
-	/*
-	 * A clipped axial accelerometer without a high-range channel but with a barometer:
-	 * pass 0 integrates without the barometer; the missing axial specific force shows as a
-	 * velocity deficit dv along body x after the clipped intervals, found by least squares
-	 * from the barometer over the following seconds (h_baro - h_inertial = c + dv u_up
-	 * (t - t_end), u = body x in NED at t_end); pass 1 integrates again with dv / T added
-	 * to the axial specific force over the longest clipped interval (duration T) and the
-	 * barometer in the loop.
-	 */
-	/* The high-range channel as specific force (prepare.h accel_high_offset_mps2). */
-	double ah_off = isfinite(prep->accel_high_offset_mps2) ? prep->accel_high_offset_mps2 : 0;
-	size_t lever_m = 1;
-	out->lever_arm_m[0] = out->lever_arm_m[1] = IMUFREQ_MISSING;
-	if (lever) {
-		double m = floor(o->lever_half_span_s / dt + 0.5);
-		lever_m = m >= 1 ? (size_t)m : 1;
-		out->lever_arm_m[0] = lever_rx(o, t[lift] - t_lift);
-		out->lever_arm_m[1] = lever_rx(o, t[b - 1] - t_lift);
+	/* Pass 1 of the barometric restoration: the deficit spread evenly over the
+	 * longest clipped interval (thrust beyond the range is not known in shape). */
+	if (clipped && c->sat_acc != 0 && t[i] >= c->sat_t0 && t[i] <= c->sat_t1 &&
+	    (ax[i] > 0) == (c->sat_acc > 0))
+		f[0] += c->sat_acc;
+	if (c->lever)
+		lever_correct(c->prep, c->o, c->gy, c->gz, i, c->i0, c->b, c->lever_m, c->t_lift,
+		              t[i], w, f);
+	/* A missing sample holds the previous rate/force (a short dropout; long ones are
+	 * segment breaks made by prepare). */
+	for (int k = 0; k < 3; k++) {
+		if (!isfinite(w[k]))
+			w[k] = i > c->i0 && isfinite(out->p[i - 1]) ?
+			       (k == 0 ? out->p[i - 1] : k == 1 ? out->q[i - 1] : out->r[i - 1]) : 0;
+		if (!isfinite(f[k]))
+			f[k] = 0;
 	}
-	double sat_dv = 0, sat_u[3] = {0, 0, 0}, sat_acc = 0, sat_t0 = 0, sat_t1 = -1;
-	size_t sat_row = SIZE_MAX;
-	double v[3], res2, resmax, t_apo_est, h_apo_in;
-	size_t nres;
-	/* The down position at the apogee rows (given event; found here), for apogee_alt_m
-	 * without the positions of every row. */
-	const double t_apo_given = prep->events[IMUFREQ_EV_APOGEE].t_s;
-	const size_t ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) :
-	                        SIZE_MAX;
-	size_t i_apo_est = SIZE_MAX;
-	double down_given = IMUFREQ_MISSING, down_est = IMUFREQ_MISSING;
-	/* When the distance from the pad first reaches the rail length and
-	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
-	const double rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
-	const double clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
-	double t_rail = IMUFREQ_MISSING, t_clear = IMUFREQ_MISSING;
-	for (int pass = 0; pass < npass; pass++) {
-	int aid_now = aid && !(npass == 2 && pass == 0);
-	out->baro_rejected_s = 0;
-	double q[4];
-	q_from_euler(prep->azimuth_rad, elev, roll, q);
-	double x[3] = {0, 0, 0};
-	v[0] = v[1] = v[2] = 0;
-	if (!(g_pad > 0))
-		g_pad = 9.80665;
-	double dth_prev[3] = {0, 0, 0};
-	double fn_prev[3] = {0, 0, 0};
-	double phi = 0;
-	/* Unaided vertical channel, for the drift indicator. */
-	double h_in = 0, v_in = 0;
-	res2 = resmax = 0;
-	nres = 0;
-	t_apo_est = IMUFREQ_MISSING;
-	i_apo_est = SIZE_MAX;
-	down_given = down_est = IMUFREQ_MISSING;
-	t_rail = t_clear = IMUFREQ_MISSING;
-	double t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
-	h_apo_in = IMUFREQ_MISSING;
-	double t_baro_ok = t[i0];
-	for (size_t i = i0; i < b; i++) {
-		double w[3] = {gx[i] - gbias[0], gy[i] - gbias[1], gz[i] - gbias[2]};
-		double f[3] = {ax[i] - ab[0], ay[i] - ab[1], az[i] - ab[2]};
-		int clipped = isfinite(clip) && isfinite(ax[i]) &&
-		              fabs(ax[i]) >= clip;
-		if (clipped && ah && isfinite(ah[i]))
-			f[0] = ah[i] + ah_off;
-		if (corr->active) {
-			f[1] -= corr->cross_yz[0] * f[0];
-			f[2] -= corr->cross_yz[1] * f[0];
-			w[1] -= corr->gscale_yz[0] * w[1];
-			w[2] -= corr->gscale_yz[1] * w[2];
-		}
-		/* Pass 1 of the barometric restoration: the deficit spread evenly over the
-		 * longest clipped interval (thrust beyond the range is not known in shape). */
-		if (clipped && sat_acc != 0 && t[i] >= sat_t0 && t[i] <= sat_t1 &&
-		    (ax[i] > 0) == (sat_acc > 0))
-			f[0] += sat_acc;
-		if (lever)
-			lever_correct(prep, o, gy, gz, i, i0, b, lever_m, t_lift, t[i], w, f);
-		/* A missing sample holds the previous rate/force (a short dropout; long ones are
-		 * segment breaks made by prepare). */
-		for (int k = 0; k < 3; k++) {
-			if (!isfinite(w[k]))
-				w[k] = i > i0 && isfinite(out->p[i - 1]) ?
-				       (k == 0 ? out->p[i - 1] : k == 1 ? out->q[i - 1] : out->r[i - 1]) : 0;
-			if (!isfinite(f[k]))
-				f[k] = 0;
-		}
-		out->p[i] = w[0];
-		out->q[i] = w[1];
-		out->r[i] = w[2];
-		double *fbr = fb_store && i >= fb_lo && i < fb_hi ? fb_store + FB_STRIDE * (i - fb_lo) :
-		              NULL;
+	out->p[i] = w[0];
+	out->q[i] = w[1];
+	out->r[i] = w[2];
+	return clipped;
+}
+
+/* A row on the pad: attitude and position held (the pad segment defines them). */
+static void pad_row(const struct core *c, struct pass *s, size_t i, const double f[3],
+                    double *fbr)
+{
+	struct imufreq_estimate *out = c->out;
+	if (c->nav) {
+		memcpy(out->quat + 4 * i, s->q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			out->vel_ned[3 * i + k] = 0;
+	}
+	if (fbr) {
+		memcpy(fbr + 3, s->q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			fbr[7 + k] = 0;
+		fbr[FB_DOWN] = 0;
+	}
+	for (int k = 0; c->posn && k < 3; k++)
+		out->pos_ned[3 * i + k] = 0;
+	if (i == c->ia_given)
+		s->down_given = 0;
+	qrot(s->q, f, s->fn_prev);
+	out->phi[i] = 0;
+}
+
+/*
+ * Barometric aid at row i (reading hb, inertial height h before the step): a
+ * second-order complementary filter on the vertical, behind an innovation gate.
+ */
+static void baro_aid(const struct core *c, struct pass *s, size_t i, double hb, double h,
+                     int clipped)
+{
+	const struct imufreq_estimate_options *o = c->o;
+	struct imufreq_estimate *out = c->out;
+	const double *t = c->t, *wind_n = c->wind_n;
+	double dt = c->dt, *x = s->x, *v = s->v;
+	double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+	double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
+	              sound_speed(o->launch_alt_m + h);
+	double e = hb - (-x[2]);
+	/*
+	 * Innovation gate: a reading further from the inertial height than the gate (which
+	 * widens with the time since the last accepted one, as the inertial drift grows) is
+	 * a pressure error (transonic shocks, port blockage, ejection), not information.
+	 */
+	double gate = o->baro_gate_m + o->baro_gate_frac * fabs(h) +
+	              o->baro_gate_growth_mps * (t[i] - s->t_baro_ok);
+	int transonic = mach > o->baro_mach_lo && mach < o->baro_mach_hi;
+	if (transonic || fabs(e) > gate) {
+		out->baro_rejected_s += dt;
+		return;
+	}
+	s->t_baro_ok = t[i];
+	double om = clipped ? o->sat_baro_omega_rad_s : o->baro_omega_rad_s;
+	/*
+	 * While the axial channel is clipped (and nothing replaces it) the inertial error is
+	 * along body x, the missing force's direction: the correction goes along it too,
+	 * with the vertical part the filter asks for, so the horizontal part of the missing
+	 * velocity is restored as well (nose at least 17 deg above the horizon).
+	 */
+	double dir[3] = {0, 0, 1};
+	if (clipped && !c->ah) {
+		const double ex[3] = {1, 0, 0};
+		double un[3];
+		qrot(s->q, ex, un);
+		if (un[2] < -0.3)
+			for (int k = 0; k < 3; k++)
+				dir[k] = un[k] / un[2];
+	}
+	for (int k = 0; k < 3; k++) {
+		x[k] -= 2 * om * e * dt * dir[k];
+		v[k] -= om * om * e * dt * dir[k];
+	}
+	s->res2 += e * e;
+	s->nres++;
+	if (fabs(e) > s->resmax)
+		s->resmax = fabs(e);
+}
+
+/*
+ * One strapdown step to row i (> istart): trapezoidal angle increment with the
+ * two-sample coning correction, trapezoidal velocity and position with gravity at the
+ * inertial height, the aerodynamic-zero velocity step, the unaided vertical channel, the
+ * barometric aid, and the apogee (vertical velocity from up to down after burnout).
+ */
+static void propagate(const struct core *c, struct pass *s, size_t i, const double w[3],
+                      const double f[3], int clipped)
+{
+	const struct imufreq_estimate *out = c->out;
+	const struct sensor_corr *corr = c->corr;
+	double dt = c->dt, *q = s->q, *x = s->x, *v = s->v;
+	double vz_prev = v[2]; /* the vertical velocity of row i - 1 */
+	double dth[3] = {0.5 * (out->p[i - 1] + w[0]) * dt, 0.5 * (out->q[i - 1] + w[1]) * dt,
+	                 0.5 * (out->r[i - 1] + w[2]) * dt};
+	const double *dp = s->dth_prev;
+	double rv[3] = {dth[0] + (dp[1] * dth[2] - dp[2] * dth[1]) / 12.0,
+	                dth[1] + (dp[2] * dth[0] - dp[0] * dth[2]) / 12.0,
+	                dth[2] + (dp[0] * dth[1] - dp[1] * dth[0]) / 12.0};
+	double dq[4], qn[4];
+	qexp(rv, dq);
+	qmul(q, dq, qn);
+	memcpy(q, qn, sizeof qn);
+	qnormalize(q);
+	memcpy(s->dth_prev, dth, sizeof dth);
+	s->phi += dth[0];
+	double fn[3];
+	qrot(q, f, fn);
+	double h = -x[2];
+	double gr = R_EARTH / (R_EARTH + fmax(h, -1000.0));
+	double g = c->g_pad * gr * gr;
+	double acc_prev[3] = {s->fn_prev[0], s->fn_prev[1], s->fn_prev[2] + g};
+	double acc[3] = {fn[0], fn[1], fn[2] + g};
+	for (int k = 0; k < 3; k++) {
+		double vn = v[k] + 0.5 * (acc_prev[k] + acc[k]) * dt;
+		x[k] += 0.5 * (v[k] + vn) * dt;
+		v[k] = vn;
+	}
+	if (corr->active && i == corr->kick_row) {
+		const double ex[3] = {1, 0, 0};
+		double un[3];
+		qrot(q, ex, un);
+		for (int k = 0; k < 3; k++)
+			v[k] -= corr->kick_mps * un[k];
+	}
+	double vin_n = s->v_in - 0.5 * (acc_prev[2] + acc[2]) * dt;
+	s->h_in += 0.5 * (s->v_in + vin_n) * dt;
+	s->v_in = vin_n;
+	memcpy(s->fn_prev, fn, sizeof fn);
+	double hb = s->aid_now ? out->baro_alt[i] : IMUFREQ_MISSING;
+	if (s->aid_now && isfinite(hb))
+		baro_aid(c, s, i, hb, h, clipped);
+	const double *t = c->t;
+	if (!isfinite(s->t_apo_est) && t[i] > (isfinite(s->t_bo) ? s->t_bo : c->t_lift) &&
+	    vz_prev < 0 && v[2] >= 0) {
+		s->t_apo_est = t[i];
+		s->i_apo_est = i;
+		s->h_apo_in = s->h_in;
+	}
+}
+
+/* What row i keeps of the state: navigation, the fit's rows, positions, the apogee's
+ * height, rail exit and pad clearance, the roll angle, and (last pass) the air-relative
+ * velocity in body axes, parked in the alpha, beta and airspeed rows that the angles
+ * then overwrite. */
+static void store_row(const struct core *c, struct pass *s, size_t i, int pass, double *fbr)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *q = s->q, *x = s->x, *v = s->v, *t = c->t, *wind_n = c->wind_n;
+	if (c->nav) {
+		memcpy(out->quat + 4 * i, q, sizeof s->q);
+		for (int k = 0; k < 3; k++)
+			out->vel_ned[3 * i + k] = v[k];
+	}
+	if (fbr) {
+		memcpy(fbr + 3, q, sizeof s->q);
+		memcpy(fbr + 7, v, 3 * sizeof v[0]);
+		fbr[FB_DOWN] = x[2];
+	}
+	for (int k = 0; c->posn && k < 3; k++)
+		out->pos_ned[3 * i + k] = x[k];
+	if (i == c->ia_given)
+		s->down_given = x[2];
+	if (!isfinite(s->t_clear) || (!isfinite(s->t_rail) && c->rail2 < HUGE_VAL)) {
+		double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+		if (!isfinite(s->t_rail) && d2 >= c->rail2)
+			s->t_rail = t[i];
+		if (!isfinite(s->t_clear) && d2 >= c->clear2)
+			s->t_clear = t[i];
+	}
+	if (i == s->i_apo_est)
+		s->down_est = x[2];
+	out->phi[i] = s->phi;
+	if (i >= c->lift && pass == c->npass - 1) {
+		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+		double vb[3];
+		qrot_inv(q, va, vb);
+		out->alpha[i] = vb[0];
+		out->beta[i] = vb[1];
+		out->airspeed[i] = vb[2];
+	}
+}
+
+/* One pass of the integration over [i0, b) into *s (pass 0 of two runs without the
+ * barometer: estimate_core's restoration). */
+static void integrate(struct core *c, int pass, struct pass *s)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	s->aid_now = c->aid && !(c->npass == 2 && pass == 0);
+	c->out->baro_rejected_s = 0;
+	q_from_euler(prep->azimuth_rad, c->elev, c->roll, s->q);
+	for (int k = 0; k < 3; k++)
+		s->x[k] = s->v[k] = s->dth_prev[k] = s->fn_prev[k] = 0;
+	if (!(c->g_pad > 0))
+		c->g_pad = 9.80665;
+	s->phi = 0;
+	s->h_in = s->v_in = 0;
+	s->res2 = s->resmax = 0;
+	s->nres = 0;
+	s->t_apo_est = IMUFREQ_MISSING;
+	s->i_apo_est = SIZE_MAX;
+	s->down_given = s->down_est = IMUFREQ_MISSING;
+	s->t_rail = s->t_clear = IMUFREQ_MISSING;
+	s->t_bo = prep->events[IMUFREQ_EV_BURNOUT].t_s;
+	s->h_apo_in = IMUFREQ_MISSING;
+	s->t_baro_ok = c->t[c->i0];
+	for (size_t i = c->i0; i < c->b; i++) {
+		double w[3], f[3];
+		int clipped = row_input(c, i, w, f);
+		double *fbr = c->fb_store && i >= c->fb_lo && i < c->fb_hi ?
+		              c->fb_store + FB_STRIDE * (i - c->fb_lo) : NULL;
 		if (fbr)
 			memcpy(fbr, f, sizeof f);
-		if (i < istart) {
-			/* On the pad: attitude and position held (the pad segment defines them). */
-			if (nav) {
-				memcpy(out->quat + 4 * i, q, sizeof q);
-				for (int k = 0; k < 3; k++)
-					out->vel_ned[3 * i + k] = 0;
-			}
-			if (fbr) {
-				memcpy(fbr + 3, q, sizeof q);
-				for (int k = 0; k < 3; k++)
-					fbr[7 + k] = 0;
-				fbr[FB_DOWN] = 0;
-			}
-			for (int k = 0; posn && k < 3; k++)
-				out->pos_ned[3 * i + k] = 0;
-			if (i == ia_given)
-				down_given = 0;
-			qrot(q, f, fn_prev);
-			out->phi[i] = 0;
+		if (i < c->istart) {
+			pad_row(c, s, i, f, fbr);
 			continue;
 		}
-		if (i > istart) {
-			double vz_prev = v[2]; /* the vertical velocity of row i - 1 */
-			/* Trapezoidal angle increment and the two-sample coning correction. */
-			double dth[3] = {0.5 * (out->p[i - 1] + w[0]) * dt, 0.5 * (out->q[i - 1] + w[1]) * dt,
-			                 0.5 * (out->r[i - 1] + w[2]) * dt};
-			double rv[3] = {dth[0] + (dth_prev[1] * dth[2] - dth_prev[2] * dth[1]) / 12.0,
-			                dth[1] + (dth_prev[2] * dth[0] - dth_prev[0] * dth[2]) / 12.0,
-			                dth[2] + (dth_prev[0] * dth[1] - dth_prev[1] * dth[0]) / 12.0};
-			double dq[4], qn[4];
-			qexp(rv, dq);
-			qmul(q, dq, qn);
-			memcpy(q, qn, sizeof q);
-			qnormalize(q);
-			memcpy(dth_prev, dth, sizeof dth);
-			phi += dth[0];
-			double fn[3];
-			qrot(q, f, fn);
-			double h = -x[2];
-			double gr = R_EARTH / (R_EARTH + fmax(h, -1000.0));
-			double g = g_pad * gr * gr;
-			double acc_prev[3] = {fn_prev[0], fn_prev[1], fn_prev[2] + g};
-			double acc[3] = {fn[0], fn[1], fn[2] + g};
-			for (int k = 0; k < 3; k++) {
-				double vn = v[k] + 0.5 * (acc_prev[k] + acc[k]) * dt;
-				x[k] += 0.5 * (v[k] + vn) * dt;
-				v[k] = vn;
-			}
-			if (corr->active && i == corr->kick_row) {
-				const double ex[3] = {1, 0, 0};
-				double un[3];
-				qrot(q, ex, un);
-				for (int k = 0; k < 3; k++)
-					v[k] -= corr->kick_mps * un[k];
-			}
-			double vin_n = v_in - 0.5 * (acc_prev[2] + acc[2]) * dt;
-			h_in += 0.5 * (v_in + vin_n) * dt;
-			v_in = vin_n;
-			memcpy(fn_prev, fn, sizeof fn);
-			/* Barometric aid: second-order complementary filter on the vertical. */
-			double hb = aid_now ? out->baro_alt[i] : IMUFREQ_MISSING;
-			if (aid_now && isfinite(hb)) {
-				double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-				double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
-				              sound_speed(o->launch_alt_m + h);
-				double e = hb - (-x[2]);
-				/*
-				 * Innovation gate: a reading further from the inertial height than the
-				 * gate (which widens with the time since the last accepted one, as the
-				 * inertial drift grows) is a pressure error (transonic shocks, port
-				 * blockage, ejection), not information.
-				 */
-				double gate = o->baro_gate_m + o->baro_gate_frac * fabs(h) +
-				              o->baro_gate_growth_mps * (t[i] - t_baro_ok);
-				int transonic = mach > o->baro_mach_lo && mach < o->baro_mach_hi;
-				if (transonic || fabs(e) > gate) {
-					out->baro_rejected_s += dt;
-				} else {
-					t_baro_ok = t[i];
-					double om = clipped ? o->sat_baro_omega_rad_s : o->baro_omega_rad_s;
-					/*
-					 * While the axial channel is clipped (and nothing replaces it) the
-					 * inertial error is along body x, the missing force's direction:
-					 * the correction goes along it too, with the vertical part the
-					 * filter asks for, so the horizontal part of the missing velocity
-					 * is restored as well (nose at least 17 deg above the horizon).
-					 */
-					double dir[3] = {0, 0, 1};
-					if (clipped && !ah) {
-						const double ex[3] = {1, 0, 0};
-						double un[3];
-						qrot(q, ex, un);
-						if (un[2] < -0.3)
-							for (int k = 0; k < 3; k++)
-								dir[k] = un[k] / un[2];
-					}
-					for (int k = 0; k < 3; k++) {
-						x[k] -= 2 * om * e * dt * dir[k];
-						v[k] -= om * om * e * dt * dir[k];
-					}
-					res2 += e * e;
-					nres++;
-					if (fabs(e) > resmax)
-						resmax = fabs(e);
-				}
-			}
-			/* Apogee: vertical velocity changes from up to down after burnout. */
-			if (!isfinite(t_apo_est) && t[i] > (isfinite(t_bo) ? t_bo : t_lift) &&
-			    vz_prev < 0 && v[2] >= 0) {
-				t_apo_est = t[i];
-				i_apo_est = i;
-				h_apo_in = h_in;
-			}
-		} else {
-			qrot(q, f, fn_prev);
-		}
-		if (nav) {
-			memcpy(out->quat + 4 * i, q, sizeof q);
-			for (int k = 0; k < 3; k++)
-				out->vel_ned[3 * i + k] = v[k];
-		}
-		if (fbr) {
-			memcpy(fbr + 3, q, sizeof q);
-			memcpy(fbr + 7, v, 3 * sizeof v[0]);
-			fbr[FB_DOWN] = x[2];
-		}
-		for (int k = 0; posn && k < 3; k++)
-			out->pos_ned[3 * i + k] = x[k];
-		if (i == ia_given)
-			down_given = x[2];
-		if (!isfinite(t_clear) || (!isfinite(t_rail) && rail2 < HUGE_VAL)) {
-			double d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-			if (!isfinite(t_rail) && d2 >= rail2)
-				t_rail = t[i];
-			if (!isfinite(t_clear) && d2 >= clear2)
-				t_clear = t[i];
-		}
-		if (i == i_apo_est)
-			down_est = x[2];
-		out->phi[i] = phi;
-		if (i >= lift && pass == npass - 1) {
-			/* The air-relative velocity in body axes for the angles below, parked in
-			 * the alpha, beta and airspeed rows that the angles then overwrite. */
-			double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-			double vb[3];
-			qrot_inv(q, va, vb);
-			out->alpha[i] = vb[0];
-			out->beta[i] = vb[1];
-			out->airspeed[i] = vb[2];
-		}
+		if (i > c->istart)
+			propagate(c, s, i, w, f, clipped);
+		else
+			qrot(s->q, f, s->fn_prev);
+		store_row(c, s, i, pass, fbr);
 	}
-	if (pass == 0 && npass == 2) {
-		/* The deficit is measured after the last clipped interval and spread over the
-		 * longest one (the boost). */
-		sat_dv = clip_deficit(prep, o, out, &sat_row, sat_u);
-		size_t kl = 0;
-		for (size_t k = 1; k < out->n_sat; k++)
-			if (out->sat[k].t1_s - out->sat[k].t0_s > out->sat[kl].t1_s - out->sat[kl].t0_s)
-				kl = k;
-		sat_t0 = out->sat[kl].t0_s;
-		sat_t1 = out->sat[kl].t1_s;
-		/* A deficit is spread over the samples clipped on its side (a velocity
-		 * missing over the thrust clipped at +range, an excess over the drag clipped
-		 * at -range): the other side's share is left to the barometer loop. */
-		size_t nside = 0;
-		for (size_t i = imufreq_prepare_row_at(prep, sat_t0); i < b && t[i] <= sat_t1; i++)
-			nside += isfinite(ax[i]) && fabs(ax[i]) >= clip && (ax[i] > 0) == (sat_dv > 0);
-		if (nside)
-			sat_acc = sat_dv / ((double)nside * dt);
-	}
-	}
-	out->sat_dv_mps = npass == 2 ? sat_dv : IMUFREQ_MISSING;
-	out->baro_residual_rms_m = nres ? sqrt(res2 / (double)nres) : IMUFREQ_MISSING;
-	out->baro_residual_max_m = nres ? resmax : IMUFREQ_MISSING;
-	out->apogee_t_s = t_apo_est;
-	out->t_rail_exit_s = t_rail;
-	out->t_pad_clear_s = t_clear;
+}
+
+/*
+ * After pass 0 of the barometric restoration: the deficit is measured after the last
+ * clipped interval and spread over the longest one (the boost), over the samples clipped
+ * on its side (a velocity missing over the thrust clipped at +range, an excess over the
+ * drag clipped at -range): the other side's share is left to the barometer loop.
+ */
+static void restoration(struct core *c)
+{
+	struct imufreq_estimate *out = c->out;
+	const double *ax = c->ax, *t = c->t;
+	c->sat_dv = clip_deficit(c->prep, c->o, out, &c->sat_row, c->sat_u);
+	size_t kl = 0;
+	for (size_t k = 1; k < out->n_sat; k++)
+		if (out->sat[k].t1_s - out->sat[k].t0_s > out->sat[kl].t1_s - out->sat[kl].t0_s)
+			kl = k;
+	c->sat_t0 = out->sat[kl].t0_s;
+	c->sat_t1 = out->sat[kl].t1_s;
+	size_t nside = 0;
+	for (size_t i = imufreq_prepare_row_at(c->prep, c->sat_t0); i < c->b && t[i] <= c->sat_t1;
+	     i++)
+		nside += isfinite(ax[i]) && fabs(ax[i]) >= c->clip &&
+		         (ax[i] > 0) == (c->sat_dv > 0);
+	if (nside)
+		c->sat_acc = c->sat_dv / ((double)nside * c->dt);
+}
+
+/* The integration's summaries (estimate.h): restoration, barometer residuals, events,
+ * apogee height and drift, landing speed. Returns the apogee time the angles use. */
+static double core_summary(const struct core *c, const struct pass *s)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	struct imufreq_estimate *out = c->out;
+	out->sat_dv_mps = c->npass == 2 ? c->sat_dv : IMUFREQ_MISSING;
+	out->baro_residual_rms_m = s->nres ? sqrt(s->res2 / (double)s->nres) : IMUFREQ_MISSING;
+	out->baro_residual_max_m = s->nres ? s->resmax : IMUFREQ_MISSING;
+	out->apogee_t_s = s->t_apo_est;
+	out->t_rail_exit_s = s->t_rail;
+	out->t_pad_clear_s = s->t_clear;
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
-	               prep->events[IMUFREQ_EV_APOGEE].t_s : t_apo_est;
+	               prep->events[IMUFREQ_EV_APOGEE].t_s : s->t_apo_est;
 	out->apogee_alt_m = IMUFREQ_MISSING;
 	out->pure_inertial_alt_err_m = IMUFREQ_MISSING;
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
-		if (ia >= i0 && ia < b) {
+		if (ia >= c->i0 && ia < c->b) {
 			/* The row is the given event's or the one the integration found (the
 			 * uniform time stamps increase, so row_at gives that row back). */
-			double down = ia == ia_given ? down_given : ia == i_apo_est ? down_est : IMUFREQ_MISSING;
-			if (posn)
+			double down = ia == c->ia_given ? s->down_given :
+			              ia == s->i_apo_est ? s->down_est : IMUFREQ_MISSING;
+			if (c->posn)
 				down = out->pos_ned[3 * ia + 2];
 			out->apogee_alt_m = -down;
-			if (aid && isfinite(out->baro_alt[ia]) && isfinite(h_apo_in))
-				out->pure_inertial_alt_err_m = h_apo_in - out->baro_alt[ia];
+			if (c->aid && isfinite(out->baro_alt[ia]) && isfinite(s->h_apo_in))
+				out->pure_inertial_alt_err_m = s->h_apo_in - out->baro_alt[ia];
 		}
 	}
-	out->landing_speed_mps = b > i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) : IMUFREQ_MISSING;
+	const double *v = s->v;
+	out->landing_speed_mps = c->b > c->i0 ? sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) :
+	                         IMUFREQ_MISSING;
+	return t_apo;
+}
 
-	/* Angles. */
+/* The angles from the parked air-relative velocity (store_row), their peaks before the
+ * apogee margin, the airspeed and the roll-rate statistics (estimate.h). */
+static void core_angles(const struct core *c, double t_apo)
+{
+	const struct imufreq_estimate_options *o = c->o;
+	struct imufreq_estimate *out = c->out;
+	const double *t = c->t;
+	size_t lift = c->lift, b = c->b;
 	out->peak_alpha_rad = out->peak_beta_rad = out->peak_aoa_rad = IMUFREQ_MISSING;
 	out->t_peak_alpha_s = out->t_peak_beta_s = out->t_peak_aoa_s = IMUFREQ_MISSING;
 	out->max_airspeed_mps = out->t_max_airspeed_s = IMUFREQ_MISSING;
@@ -874,8 +938,8 @@ static int estimate_core(const struct imufreq_prepared *prep,
 			continue;
 		double al = atan2(vb[2], vb[0]);
 		double be = asin(vb[1] / V);
-		double c = vb[0] / V;
-		double tot = acos(c > 1 ? 1 : c < -1 ? -1 : c);
+		double cs = vb[0] / V;
+		double tot = acos(cs > 1 ? 1 : cs < -1 ? -1 : cs);
 		out->alpha[i] = al;
 		out->beta[i] = be;
 		if (out->aoa_total)
@@ -903,6 +967,109 @@ static int estimate_core(const struct imufreq_prepared *prep,
 	}
 	out->mean_abs_roll_rate_rad_s = n_def ? sum_p / (double)n_def : IMUFREQ_MISSING;
 	out->max_abs_roll_rate_rad_s = n_def ? max_p : IMUFREQ_MISSING;
+}
+
+/*
+ * One integration into *out. spare (may be NULL) holds a released earlier pass's arrays
+ * (estimate_run's second pass after the aerodynamic-zero fit): those of the same rows
+ * are taken over instead of allocated, since first-touching fresh pages is what costs
+ * (1.3-1.6 ms of CPU per MB with huge pages on the VM we measured, 40 times a write to
+ * memory already mapped); every row they hold is written again.
+ */
+static int estimate_core(const struct imufreq_prepared *prep,
+                         const struct imufreq_estimate_options *o,
+                         const struct sensor_corr *corr, double *fb_store,
+                         size_t fb_lo, size_t fb_hi, struct imufreq_estimate *spare,
+                         struct imufreq_estimate *out, struct imufreq_error *err)
+{
+	memset(out, 0, sizeof *out);
+	out->t_rail_exit_s = out->t_pad_clear_s = IMUFREQ_MISSING;
+	int rc = core_check(o, err);
+	if (rc)
+		return rc;
+	const struct imufreq_series *u = prep->uniform;
+	size_t n = imufreq_series_rows(u);
+	out->rows = n;
+	struct core c = {
+		.prep = prep, .o = o, .corr = corr, .out = out,
+		.fb_store = fb_store, .fb_lo = fb_lo, .fb_hi = fb_hi,
+		.t = imufreq_series_time(u),
+		.ax = imufreq_series_data(u, IMUFREQ_CH_AX),
+		.ay = imufreq_series_data(u, IMUFREQ_CH_AY),
+		.az = imufreq_series_data(u, IMUFREQ_CH_AZ),
+		.ah = imufreq_series_data(u, IMUFREQ_CH_ACCEL_HIGH),
+		.gx = imufreq_series_data(u, IMUFREQ_CH_GX),
+		.gy = imufreq_series_data(u, IMUFREQ_CH_GY),
+		.gz = imufreq_series_data(u, IMUFREQ_CH_GZ),
+		.lever = isfinite(o->imu_x_m), .dt = prep->dt_s,
+		.sat_t1 = -1, .sat_row = SIZE_MAX,
+	};
+	core_rows(&c);
+	out->i0 = c.i0;
+	out->i1 = c.b;
+	core_calibration(&c);
+	/* Vertical aid. */
+	int have_p = imufreq_series_has(u, IMUFREQ_CH_PRESSURE) && isfinite(prep->ground_pressure_pa);
+	int have_b = imufreq_series_has(u, IMUFREQ_CH_BARO_ALT) && isfinite(prep->ground_alt_m);
+	c.aid = o->use_baro && (have_p || have_b);
+	out->vertical_aid = !c.aid ? "none" : have_p ? "pressure (USSA76)" : "baro altitude";
+	c.clip = prep->ax_clip_mps2;
+	if (core_saturation(&c)) {
+		imufreq_estimate_release(out);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	/*
+	 * The navigation arrays are also needed by the two-pass barometric restoration
+	 * (clip_deficit reads pass 0's attitude and velocity); without them they are freed
+	 * at the end. The aerodynamic-zero fit reads its own copy over its span (fb_store).
+	 */
+	c.npass = (out->n_sat && !c.ah && c.aid) ? 2 : 1;
+	c.nav = o->keep_navigation || c.npass == 2;
+	c.posn = o->keep_position || c.npass == 2;
+	if (alloc_arrays(out, n, c.nav, c.posn, o->keep_navigation, c.aid, spare)) {
+		imufreq_estimate_release(out);
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	if (c.aid)
+		for (size_t i = c.i0; i < c.b; i++)
+			out->baro_alt[i] = imufreq_prepare_altitude(prep, i);
+	c.wind_n[0] = -o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0);
+	c.wind_n[1] = -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0);
+	c.wind_n[2] = 0;
+	/*
+	 * A clipped axial accelerometer without a high-range channel but with a barometer:
+	 * pass 0 integrates without the barometer; the missing axial specific force shows as a
+	 * velocity deficit dv along body x after the clipped intervals, found by least squares
+	 * from the barometer over the following seconds (h_baro - h_inertial = c + dv u_up
+	 * (t - t_end), u = body x in NED at t_end); pass 1 integrates again with dv / T added
+	 * to the axial specific force over the longest clipped interval (duration T) and the
+	 * barometer in the loop.
+	 */
+	/* The high-range channel as specific force (prepare.h accel_high_offset_mps2). */
+	c.ah_off = isfinite(prep->accel_high_offset_mps2) ? prep->accel_high_offset_mps2 : 0;
+	c.lever_m = 1;
+	out->lever_arm_m[0] = out->lever_arm_m[1] = IMUFREQ_MISSING;
+	if (c.lever) {
+		double m = floor(o->lever_half_span_s / c.dt + 0.5);
+		c.lever_m = m >= 1 ? (size_t)m : 1;
+		out->lever_arm_m[0] = lever_rx(o, c.t[c.lift] - c.t_lift);
+		out->lever_arm_m[1] = lever_rx(o, c.t[c.b - 1] - c.t_lift);
+	}
+	/* The down position at the apogee rows (given event; found here), for apogee_alt_m
+	 * without the positions of every row. */
+	const double t_apo_given = prep->events[IMUFREQ_EV_APOGEE].t_s;
+	c.ia_given = isfinite(t_apo_given) ? imufreq_prepare_row_at(prep, t_apo_given) : SIZE_MAX;
+	/* When the distance from the pad first reaches the rail length and
+	 * IMUFREQ_PAD_CLEAR_M (squared distances; the last pass's times are kept). */
+	c.rail2 = o->rail_length_m > 0 ? o->rail_length_m * o->rail_length_m : HUGE_VAL;
+	c.clear2 = IMUFREQ_PAD_CLEAR_M * IMUFREQ_PAD_CLEAR_M;
+	struct pass s;
+	for (int pass = 0; pass < c.npass; pass++) {
+		integrate(&c, pass, &s);
+		if (pass == 0 && c.npass == 2)
+			restoration(&c);
+	}
+	core_angles(&c, core_summary(&c, &s));
 	if (!o->keep_navigation)
 		drop_navigation(out);
 	if (!o->keep_position)
@@ -920,9 +1087,11 @@ static int estimate_core(const struct imufreq_prepared *prep,
  * slowly because of errors of the pad calibration: a lateral accelerometer bias tilts
  * the pad attitude (it is indistinguishable from a tilt on the pad) and then no longer
  * cancels gravity once the rocket pitches over; a residual gyro bias integrates into the
- * attitude; both enter the velocity through the specific force. Six parameters theta,
- * the accelerometer bias (subtracted from every sample, the pad included) and a change
- * of the gyro bias, describe these errors to first order. Their effect on alpha and beta
+ * attitude; both enter the velocity through the specific force. The AZ_NP = 13
+ * parameters theta (listed at AZ_NP: the accelerometer bias, subtracted from every
+ * sample, the pad included; a change of the gyro bias; an axial velocity step; the
+ * lateral accelerometers' coupling to the axial force; the pitch and yaw gyro scale
+ * errors; a body-fixed trim) describe these errors to first order. Their effect on alpha and beta
  * (the Jacobians J) follows from the psi-angle error model of the strapdown equations
  * (Savage, "Strapdown analytics", ch. 12; Titterton & Weston, ch. 12):
  *   eps' = C theta_g,   dv' = -eps x f_n - C theta_a + dg e_down,
@@ -1033,19 +1202,6 @@ static void dcm_apply(double col[3][3], const double v[3], double o[3])
 		o[c] = col[0][c] * v[0] + col[1][c] * v[1] + col[2][c] * v[2];
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return x < y ? -1 : x > y;
-}
-
-/* Median of v[0..n) (reorders v). */
-static double median(double *v, size_t n)
-{
-	qsort(v, n, sizeof *v, cmp_double);
-	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 struct az_info {
 	const char *gain;          /* "rocket" or "regressed" */
 	const char *why_not;       /* NULL when applied */
@@ -1076,7 +1232,7 @@ static size_t start_row(const struct imufreq_prepared *prep, size_t *lift_out)
 	return istart;
 }
 
-/* Solve the 6x6 symmetric positive definite system N x = r (Cholesky, GSL). */
+/* Solve the AZ_NP x AZ_NP symmetric positive definite system N x = r (Cholesky, GSL). */
 static int az_solve(double N[AZ_NP][AZ_NP], const double r[AZ_NP], double x[AZ_NP])
 {
 	double nm[AZ_NP * AZ_NP], rv[AZ_NP];
@@ -1099,72 +1255,80 @@ static int az_solve(double N[AZ_NP][AZ_NP], const double r[AZ_NP], double x[AZ_N
 	return 0;
 }
 
-static int aero_zero_fit(const struct imufreq_prepared *prep,
-                         const struct imufreq_estimate_options *o,
-                         const struct imufreq_estimate *e, const double *fb,
-                         size_t fb_lo, size_t fb_hi, struct az_info *info)
+/* What the steps of the aerodynamic-zero fit (aero_zero_fit) share. */
+struct az_ctx {
+	const struct imufreq_prepared *prep;
+	const struct imufreq_estimate_options *o;
+	const struct imufreq_estimate *e;
+	const double *fb;          /* the first pass's rows (FB_STRIDE) from fb_lo */
+	size_t fb_lo;
+	const double *t, *ax;
+	double dt, clip, wind_n[3];
+	int aid;
+	size_t lift, istart, iend; /* lift-off, first integrated row, end of the fit */
+	size_t kick;               /* the velocity step's row (SIZE_MAX: none) */
+	double prior[AZ_NP];       /* the priors' standard deviations */
+	/* The errors' sensitivities, carried along the integration, per parameter: tilt,
+	 * NED velocity and position, and the change of g_local. */
+	double eps[AZ_NP][3], dv[AZ_NP][3], dx[AZ_NP][3], dg[AZ_NP];
+	/* The regressed gain: the windows' centre times and gains. */
+	double *wt, *wk;
+	size_t nwin;
+};
+
+/* The rows fitted: from the first integrated row to the apogee, at most AZ_SPAN_S after
+ * lift-off (the coast of the largest sounding rockets; bounds the cost on a log without
+ * an apogee) and within the stored rows. */
+static void az_span(struct az_ctx *c, size_t fb_hi)
 {
-	memset(info, 0, sizeof *info);
-	info->gain = o->rocket ? "rocket" : "regressed";
-	if (!prep->has_pad) {
-		info->why_not = "no pad segment to calibrate";
-		return 0;
-	}
-	const double *t = imufreq_series_time(prep->uniform);
-	const double *ax = imufreq_series_data(prep->uniform, IMUFREQ_CH_AX);
-	double dt = prep->dt_s;
-	size_t lift, istart = start_row(prep, &lift);
+	const struct imufreq_prepared *prep = c->prep;
+	c->istart = start_row(prep, &c->lift);
 	double t_apo = isfinite(prep->events[IMUFREQ_EV_APOGEE].t_s) ?
-	               prep->events[IMUFREQ_EV_APOGEE].t_s : e->apogee_t_s;
-	size_t iend = e->i1;
+	               prep->events[IMUFREQ_EV_APOGEE].t_s : c->e->apogee_t_s;
+	size_t iend = c->e->i1;
 	if (isfinite(t_apo)) {
 		size_t ia = imufreq_prepare_row_at(prep, t_apo);
 		if (ia < iend)
 			iend = ia + 1;
 	}
-	/* At most AZ_SPAN_S after lift-off (the coast of the largest sounding rockets;
-	 * bounds the cost on a log without an apogee). */
-	size_t icap = imufreq_prepare_row_at(prep, t[lift] + AZ_SPAN_S);
-	if (icap > lift && icap < iend)
+	size_t icap = imufreq_prepare_row_at(prep, c->t[c->lift] + AZ_SPAN_S);
+	if (icap > c->lift && icap < iend)
 		iend = icap;
 	if (iend > fb_hi)
 		iend = fb_hi;
-	if (iend <= istart + 2) {
-		info->why_not = "no flight to fit";
-		return 0;
-	}
-	double wind_n[3] = {-o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0),
-	                    -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0), 0};
-	int aid = strcmp(e->vertical_aid, "none") != 0;
-	double clip = prep->ax_clip_mps2;
+	c->iend = iend;
+}
 
-	/* Priors: the standard error of the pad gyro means. */
+/* The priors on theta (aero_zero_fit's comment) and the velocity step's row: where the
+ * axial clipping ends (what the restoration from the barometer left), else at burnout
+ * (a thrust step between two samples). */
+static void az_priors(struct az_ctx *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
+	const struct imufreq_estimate *e = c->e;
+	/* The gyro bias change: 3 standard errors of the pad gyro means, at least 0.01 deg/s. */
 	double sig_g = 0.01 * M_PI / 180.0;
-	{
-		const double *gyr[3] = {imufreq_series_data(prep->uniform, IMUFREQ_CH_GX),
-		                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GY),
-		                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GZ)};
-		size_t p0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
-		size_t p1 = imufreq_prepare_row_at(prep, prep->pad_t1_s);
-		for (int c = 0; c < 3; c++) {
-			double s = 0, s2 = 0, nn = 0;
-			for (size_t i = p0; i < p1 && i < e->rows; i++) {
-				double d = gyr[c][i] - prep->gyro_bias_rad_s[c];
-				if (isfinite(d)) {
-					s += d;
-					s2 += d * d;
-					nn++;
-				}
+	const double *gyr[3] = {imufreq_series_data(prep->uniform, IMUFREQ_CH_GX),
+	                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GY),
+	                        imufreq_series_data(prep->uniform, IMUFREQ_CH_GZ)};
+	size_t p0 = imufreq_prepare_row_at(prep, prep->pad_t0_s);
+	size_t p1 = imufreq_prepare_row_at(prep, prep->pad_t1_s);
+	for (int k = 0; k < 3; k++) {
+		double s = 0, s2 = 0, nn = 0;
+		for (size_t i = p0; i < p1 && i < e->rows; i++) {
+			double d = gyr[k][i] - prep->gyro_bias_rad_s[k];
+			if (isfinite(d)) {
+				s += d;
+				s2 += d * d;
+				nn++;
 			}
-			if (nn > 1) {
-				double var = (s2 - s * s / nn) / (nn - 1);
-				sig_g = fmax(sig_g, 3 * sqrt(fmax(var, 0) / nn));
-			}
+		}
+		if (nn > 1) {
+			double var = (s2 - s * s / nn) / (nn - 1);
+			sig_g = fmax(sig_g, 3 * sqrt(fmax(var, 0) / nn));
 		}
 	}
 	const double sig_a = 0.5;
-	/* The velocity step: where the axial clipping ends (what the restoration from the
-	 * barometer left), else at burnout (a thrust step between two samples). */
 	double sig_v = 5;
 	size_t kick = SIZE_MAX;
 	if (e->n_sat) {
@@ -1173,22 +1337,28 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	} else if (isfinite(prep->events[IMUFREQ_EV_BURNOUT].t_s)) {
 		kick = imufreq_prepare_row_at(prep, prep->events[IMUFREQ_EV_BURNOUT].t_s);
 	}
-	if (kick <= istart || kick >= iend) {
+	if (kick <= c->istart || kick >= c->iend) {
 		kick = SIZE_MAX;
 		sig_v = 1e-6;
 	}
-	info->kick_row = kick;
-	double prior[AZ_NP] = {sig_a, sig_a, sig_a, sig_g, sig_g, sig_g, sig_v,
-	                       3e-3, 3e-3, 0.01, 0.01, 0.5 * M_PI / 180.0, 0.5 * M_PI / 180.0};
+	c->kick = kick;
+	const double prior[AZ_NP] = {sig_a, sig_a, sig_a, sig_g, sig_g, sig_g, sig_v,
+	                             3e-3, 3e-3, 0.01, 0.01, 0.5 * M_PI / 180.0,
+	                             0.5 * M_PI / 180.0};
+	memcpy(c->prior, prior, sizeof prior);
+}
 
-	/* Sensitivities eps, dv, dx for each parameter. */
-	double eps[AZ_NP][3], dv[AZ_NP][3], dx[AZ_NP][3], dg[AZ_NP];
+/* The sensitivities at the pad: the tilt eps(0) each parameter gives the pad attitude (by
+ * differencing the pad levelling) and its change of g_local; velocity and position 0. */
+static void az_pad_sensitivities(struct az_ctx *c)
+{
+	const struct imufreq_prepared *prep = c->prep;
 	const double *fp = prep->pad_specific_force_mps2;
 	double fpn = sqrt(fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2]);
 	for (int k = 0; k < AZ_NP; k++) {
-		for (int c = 0; c < 3; c++)
-			eps[k][c] = dv[k][c] = dx[k][c] = 0;
-		dg[k] = 0;
+		for (int j = 0; j < 3; j++)
+			c->eps[k][j] = c->dv[k][j] = c->dx[k][j] = 0;
+		c->dg[k] = 0;
 		double d[3], dw[3], zero[3] = {0, 0, 0};
 		az_perturb(k, fp, zero, d, dw);
 		double dn = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -1196,217 +1366,267 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 			const double h = 1e-3 / dn;
 			double dh[3] = {d[0] * h, d[1] * h, d[2] * h}, eh[3];
 			pad_tilt(prep, dh, eh);
-			for (int c = 0; c < 3; c++)
-				eps[k][c] = eh[c] / h;
-			dg[k] = fpn > 0 ? -(fp[0] * d[0] + fp[1] * d[1] + fp[2] * d[2]) / fpn : 0;
+			for (int j = 0; j < 3; j++)
+				c->eps[k][j] = eh[j] / h;
+			c->dg[k] = fpn > 0 ? -(fp[0] * d[0] + fp[1] * d[1] + fp[2] * d[2]) / fpn : 0;
 		}
 	}
-	/* Regressed gain: per 2 s window, k = -<f a>/<a a>/qbar over the detrended signals. */
-	size_t nwin = 0, capw = 0;
-	double *wt = NULL, *wk = NULL;
-	const double win_s = 2.0;
-	if (!o->rocket) {
-		size_t ilo = lift;
-		while (ilo < iend) {
-			size_t ihi = ilo;
-			double sx = 0, sxx = 0, n = 0, sq = 0;
-			double sa[2] = {0, 0}, sf[2] = {0, 0}, sxa[2] = {0, 0}, sxf[2] = {0, 0};
-			double saa[2] = {0, 0}, sff[2] = {0, 0}, saf[2] = {0, 0};
-			for (; ihi < iend && t[ihi] < t[ilo] + win_s; ihi++) {
-				if (!isfinite(e->alpha[ihi]))
-					continue;
-				double x = t[ihi] - t[ilo];
-				double an[2] = {e->alpha[ihi], e->beta[ihi]}, fn[2] = {fb[FB_STRIDE * (ihi - fb_lo) + 2], fb[FB_STRIDE * (ihi - fb_lo) + 1]};
-				struct imufreq_atm atm;
-				imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (ihi - fb_lo) + FB_DOWN], &atm);
-				sq += 0.5 * atm.rho_kgm3 * e->airspeed[ihi] * e->airspeed[ihi];
-				n++;
-				sx += x;
-				sxx += x * x;
-				for (int c = 0; c < 2; c++) {
-					sa[c] += an[c];
-					sf[c] += fn[c];
-					sxa[c] += x * an[c];
-					sxf[c] += x * fn[c];
-					saa[c] += an[c] * an[c];
-					sff[c] += fn[c] * fn[c];
-					saf[c] += an[c] * fn[c];
-				}
-			}
-			double det = n * sxx - sx * sx;
-			if (n >= 50 && det > 0) {
-				/* Residual (co)variances about the least-squares lines. */
-				double cfa = 0, caa = 0, cff = 0;
-				for (int c = 0; c < 2; c++) {
-					double va = saa[c] - (sxx * sa[c] * sa[c] - 2 * sx * sa[c] * sxa[c] +
-					                      n * sxa[c] * sxa[c]) / det;
-					double vf = sff[c] - (sxx * sf[c] * sf[c] - 2 * sx * sf[c] * sxf[c] +
-					                      n * sxf[c] * sxf[c]) / det;
-					double vaf = saf[c] - (sxx * sa[c] * sf[c] - sx * (sa[c] * sxf[c] + sf[c] * sxa[c]) +
-					                       n * sxa[c] * sxf[c]) / det;
-					cfa += vaf;
-					caa += va;
-					cff += vf;
-				}
-				double r = caa > 0 && cff > 0 ? -cfa / sqrt(caa * cff) : 0;
-				double qb = sq / n;
-				/* a clear oscillation: strong correlation, at least 0.05 deg RMS */
-				if (r > 0.8 && caa / n > pow(0.05 * M_PI / 180.0, 2) && qb > 0) {
-					if (nwin == capw) {
-						size_t nc = capw ? 2 * capw : 32;
-						double *n1 = realloc(wt, nc * sizeof *n1);
-						if (!n1) {
-							free(wt);
-							free(wk);
-							return IMUFREQ_ENOMEM;
-						}
-						wt = n1;
-						double *n2 = realloc(wk, nc * sizeof *n2);
-						if (!n2) {
-							free(wt);
-							free(wk);
-							return IMUFREQ_ENOMEM;
-						}
-						wk = n2;
-						capw = nc;
-					}
-					wt[nwin] = t[ilo] + 0.5 * win_s;
-					wk[nwin] = -cfa / caa / qb;
-					nwin++;
-				}
-			}
-			ilo = ihi > ilo ? ihi : ilo + 1;
-		}
-		if (nwin == 0) {
-			info->why_not = "no oscillation to regress the aerodynamic gain from";
-			free(wt);
-			free(wk);
-			return 0;
-		}
-	}
+}
 
-	/* Bins. */
-	double bin_s = o->aero_zero_bin_s > 0 ? o->aero_zero_bin_s : 0.25;
-	size_t nb = (size_t)((t[iend - 1] - t[lift]) / bin_s) + 1;
-	struct az_bin *bins = calloc(nb, sizeof *bins);
-	if (!bins) {
-		free(wt);
-		free(wk);
-		return IMUFREQ_ENOMEM;
+/* Appends window (time, gain) to the regressed gain's list; ENOMEM. */
+static int az_push_window(struct az_ctx *c, size_t *capw, double tw, double kw)
+{
+	if (c->nwin == *capw) {
+		size_t nc = *capw ? 2 * *capw : 32;
+		double *n1 = realloc(c->wt, nc * sizeof *n1);
+		if (!n1)
+			return IMUFREQ_ENOMEM;
+		c->wt = n1;
+		double *n2 = realloc(c->wk, nc * sizeof *n2);
+		if (!n2)
+			return IMUFREQ_ENOMEM;
+		c->wk = n2;
+		*capw = nc;
 	}
-	size_t wi = 0;
+	c->wt[c->nwin] = tw;
+	c->wk[c->nwin] = kw;
+	c->nwin++;
+	return IMUFREQ_OK;
+}
+
+/*
+ * The regressed gain of the window of rows [ilo, ihi) (t < t[ilo] + win_s; *ihi_out
+ * receives its end): *gain = -<f a> / <a a> / qbar over the signals detrended by
+ * least-squares lines. Returns 1 when the window holds a clear oscillation (strong
+ * correlation, at least 0.05 deg RMS), else 0.
+ */
+static int az_window_gain(const struct az_ctx *c, size_t ilo, double win_s, size_t *ihi_out,
+                          double *gain)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *t = c->t, *fb = c->fb;
+	size_t fb_lo = c->fb_lo, ihi = ilo;
+	double sx = 0, sxx = 0, n = 0, sq = 0;
+	double sa[2] = {0, 0}, sf[2] = {0, 0}, sxa[2] = {0, 0}, sxf[2] = {0, 0};
+	double saa[2] = {0, 0}, sff[2] = {0, 0}, saf[2] = {0, 0};
+	for (; ihi < c->iend && t[ihi] < t[ilo] + win_s; ihi++) {
+		if (!isfinite(e->alpha[ihi]))
+			continue;
+		double x = t[ihi] - t[ilo];
+		double an[2] = {e->alpha[ihi], e->beta[ihi]}, fn[2] = {fb[FB_STRIDE * (ihi - fb_lo) + 2], fb[FB_STRIDE * (ihi - fb_lo) + 1]};
+		struct imufreq_atm atm;
+		imufreq_atmosphere(c->o->launch_alt_m - fb[FB_STRIDE * (ihi - fb_lo) + FB_DOWN], &atm);
+		sq += 0.5 * atm.rho_kgm3 * e->airspeed[ihi] * e->airspeed[ihi];
+		n++;
+		sx += x;
+		sxx += x * x;
+		for (int k = 0; k < 2; k++) {
+			sa[k] += an[k];
+			sf[k] += fn[k];
+			sxa[k] += x * an[k];
+			sxf[k] += x * fn[k];
+			saa[k] += an[k] * an[k];
+			sff[k] += fn[k] * fn[k];
+			saf[k] += an[k] * fn[k];
+		}
+	}
+	*ihi_out = ihi;
+	double det = n * sxx - sx * sx;
+	if (!(n >= 50 && det > 0))
+		return 0;
+	/* Residual (co)variances about the least-squares lines. */
+	double cfa = 0, caa = 0, cff = 0;
+	for (int k = 0; k < 2; k++) {
+		double va = saa[k] - (sxx * sa[k] * sa[k] - 2 * sx * sa[k] * sxa[k] +
+		                      n * sxa[k] * sxa[k]) / det;
+		double vf = sff[k] - (sxx * sf[k] * sf[k] - 2 * sx * sf[k] * sxf[k] +
+		                      n * sxf[k] * sxf[k]) / det;
+		double vaf = saf[k] - (sxx * sa[k] * sf[k] - sx * (sa[k] * sxf[k] + sf[k] * sxa[k]) +
+		                       n * sxa[k] * sxf[k]) / det;
+		cfa += vaf;
+		caa += va;
+		cff += vf;
+	}
+	double r = caa > 0 && cff > 0 ? -cfa / sqrt(caa * cff) : 0;
+	double qb = sq / n;
+	if (!(r > 0.8 && caa / n > pow(0.05 * M_PI / 180.0, 2) && qb > 0))
+		return 0;
+	*gain = -cfa / caa / qb;
+	return 1;
+}
+
+/* The regressed gain (no rocket file): per window of win_s from lift-off (c->wt, c->wk,
+ * c->nwin); ENOMEM. */
+static int az_regress_gain(struct az_ctx *c, double win_s)
+{
+	size_t capw = 0, ilo = c->lift;
+	while (ilo < c->iend) {
+		size_t ihi;
+		double k;
+		if (az_window_gain(c, ilo, win_s, &ihi, &k) &&
+		    az_push_window(c, &capw, c->t[ilo] + 0.5 * win_s, k))
+			return IMUFREQ_ENOMEM;
+		ilo = ihi > ilo ? ihi : ilo + 1;
+	}
+	return IMUFREQ_OK;
+}
+
+/*
+ * One row (i) of the sensitivities' integration (the psi-angle error model, aero_zero_fit's
+ * comment): col0, fn0 are row i - 1's attitude columns and NED specific force, col1, fn1
+ * row i's, which this computes.
+ */
+static void az_step(struct az_ctx *c, size_t i, double col0[3][3], double col1[3][3],
+                    double fn0[3], double fn1[3])
+{
+	const struct imufreq_estimate_options *o = c->o;
+	const struct imufreq_estimate *e = c->e;
+	const double *fb = c->fb, *ax = c->ax, *wind_n = c->wind_n;
+	size_t fb_lo = c->fb_lo;
+	double dt = c->dt, clip = c->clip;
+	const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
+	memcpy(col0, col1, 3 * sizeof col0[0]);
+	memcpy(fn0, fn1, 3 * sizeof fn0[0]);
+	dcm_cols(q1, col1);
+	dcm_apply(col1, fb + FB_STRIDE * (i - fb_lo), fn1);
+	double hb = c->aid ? e->baro_alt[i] : IMUFREQ_MISSING;
+	int baro = 0;
+	double om = o->baro_omega_rad_s;
+	if (c->aid && isfinite(hb)) {
+		const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
+		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
+		double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
+		              sound_speed(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN]);
+		baro = !(mach > o->baro_mach_lo && mach < o->baro_mach_hi);
+		if (isfinite(clip) && isfinite(ax[i]) && fabs(ax[i]) >= clip)
+			om = o->sat_baro_omega_rad_s;
+	}
+	double w0[3] = {e->p[i - 1], e->q[i - 1], e->r[i - 1]}, w1[3] = {e->p[i], e->q[i], e->r[i]};
+	for (int k = 0; k < AZ_NP; k++) {
+		double e0[3], e1[3], d0[3], d1[3], c0[3], c1[3];
+		double df0[3], dw0[3], df1[3], dw1[3], Cf0[3], Cf1[3], Cw0[3], Cw1[3];
+		double *dv = c->dv[k], *dx = c->dx[k];
+		az_perturb(k, fb + FB_STRIDE * (i - 1 - fb_lo), w0, df0, dw0);
+		az_perturb(k, fb + FB_STRIDE * (i - fb_lo), w1, df1, dw1);
+		dcm_apply(col0, df0, Cf0);
+		dcm_apply(col1, df1, Cf1);
+		dcm_apply(col0, dw0, Cw0);
+		dcm_apply(col1, dw1, Cw1);
+		memcpy(e0, c->eps[k], sizeof e0);
+		for (int j = 0; j < 3; j++)
+			e1[j] = e0[j] + 0.5 * (Cw0[j] + Cw1[j]) * dt;
+		cross3(e0, fn0, c0);
+		cross3(e1, fn1, c1);
+		for (int j = 0; j < 3; j++) {
+			d0[j] = -c0[j] - Cf0[j] + (j == 2 ? c->dg[k] : 0);
+			d1[j] = -c1[j] - Cf1[j] + (j == 2 ? c->dg[k] : 0);
+		}
+		for (int j = 0; j < 3; j++) {
+			double vn = dv[j] + 0.5 * (d0[j] + d1[j]) * dt;
+			dx[j] += 0.5 * (dv[j] + vn) * dt;
+			dv[j] = vn;
+		}
+		if (k == 6 && i == c->kick)
+			for (int j = 0; j < 3; j++)
+				dv[j] -= col1[0][j];
+		if (baro) {
+			/* e = hb + x_d; the filter's response to a height error */
+			dx[2] -= 2 * om * dx[2] * dt;
+			dv[2] -= om * om * dx[2] * dt;
+		}
+		memcpy(c->eps[k], e1, sizeof e1);
+	}
+}
+
+/* The gain Q / qbar at row i: the rocket file's, or the regressed windows' interpolated
+ * linearly in time (*wi: the window search's position, advanced with i). */
+static double az_gain_at(const struct az_ctx *c, size_t i, double V, double a_mps, size_t *wi)
+{
+	const double *t = c->t, *wt = c->wt, *wk = c->wk;
+	size_t nwin = c->nwin;
+	if (c->o->rocket)
+		return az_gain_rocket(c->o, t[i] - c->prep->events[IMUFREQ_EV_LIFTOFF].t_s,
+		                      V / a_mps);
+	while (*wi + 1 < nwin && wt[*wi + 1] <= t[i])
+		(*wi)++;
+	size_t k = *wi;
+	if (t[i] <= wt[0] || nwin == 1)
+		return wk[0];
+	if (k + 1 >= nwin)
+		return wk[nwin - 1];
+	return wk[k] + (wk[k + 1] - wk[k]) * (t[i] - wt[k]) / (wt[k + 1] - wt[k]);
+}
+
+/* Adds row i (in flight, angles defined) to its bin: the residual force f + Q angle and
+ * each parameter's effect on it through the angles' sensitivities (aero_zero_fit). */
+static void az_accumulate(const struct az_ctx *c, size_t i, struct az_bin *bins, size_t nb,
+                          double bin_s, size_t *wi)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *t = c->t, *fb = c->fb, *wind_n = c->wind_n;
+	size_t fb_lo = c->fb_lo, lift = c->lift;
+	const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
+	const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
+	double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]}, vb[3];
+	qrot_inv(q1, va, vb);
+	double V = sqrt(vb[0] * vb[0] + vb[1] * vb[1] + vb[2] * vb[2]);
+	double uw2 = vb[0] * vb[0] + vb[2] * vb[2];
+	double sb = vb[1] / V, cb = sqrt(fmax(1 - sb * sb, 1e-12));
+	struct imufreq_atm atm;
+	imufreq_atmosphere(c->o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN], &atm);
+	double qbar = 0.5 * atm.rho_kgm3 * V * V;
+	double kq = az_gain_at(c, i, V, atm.a_mps, wi);
+	double Q = qbar * kq;
+	if (!isfinite(Q) || !(uw2 > 0))
+		return;
+	size_t bi = (size_t)((t[i] - t[lift]) / bin_s);
+	if (bi >= nb)
+		return;
+	struct az_bin *B = &bins[bi];
+	B->n++;
+	B->t += t[i];
+	B->qbar += Q;
+	B->yz += fb[FB_STRIDE * (i - fb_lo) + 2] + Q * e->alpha[i];
+	B->yy += fb[FB_STRIDE * (i - fb_lo) + 1] + Q * e->beta[i];
+	double wi1[3] = {e->p[i], e->q[i], e->r[i]};
+	for (int k = 0; k < AZ_NP; k++) {
+		double x[3], dvb[3], dfk[3], dwk[3];
+		az_perturb(k, fb + FB_STRIDE * (i - fb_lo), wi1, dfk, dwk);
+		cross3(c->eps[k], va, x);
+		for (int j = 0; j < 3; j++)
+			x[j] += c->dv[k][j];
+		qrot_inv(q1, x, dvb);
+		double da = (vb[0] * dvb[2] - vb[2] * dvb[0]) / uw2;
+		double dV = (vb[0] * dvb[0] + vb[1] * dvb[1] + vb[2] * dvb[2]) / V;
+		double dbe = (dvb[1] / V - vb[1] * dV / (V * V)) / cb;
+		B->az[k] += dfk[2] - Q * da + (k == 11 ? Q : 0);
+		B->ay[k] += dfk[1] - Q * dbe + (k == 12 ? Q : 0);
+	}
+}
+
+/* The bins of bin_s from lift-off, summed over the fitted rows while the sensitivities
+ * are integrated from the first integrated row. */
+static void az_fill_bins(struct az_ctx *c, struct az_bin *bins, size_t nb, double bin_s)
+{
+	const struct imufreq_estimate *e = c->e;
+	const double *fb = c->fb;
+	size_t fb_lo = c->fb_lo, wi = 0;
 	double col0[3][3], col1[3][3], fn0[3], fn1[3];
-	dcm_cols(fb + FB_STRIDE * (istart - fb_lo) + 3, col1);
-	dcm_apply(col1, fb + FB_STRIDE * (istart - fb_lo), fn1);
-	for (size_t i = istart + 1; i < iend; i++) {
-		const double *q1 = fb + FB_STRIDE * (i - fb_lo) + 3;
-		memcpy(col0, col1, sizeof col0);
-		memcpy(fn0, fn1, sizeof fn0);
-		dcm_cols(q1, col1);
-		dcm_apply(col1, fb + FB_STRIDE * (i - fb_lo), fn1);
-		double hb = aid ? e->baro_alt[i] : IMUFREQ_MISSING;
-		int baro = 0;
-		double om = o->baro_omega_rad_s;
-		if (aid && isfinite(hb)) {
-			const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
-			double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]};
-			double mach = sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2]) /
-			              sound_speed(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN]);
-			baro = !(mach > o->baro_mach_lo && mach < o->baro_mach_hi);
-			if (isfinite(clip) && isfinite(ax[i]) && fabs(ax[i]) >= clip)
-				om = o->sat_baro_omega_rad_s;
-		}
-		double w0[3] = {e->p[i - 1], e->q[i - 1], e->r[i - 1]}, w1[3] = {e->p[i], e->q[i], e->r[i]};
-		for (int k = 0; k < AZ_NP; k++) {
-			double e0[3], e1[3], d0[3], d1[3], c0[3], c1[3];
-			double df0[3], dw0[3], df1[3], dw1[3], Cf0[3], Cf1[3], Cw0[3], Cw1[3];
-			az_perturb(k, fb + FB_STRIDE * (i - 1 - fb_lo), w0, df0, dw0);
-			az_perturb(k, fb + FB_STRIDE * (i - fb_lo), w1, df1, dw1);
-			dcm_apply(col0, df0, Cf0);
-			dcm_apply(col1, df1, Cf1);
-			dcm_apply(col0, dw0, Cw0);
-			dcm_apply(col1, dw1, Cw1);
-			memcpy(e0, eps[k], sizeof e0);
-			for (int c = 0; c < 3; c++)
-				e1[c] = e0[c] + 0.5 * (Cw0[c] + Cw1[c]) * dt;
-			cross3(e0, fn0, c0);
-			cross3(e1, fn1, c1);
-			for (int c = 0; c < 3; c++) {
-				d0[c] = -c0[c] - Cf0[c] + (c == 2 ? dg[k] : 0);
-				d1[c] = -c1[c] - Cf1[c] + (c == 2 ? dg[k] : 0);
-			}
-			for (int c = 0; c < 3; c++) {
-				double vn = dv[k][c] + 0.5 * (d0[c] + d1[c]) * dt;
-				dx[k][c] += 0.5 * (dv[k][c] + vn) * dt;
-				dv[k][c] = vn;
-			}
-			if (k == 6 && i == kick)
-				for (int c = 0; c < 3; c++)
-					dv[k][c] -= col1[0][c];
-			if (baro) {
-				/* e = hb + x_d; the filter's response to a height error */
-				dx[k][2] -= 2 * om * dx[k][2] * dt;
-				dv[k][2] -= om * om * dx[k][2] * dt;
-			}
-			memcpy(eps[k], e1, sizeof e1);
-		}
-		if (i < lift || !isfinite(e->alpha[i]) || !isfinite(fb[FB_STRIDE * (i - fb_lo) + 1]) ||
+	dcm_cols(fb + FB_STRIDE * (c->istart - fb_lo) + 3, col1);
+	dcm_apply(col1, fb + FB_STRIDE * (c->istart - fb_lo), fn1);
+	for (size_t i = c->istart + 1; i < c->iend; i++) {
+		az_step(c, i, col0, col1, fn0, fn1);
+		if (i < c->lift || !isfinite(e->alpha[i]) || !isfinite(fb[FB_STRIDE * (i - fb_lo) + 1]) ||
 		    !isfinite(fb[FB_STRIDE * (i - fb_lo) + 2]))
 			continue;
-		/* The angles' sensitivities. */
-		const double *v = fb + FB_STRIDE * (i - fb_lo) + 7;
-		double va[3] = {v[0] - wind_n[0], v[1] - wind_n[1], v[2] - wind_n[2]}, vb[3];
-		qrot_inv(q1, va, vb);
-		double V = sqrt(vb[0] * vb[0] + vb[1] * vb[1] + vb[2] * vb[2]);
-		double uw2 = vb[0] * vb[0] + vb[2] * vb[2];
-		double sb = vb[1] / V, cb = sqrt(fmax(1 - sb * sb, 1e-12));
-		struct imufreq_atm atm;
-		imufreq_atmosphere(o->launch_alt_m - fb[FB_STRIDE * (i - fb_lo) + FB_DOWN], &atm);
-		double qbar = 0.5 * atm.rho_kgm3 * V * V;
-		double kq;
-		if (o->rocket) {
-			kq = az_gain_rocket(o, t[i] - prep->events[IMUFREQ_EV_LIFTOFF].t_s, V / atm.a_mps);
-		} else {
-			while (wi + 1 < nwin && wt[wi + 1] <= t[i])
-				wi++;
-			if (t[i] <= wt[0] || nwin == 1)
-				kq = wk[0];
-			else if (wi + 1 >= nwin)
-				kq = wk[nwin - 1];
-			else
-				kq = wk[wi] + (wk[wi + 1] - wk[wi]) * (t[i] - wt[wi]) / (wt[wi + 1] - wt[wi]);
-		}
-		double Q = qbar * kq;
-		if (!isfinite(Q) || !(uw2 > 0))
-			continue;
-		size_t bi = (size_t)((t[i] - t[lift]) / bin_s);
-		if (bi >= nb)
-			continue;
-		struct az_bin *B = &bins[bi];
-		B->n++;
-		B->t += t[i];
-		B->qbar += Q;
-		B->yz += fb[FB_STRIDE * (i - fb_lo) + 2] + Q * e->alpha[i];
-		B->yy += fb[FB_STRIDE * (i - fb_lo) + 1] + Q * e->beta[i];
-		double wi1[3] = {e->p[i], e->q[i], e->r[i]};
-		for (int k = 0; k < AZ_NP; k++) {
-			double x[3], dvb[3], dfk[3], dwk[3];
-			az_perturb(k, fb + FB_STRIDE * (i - fb_lo), wi1, dfk, dwk);
-			cross3(eps[k], va, x);
-			for (int c = 0; c < 3; c++)
-				x[c] += dv[k][c];
-			qrot_inv(q1, x, dvb);
-			double da = (vb[0] * dvb[2] - vb[2] * dvb[0]) / uw2;
-			double dV = (vb[0] * dvb[0] + vb[1] * dvb[1] + vb[2] * dvb[2]) / V;
-			double dbe = (dvb[1] / V - vb[1] * dV / (V * V)) / cb;
-			B->az[k] += dfk[2] - Q * da + (k == 11 ? Q : 0);
-			B->ay[k] += dfk[1] - Q * dbe + (k == 12 ? Q : 0);
-		}
+		az_accumulate(c, i, bins, nb, bin_s, &wi);
 	}
-	free(wt);
-	free(wk);
-	/* Bin means; keep bins at least half full. */
-	size_t rows_per_bin = (size_t)(bin_s / dt + 0.5), m = 0;
+}
+
+/* Bin means, keeping the bins at least half full (moved to the front); their count. */
+static size_t az_bin_means(struct az_bin *bins, size_t nb, size_t rows_per_bin)
+{
+	size_t m = 0;
 	for (size_t j = 0; j < nb; j++) {
 		struct az_bin *B = &bins[j];
 		if (B->n < 0.5 * (double)rows_per_bin || B->n < 1)
@@ -1421,17 +1641,44 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 		}
 		bins[m++] = *B;
 	}
-	if (m < 8) {
-		info->why_not = "fewer than 8 bins of flight with defined angles";
-		free(bins);
-		return 0;
+	return m;
+}
+
+/* One weighted least-squares solve over the 2 m bin equations (weights w w0 / s2) with
+ * the priors; nonzero when the system is singular. */
+static int az_wls(const struct az_bin *bins, size_t m, const double *w, const double *w0,
+                  double s2, const double prior[AZ_NP], double th[AZ_NP])
+{
+	double N[AZ_NP][AZ_NP] = {{0}}, r[AZ_NP] = {0};
+	for (size_t j = 0; j < 2 * m; j++) {
+		const struct az_bin *B = &bins[j / 2];
+		const double *a = j % 2 ? B->ay : B->az;
+		double y = j % 2 ? B->yy : B->yz, wj = w[j] * w0[j] / s2;
+		for (int p = 0; p < AZ_NP; p++) {
+			r[p] += wj * a[p] * y;
+			for (int q = 0; q < AZ_NP; q++)
+				N[p][q] += wj * a[p] * a[q];
+		}
 	}
-	/* IRLS with Tukey's biweight. */
+	for (int p = 0; p < AZ_NP; p++)
+		N[p][p] += 1 / (prior[p] * prior[p]);
+	return az_solve(N, r, th);
+}
+
+/*
+ * theta by iteratively reweighted least squares with Tukey's biweight (c = 4.685 MAD)
+ * over the m bins; info gets theta, the bins used and the robust scale. 0, or ENOMEM;
+ * info->why_not when the system is singular.
+ */
+static int az_irls(const struct az_bin *bins, size_t m, const double prior[AZ_NP],
+                   struct az_info *info)
+{
 	double *res = malloc(2 * m * sizeof *res), *w = malloc(2 * m * sizeof *w);
-	if (!res || !w) {
+	double *w0 = res && w ? malloc(2 * m * sizeof *w0) : NULL;
+	if (!res || !w || !w0) {
 		free(res);
 		free(w);
-		free(bins);
+		free(w0);
 		return IMUFREQ_ENOMEM;
 	}
 	/*
@@ -1440,13 +1687,6 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	 * (integration, lever arm, unmodelled sensor terms), sig_ang per unit Q.
 	 */
 	const double sig_f = 0.02, sig_ang = 0.01 * M_PI / 180.0;
-	double *w0 = malloc(2 * m * sizeof *w0);
-	if (!w0) {
-		free(res);
-		free(w);
-		free(bins);
-		return IMUFREQ_ENOMEM;
-	}
 	for (size_t j = 0; j < 2 * m; j++) {
 		double qa = bins[j / 2].qbar * sig_ang;
 		w0[j] = 1 / (sig_f * sig_f + qa * qa);
@@ -1455,21 +1695,8 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	double th[AZ_NP] = {0}, scale = IMUFREQ_MISSING;
 	int ok = 0;
 	for (int it = 0; it < 8; it++) {
-		double N[AZ_NP][AZ_NP] = {{0}}, r[AZ_NP] = {0};
 		double s2 = isfinite(scale) ? fmax(scale * scale, 1.0) : 1.0;
-		for (size_t j = 0; j < 2 * m; j++) {
-			const struct az_bin *B = &bins[j / 2];
-			const double *a = j % 2 ? B->ay : B->az;
-			double y = j % 2 ? B->yy : B->yz, wj = w[j] * w0[j] / s2;
-			for (int p = 0; p < AZ_NP; p++) {
-				r[p] += wj * a[p] * y;
-				for (int q = 0; q < AZ_NP; q++)
-					N[p][q] += wj * a[p] * a[q];
-			}
-		}
-		for (int p = 0; p < AZ_NP; p++)
-			N[p][p] += 1 / (prior[p] * prior[p]);
-		if (az_solve(N, r, th))
+		if (az_wls(bins, m, w, w0, s2, prior, th))
 			break;
 		ok = 1;
 		for (size_t j = 0; j < 2 * m; j++) {
@@ -1481,7 +1708,7 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 			res[j] = fabs(y) * sqrt(w0[j]);
 		}
 		memcpy(w, res, 2 * m * sizeof *w);
-		scale = 1.4826 * median(w, 2 * m);
+		scale = 1.4826 * imufreq_median_inplace(w, 2 * m);
 		if (!(scale > 0))
 			break;
 		for (size_t j = 0; j < 2 * m; j++) {
@@ -1495,7 +1722,6 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	free(res);
 	free(w);
 	free(w0);
-	free(bins);
 	if (!ok) {
 		info->why_not = "the least-squares system is singular";
 		return 0;
@@ -1504,6 +1730,70 @@ static int aero_zero_fit(const struct imufreq_prepared *prep,
 	info->bins = used;
 	info->resid_mps2 = scale;
 	return 0;
+}
+
+/* The aerodynamic-zero fit (the comment above AZ_NP) over the first pass e and its
+ * stored rows fb; info says what it found or why not. 0, or ENOMEM. */
+static int aero_zero_fit(const struct imufreq_prepared *prep,
+                         const struct imufreq_estimate_options *o,
+                         const struct imufreq_estimate *e, const double *fb,
+                         size_t fb_lo, size_t fb_hi, struct az_info *info)
+{
+	memset(info, 0, sizeof *info);
+	info->gain = o->rocket ? "rocket" : "regressed";
+	if (!prep->has_pad) {
+		info->why_not = "no pad segment to calibrate";
+		return 0;
+	}
+	struct az_ctx ctx = {
+		.prep = prep, .o = o, .e = e, .fb = fb, .fb_lo = fb_lo,
+		.t = imufreq_series_time(prep->uniform),
+		.ax = imufreq_series_data(prep->uniform, IMUFREQ_CH_AX),
+		.dt = prep->dt_s,
+	}, *c = &ctx;
+	az_span(c, fb_hi);
+	int rc = 0;
+	struct az_bin *bins = NULL;
+	if (c->iend <= c->istart + 2) {
+		info->why_not = "no flight to fit";
+		goto out;
+	}
+	c->wind_n[0] = -o->wind_speed_mps * cos(o->wind_from_deg * M_PI / 180.0);
+	c->wind_n[1] = -o->wind_speed_mps * sin(o->wind_from_deg * M_PI / 180.0);
+	c->wind_n[2] = 0;
+	c->aid = strcmp(e->vertical_aid, "none") != 0;
+	c->clip = prep->ax_clip_mps2;
+	az_priors(c);
+	info->kick_row = c->kick;
+	az_pad_sensitivities(c);
+	if (!o->rocket) {
+		if ((rc = az_regress_gain(c, 2.0)))
+			goto out;
+		if (c->nwin == 0) {
+			info->why_not = "no oscillation to regress the aerodynamic gain from";
+			goto out;
+		}
+	}
+	double bin_s = o->aero_zero_bin_s > 0 ? o->aero_zero_bin_s : 0.25;
+	const double *t = c->t;
+	size_t nb = (size_t)((t[c->iend - 1] - t[c->lift]) / bin_s) + 1;
+	bins = calloc(nb, sizeof *bins);
+	if (!bins) {
+		rc = IMUFREQ_ENOMEM;
+		goto out;
+	}
+	az_fill_bins(c, bins, nb, bin_s);
+	size_t m = az_bin_means(bins, nb, (size_t)(bin_s / c->dt + 0.5));
+	if (m < 8) {
+		info->why_not = "fewer than 8 bins of flight with defined angles";
+		goto out;
+	}
+	rc = az_irls(bins, m, c->prior, info);
+out:
+	free(bins);
+	free(c->wt);
+	free(c->wk);
+	return rc;
 }
 
 int imufreq_estimate_run(const struct imufreq_prepared *prep,

@@ -200,42 +200,21 @@ static void hankel_gram(const double *re, const double *im, size_t n, size_t L, 
 			gsl_matrix_set(G, r, c, gsl_matrix_get(G, c, r));
 }
 
-/* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
-static int pencil_poles(const double *re, const double *im, size_t n,
-                        const struct imufreq_dampfit_options *o, double complex *z,
-                        size_t *order, struct imufreq_error *err)
+/*
+ * The triangular R of the stacked Hankel matrix Y = Q R (into X, cols x cols) for
+ * pencil_poles; 0 or -status. Only the singular values and V are needed: those of the
+ * small square R (R = U' S V^T), so the tall U is never formed. R comes from the Cholesky
+ * factor of the Gram matrix Y^T Y, which the Hankel structure gives in O(n L)
+ * (hankel_gram): a QR of Y was most of an analysis's fitting time. Squaring the condition
+ * number costs nothing that is used: the poles come from the singular vectors whose
+ * values are at least sv_threshold of the largest, accurate to about eps (s0 / s_M)^2.
+ * Where the Gram matrix is not numerically positive definite (a noise-free signal of few
+ * modes: Y is rank-deficient), the QR of Y is taken.
+ */
+static int pencil_r(const double *re, const double *im, size_t n, size_t L, gsl_matrix *X,
+                    struct imufreq_error *err)
 {
-	size_t L = (size_t)(o->pencil_fraction * (double)n);
-	if (L > o->max_pencil_len)
-		L = o->max_pencil_len;
-	if (L < 3)
-		L = 3;
 	size_t nch = im ? 2 : 1, rows = nch * (n - L), cols = L + 1;
-	if (rows < cols) {
-		imufreq_error_set(err, IMUFREQ_EINVAL,
-				  "dampfit: pencil %zu too long for %zu samples", L, n);
-		return -IMUFREQ_EINVAL;
-	}
-	int rc = -IMUFREQ_ENOMEM;
-	gsl_matrix *Y = NULL, *V = gsl_matrix_alloc(cols, cols);
-	gsl_matrix *X = gsl_matrix_alloc(cols, cols);
-	gsl_vector *S = gsl_vector_alloc(cols), *work = gsl_vector_alloc(cols);
-	gsl_matrix *B = NULL, *Cm = NULL;
-	gsl_vector *tau = NULL;
-	gsl_eigen_nonsymm_workspace *ew = NULL;
-	gsl_vector_complex *ev = NULL;
-	if (!V || !X || !S || !work)
-		goto nomem;
-	/*
-	 * Only the singular values and V are needed: those of the small square R with
-	 * Y = Q R (R = U' S V^T), so the tall U is never formed. R comes from the Cholesky
-	 * factor of the Gram matrix Y^T Y, which the Hankel structure gives in O(n L)
-	 * (hankel_gram): a QR of Y was most of an analysis's fitting time. Squaring the
-	 * condition number costs nothing that is used: the poles come from the singular
-	 * vectors whose values are at least sv_threshold of the largest, accurate to about
-	 * eps (s0 / s_M)^2. Where the Gram matrix is not numerically positive definite (a
-	 * noise-free signal of few modes: Y is rank-deficient), the QR of Y is taken.
-	 */
 	hankel_gram(re, im, n, L, X);
 	int chol = gsl_linalg_cholesky_decomp1(X);
 	if (chol == GSL_SUCCESS) { /* G = L L^T with L in the lower triangle: R = L^T */
@@ -244,33 +223,45 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 				gsl_matrix_set(X, r, c, gsl_matrix_get(X, c, r));
 				gsl_matrix_set(X, c, r, 0.0);
 			}
-	} else {
-		Y = gsl_matrix_alloc(rows, cols);
-		if (!Y)
-			goto nomem;
-		for (size_t r = 0; r < n - L; r++)
-			for (size_t c = 0; c < cols; c++) {
-				gsl_matrix_set(Y, r, c, re[r + c]);
-				if (im)
-					gsl_matrix_set(Y, n - L + r, c, im[r + c]);
-			}
-		tau = gsl_vector_alloc(cols);
-		if (!tau)
-			goto nomem;
-		if (gsl_linalg_QR_decomp(Y, tau)) {
-			imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
-			rc = -IMUFREQ_ENUMERIC;
-			goto done;
-		}
-		for (size_t r = 0; r < cols; r++)
-			for (size_t c = 0; c < cols; c++)
-				gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
+		return 0;
 	}
-	if (gsl_linalg_SV_decomp(X, V, S, work)) {
-		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: SVD failed");
+	int rc = 0;
+	gsl_matrix *Y = gsl_matrix_alloc(rows, cols);
+	gsl_vector *tau = NULL;
+	if (!Y)
+		goto nomem;
+	for (size_t r = 0; r < n - L; r++)
+		for (size_t c = 0; c < cols; c++) {
+			gsl_matrix_set(Y, r, c, re[r + c]);
+			if (im)
+				gsl_matrix_set(Y, n - L + r, c, im[r + c]);
+		}
+	tau = gsl_vector_alloc(cols);
+	if (!tau)
+		goto nomem;
+	if (gsl_linalg_QR_decomp(Y, tau)) {
+		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: QR decomposition failed");
 		rc = -IMUFREQ_ENUMERIC;
 		goto done;
 	}
+	for (size_t r = 0; r < cols; r++)
+		for (size_t c = 0; c < cols; c++)
+			gsl_matrix_set(X, r, c, c >= r ? gsl_matrix_get(Y, r, c) : 0.0);
+	goto done;
+nomem:
+	imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+	rc = -IMUFREQ_ENOMEM;
+done:
+	gsl_matrix_free(Y);
+	gsl_vector_free(tau);
+	return rc;
+}
+
+/* The model order: o->order, else the singular values S (of cols) at least sv_threshold
+ * of the largest; at most max_order, L - 1 and MAX_POLES. */
+static size_t pencil_order(const gsl_vector *S, size_t cols, size_t L,
+                           const struct imufreq_dampfit_options *o)
+{
 	double s0 = gsl_vector_get(S, 0);
 	size_t M = 0;
 	if (o->order)
@@ -284,18 +275,24 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 		M = L - 1;
 	if (M > MAX_POLES)
 		M = MAX_POLES;
-	*order = M;
-	if (M == 0) {
-		rc = 0;
+	return M;
+}
+
+/* The M poles z from the right singular vectors V (rows 0..L): the eigenvalues of
+ * A = pinv(V1) V2 = (V1^T V1)^-1 V1^T V2 (V1^T V1 is SPD and well conditioned). M or
+ * -status. */
+static int pencil_eigen(const gsl_matrix *V, size_t L, size_t M, double complex *z,
+                        struct imufreq_error *err)
+{
+	int rc = -IMUFREQ_ENOMEM;
+	gsl_matrix *B = gsl_matrix_alloc(M, M);
+	gsl_matrix *Cm = gsl_matrix_alloc(M, M);
+	gsl_eigen_nonsymm_workspace *ew = gsl_eigen_nonsymm_alloc(M);
+	gsl_vector_complex *ev = gsl_vector_complex_alloc(M);
+	if (!B || !Cm || !ew || !ev) {
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
 		goto done;
 	}
-	/* A = pinv(V1) V2 = (V1^T V1)^-1 V1^T V2, V1^T V1 is SPD and well conditioned. */
-	B = gsl_matrix_alloc(M, M);
-	Cm = gsl_matrix_alloc(M, M);
-	ew = gsl_eigen_nonsymm_alloc(M);
-	ev = gsl_vector_complex_alloc(M);
-	if (!B || !Cm || !ew || !ev)
-		goto nomem;
 	gsl_matrix_const_view V1 = gsl_matrix_const_submatrix(V, 0, 0, L, M);
 	gsl_matrix_const_view V2 = gsl_matrix_const_submatrix(V, 1, 0, L, M);
 	gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, &V1.matrix, &V1.matrix, 0.0, B);
@@ -319,22 +316,54 @@ static int pencil_poles(const double *re, const double *im, size_t n,
 		z[i] = CMPLX(GSL_REAL(e), GSL_IMAG(e));
 	}
 	rc = (int)M;
-	goto done;
-nomem:
-	imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
-	rc = -IMUFREQ_ENOMEM;
 done:
-	gsl_matrix_free(Y);
-	gsl_matrix_free(V);
-	gsl_matrix_free(X);
-	gsl_vector_free(S);
-	gsl_vector_free(work);
-	gsl_vector_free(tau);
 	gsl_matrix_free(B);
 	gsl_matrix_free(Cm);
 	if (ew)
 		gsl_eigen_nonsymm_free(ew);
 	gsl_vector_complex_free(ev);
+	return rc;
+}
+
+/* Matrix pencil poles of the stacked Hankel matrix; returns their count or -status. */
+static int pencil_poles(const double *re, const double *im, size_t n,
+                        const struct imufreq_dampfit_options *o, double complex *z,
+                        size_t *order, struct imufreq_error *err)
+{
+	size_t L = (size_t)(o->pencil_fraction * (double)n);
+	if (L > o->max_pencil_len)
+		L = o->max_pencil_len;
+	if (L < 3)
+		L = 3;
+	size_t nch = im ? 2 : 1, rows = nch * (n - L), cols = L + 1;
+	if (rows < cols) {
+		imufreq_error_set(err, IMUFREQ_EINVAL,
+				  "dampfit: pencil %zu too long for %zu samples", L, n);
+		return -IMUFREQ_EINVAL;
+	}
+	int rc = -IMUFREQ_ENOMEM;
+	gsl_matrix *V = gsl_matrix_alloc(cols, cols);
+	gsl_matrix *X = gsl_matrix_alloc(cols, cols);
+	gsl_vector *S = gsl_vector_alloc(cols), *work = gsl_vector_alloc(cols);
+	if (!V || !X || !S || !work) {
+		imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+		goto done;
+	}
+	if ((rc = pencil_r(re, im, n, L, X, err)))
+		goto done;
+	if (gsl_linalg_SV_decomp(X, V, S, work)) {
+		imufreq_error_set(err, IMUFREQ_ENUMERIC, "dampfit: SVD failed");
+		rc = -IMUFREQ_ENUMERIC;
+		goto done;
+	}
+	size_t M = pencil_order(S, cols, L, o);
+	*order = M;
+	rc = M ? pencil_eigen(V, L, M, z, err) : 0;
+done:
+	gsl_matrix_free(V);
+	gsl_matrix_free(X);
+	gsl_vector_free(S);
+	gsl_vector_free(work);
 	return rc;
 }
 
@@ -428,36 +457,14 @@ static double window_rms(double sigma, double fs, size_t n)
 	return sqrt(sum / (double)n);
 }
 
-/*
- * One NLS stage over r->mode[0..n_modes-1] and the offset, the parameters referred to the
- * window's centre t_ref (the modes in r, as everywhere in the result, are referred to the
- * first sample for amplitude and phase): with drift, each mode's relative drift rho
- * too, started at r's drift. Returns IMUFREQ_ENOMEM, else OK with *ok = 1 when the
- * stage converged to finite values and r was replaced.
- */
-static int nls_stage(const double *re, const double *im, size_t n, double fs,
-                     const struct imufreq_dampfit_options *o, int drift,
-                     struct imufreq_dampfit_result *r, int *ok)
+/* The NLS start x from r (parameters per mode at the centre t_ref, the drift, the offset
+ * and slope). */
+static void nls_start(const struct fitdata *d, const struct imufreq_dampfit_result *r,
+                      size_t noff, gsl_vector *x)
 {
-	const int cplx = im != NULL;
-	const size_t nm = r->n_modes, npm = 4, noff = cplx ? 2 : 1,
-	             np = npm * nm + (o->trend ? 2 : 1) * noff + (drift ? 1 : 0),
-	             nr = cplx ? 2 * n : n, ri = np - 1;
-	*ok = 0;
-	if (nr <= np + 2)
-		return IMUFREQ_OK;
-	const double t_ref = 0.5 * (double)(n - 1) / fs;
-	struct fitdata d = {re, im, n, fs, t_ref, nm, npm, cplx, o->trend, drift, ri};
-	gsl_vector *x = gsl_vector_alloc(np);
-	gsl_matrix *cov = gsl_matrix_alloc(np, np);
-	gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
-	gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust,
-	                                                               &par, nr, np);
-	int rc = IMUFREQ_OK;
-	if (!x || !cov || !w) {
-		rc = IMUFREQ_ENOMEM;
-		goto done;
-	}
+	const size_t nm = d->nm, npm = d->npm;
+	const double t_ref = d->t_ref;
+	const int cplx = d->cplx, drift = d->drift;
 	for (size_t k = 0; k < nm; k++) {
 		const struct imufreq_damped_mode *m = &r->mode[k];
 		/* From the first sample (u = u0) to the centre (u = 0). */
@@ -471,39 +478,25 @@ static int nls_stage(const double *re, const double *im, size_t n, double fs,
 		gsl_vector_set(x, b + 3, m->omega);
 	}
 	if (drift)
-		gsl_vector_set(x, ri, r->mode[0].drift);
+		gsl_vector_set(x, d->ri, r->mode[0].drift);
 	gsl_vector_set(x, npm * nm, r->offset_re);
 	if (cplx)
 		gsl_vector_set(x, npm * nm + 1, r->offset_im);
-	if (o->trend) {
+	if (d->trend) {
 		gsl_vector_set(x, npm * nm + noff, r->slope_re);
 		if (cplx)
 			gsl_vector_set(x, npm * nm + noff + 1, r->slope_im);
 	}
-	gsl_multifit_nlinear_fdf fdf;
-	fdf.f = fit_f;
-	fdf.df = fit_df;
-	fdf.fvv = NULL;
-	fdf.n = nr;
-	fdf.p = np;
-	fdf.params = &d;
-	if (gsl_multifit_nlinear_init(x, &fdf, w))
-		goto done;
-	int info;
-	int st = gsl_multifit_nlinear_driver(o->max_iter, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
-	r->iterations += gsl_multifit_nlinear_niter(w);
-	if (st != GSL_SUCCESS)
-		goto done;
-	const gsl_vector *xs = gsl_multifit_nlinear_position(w);
-	const gsl_vector *fr = gsl_multifit_nlinear_residual(w);
-	double chisq;
-	gsl_blas_ddot(fr, fr, &chisq);
-	if (gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov))
-		goto done;
-	double s2 = chisq / (double)(nr - np);
-	for (size_t i = 0; i < np; i++)
-		if (!isfinite(gsl_vector_get(xs, i)))
-			goto done;
+}
+
+/* The converged parameters xs (covariance cov scaled by s2) back into r: per mode at the
+ * first sample with its standard errors, the offset and slope. */
+static void nls_results(const struct fitdata *d, const gsl_vector *xs, const gsl_matrix *cov,
+                        double s2, size_t noff, struct imufreq_dampfit_result *r)
+{
+	const size_t nm = d->nm, npm = d->npm, ri = d->ri, n = d->n;
+	const double t_ref = d->t_ref, fs = d->fs;
+	const int cplx = d->cplx, drift = d->drift;
 	for (size_t k = 0; k < nm; k++) {
 		const size_t b = npm * k;
 		double p0 = gsl_vector_get(xs, b), p1 = gsl_vector_get(xs, b + 1);
@@ -541,10 +534,68 @@ static int nls_stage(const double *re, const double *im, size_t n, double fs,
 	}
 	r->offset_re = gsl_vector_get(xs, npm * nm);
 	r->offset_im = cplx ? gsl_vector_get(xs, npm * nm + 1) : 0.0;
-	if (o->trend) {
+	if (d->trend) {
 		r->slope_re = gsl_vector_get(xs, npm * nm + noff);
 		r->slope_im = cplx ? gsl_vector_get(xs, npm * nm + noff + 1) : 0.0;
 	}
+}
+
+/*
+ * One NLS stage over r->mode[0..n_modes-1] and the offset, the parameters referred to the
+ * window's centre t_ref (the modes in r, as everywhere in the result, are referred to the
+ * first sample for amplitude and phase): with drift, each mode's relative drift rho
+ * too, started at r's drift. Returns IMUFREQ_ENOMEM, else OK with *ok = 1 when the
+ * stage converged to finite values and r was replaced.
+ */
+static int nls_stage(const double *re, const double *im, size_t n, double fs,
+                     const struct imufreq_dampfit_options *o, int drift,
+                     struct imufreq_dampfit_result *r, int *ok)
+{
+	const int cplx = im != NULL;
+	const size_t nm = r->n_modes, npm = 4, noff = cplx ? 2 : 1,
+	             np = npm * nm + (o->trend ? 2 : 1) * noff + (drift ? 1 : 0),
+	             nr = cplx ? 2 * n : n, ri = np - 1;
+	*ok = 0;
+	if (nr <= np + 2)
+		return IMUFREQ_OK;
+	const double t_ref = 0.5 * (double)(n - 1) / fs;
+	struct fitdata d = {re, im, n, fs, t_ref, nm, npm, cplx, o->trend, drift, ri};
+	gsl_vector *x = gsl_vector_alloc(np);
+	gsl_matrix *cov = gsl_matrix_alloc(np, np);
+	gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
+	gsl_multifit_nlinear_workspace *w = gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust,
+	                                                               &par, nr, np);
+	int rc = IMUFREQ_OK;
+	if (!x || !cov || !w) {
+		rc = IMUFREQ_ENOMEM;
+		goto done;
+	}
+	nls_start(&d, r, noff, x);
+	gsl_multifit_nlinear_fdf fdf;
+	fdf.f = fit_f;
+	fdf.df = fit_df;
+	fdf.fvv = NULL;
+	fdf.n = nr;
+	fdf.p = np;
+	fdf.params = &d;
+	if (gsl_multifit_nlinear_init(x, &fdf, w))
+		goto done;
+	int info;
+	int st = gsl_multifit_nlinear_driver(o->max_iter, 1e-10, 1e-10, 0.0, NULL, NULL, &info, w);
+	r->iterations += gsl_multifit_nlinear_niter(w);
+	if (st != GSL_SUCCESS)
+		goto done;
+	const gsl_vector *xs = gsl_multifit_nlinear_position(w);
+	const gsl_vector *fr = gsl_multifit_nlinear_residual(w);
+	double chisq;
+	gsl_blas_ddot(fr, fr, &chisq);
+	if (gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov))
+		goto done;
+	double s2 = chisq / (double)(nr - np);
+	for (size_t i = 0; i < np; i++)
+		if (!isfinite(gsl_vector_get(xs, i)))
+			goto done;
+	nls_results(&d, xs, cov, s2, noff, r);
 	r->rms_residual = sqrt(chisq / (double)nr);
 	r->t_ref_s = t_ref;
 	*ok = 1;
@@ -617,13 +668,10 @@ static int refine(const double *re, const double *im, size_t n, double fs,
 	return IMUFREQ_OK;
 }
 
-int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
-                    const struct imufreq_dampfit_options *o,
-                    struct imufreq_dampfit_result *r, struct imufreq_error *err)
+/* The options and the sample count imufreq_dampfit needs (EINVAL, ENODATA). */
+static int dampfit_check(size_t n, double fs_hz, const struct imufreq_dampfit_options *o,
+                         struct imufreq_error *err)
 {
-	if (!re || !o || !r)
-		return imufreq_error_set(err, IMUFREQ_EINVAL, "dampfit: NULL argument");
-	memset(r, 0, sizeof *r);
 	if (!(fs_hz > 0) || !(o->sv_threshold > 0 && o->sv_threshold < 1) ||
 	    !(o->pencil_fraction > 0 && o->pencil_fraction < 1) || o->max_order < 1 ||
 	    !(o->min_rel_amplitude >= 0 && o->min_rel_amplitude < 1) || !(o->max_zeta > 0))
@@ -633,6 +681,13 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	if (n < 12)
 		return imufreq_error_set(err, IMUFREQ_ENODATA,
 		                         "dampfit: %zu samples are too few (need 12)", n);
+	return IMUFREQ_OK;
+}
+
+/* The means of re and im (*mi = 0 without im); ENODATA at a missing sample. */
+static int dampfit_means(const double *re, const double *im, size_t n, double *mr_out,
+                         double *mi_out, struct imufreq_error *err)
+{
 	double mr = 0, mi = 0;
 	for (size_t j = 0; j < n; j++) {
 		if (!isfinite(re[j]) || (im && !isfinite(im[j])))
@@ -641,41 +696,32 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 		mr += re[j];
 		mi += im ? im[j] : 0.0;
 	}
-	mr /= (double)n;
-	mi /= (double)n;
-	/* With the trend, the least-squares line about the centre (the mean and the slope
-	 * sum tau x / sum tau^2, tau = t - t_c) comes out before the pencil. */
-	const double tc = 0.5 * (double)(n - 1) / fs_hz;
-	double br = 0, bi = 0;
-	if (o->trend) {
-		double stt = 0;
-		for (size_t j = 0; j < n; j++) {
-			double tau = (double)j / fs_hz - tc;
-			stt += tau * tau;
-			br += tau * re[j];
-			bi += im ? tau * im[j] : 0.0;
-		}
-		br /= stt;
-		bi /= stt;
-	}
-	double *y = malloc(2 * n * sizeof *y);
-	if (!y)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
-	double *yr = y, *yi = im ? y + n : NULL;
+	*mr_out = mr / (double)n;
+	*mi_out = mi / (double)n;
+	return IMUFREQ_OK;
+}
+
+/* The slopes sum tau x / sum tau^2 (tau = t - tc) of re and im. */
+static void dampfit_slopes(const double *re, const double *im, size_t n, double fs_hz,
+                           double tc, double *br_out, double *bi_out)
+{
+	double stt = 0, br = 0, bi = 0;
 	for (size_t j = 0; j < n; j++) {
 		double tau = (double)j / fs_hz - tc;
-		yr[j] = re[j] - mr - br * tau;
-		if (yi)
-			yi[j] = im[j] - mi - bi * tau;
+		stt += tau * tau;
+		br += tau * re[j];
+		bi += im ? tau * im[j] : 0.0;
 	}
-	double complex z[MAX_POLES], keep[MAX_POLES + 1];
-	int rc = IMUFREQ_OK;
-	int npole = pencil_poles(yr, yi, n, o, z, &r->pencil_order, err);
-	if (npole < 0) {
-		rc = -npole;
-		goto done;
-	}
-	/* Oscillatory poles only: at least half a cycle in the window. */
+	*br_out = br / stt;
+	*bi_out = bi / stt;
+}
+
+/* Of the npole pencil poles z, the oscillatory ones (at least half a cycle in the
+ * window of n samples) into keep; their count. */
+static size_t oscillatory_poles(const double complex *z, int npole, int cplx, size_t n,
+                                double fs_hz, const struct imufreq_dampfit_options *o,
+                                double complex *keep)
+{
 	const double T = (double)n / fs_hz;
 	size_t P = 0;
 	for (int i = 0; i < npole; i++) {
@@ -687,34 +733,59 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 			continue;
 		/* Real data: one member of each conjugate pair (paired below); a real negative
 		 * eigenvalue is no pair and no oscillation (it sits at Nyquist, dropped above). */
-		if (!im && !(cimag(z[i]) > 1e-9 * cabs(z[i])))
+		if (!cplx && !(cimag(z[i]) > 1e-9 * cabs(z[i])))
 			continue;
 		keep[P++] = z[i];
 	}
-	if (P == 0) {
-		rc = imufreq_error_set(err, IMUFREQ_ENODATA,
-		                       "dampfit: no oscillatory mode (pencil order %zu)",
-		                       r->pencil_order);
-		goto done;
+	return P;
+}
+
+/* The RMS residual of the pencil model: the nb basis poles with amplitudes cb and offset
+ * cb[nb], against yr, yi. */
+static double pencil_residual(const double *yr, const double *yi, size_t n,
+                              const double complex *basis, size_t nb, const double complex *cb)
+{
+	double ss = 0;
+	double complex pw[2 * MAX_POLES];
+	for (size_t i = 0; i < nb; i++)
+		pw[i] = 1.0;
+	for (size_t j = 0; j < n; j++) {
+		double complex m = cb[nb];
+		for (size_t i = 0; i < nb; i++) {
+			m += cb[i] * pw[i];
+			pw[i] *= basis[i];
+		}
+		ss += gsl_pow_2(creal(m) - yr[j]) +
+		      (yi ? gsl_pow_2(cimag(m) - yi[j]) : 0.0);
 	}
+	return sqrt(ss / (double)(yi ? 2 * n : n));
+}
+
+/* The modes of the P kept poles (r->mode, strongest first, those of at least
+ * min_rel_amplitude of the strongest RMS), their amplitudes by linear least squares,
+ * the offset and the residual. */
+static int pencil_modes(const double *yr, const double *yi, size_t n, double fs_hz,
+                        const struct imufreq_dampfit_options *o, const double complex *keep,
+                        size_t P, struct imufreq_dampfit_result *r, struct imufreq_error *err)
+{
 	/* For real data the amplitude fit needs both members of each pair. */
 	double complex basis[2 * MAX_POLES + 1];
 	size_t nb = 0;
 	for (size_t i = 0; i < P; i++) {
 		basis[nb++] = keep[i];
-		if (!im)
+		if (!yi)
 			basis[nb++] = conj(keep[i]);
 	}
 	double complex cb[2 * MAX_POLES + 2];
-	rc = ls_amplitudes(yr, yi, n, basis, nb, cb, err);
+	int rc = ls_amplitudes(yr, yi, n, basis, nb, cb, err);
 	if (rc)
-		goto done;
+		return rc;
 	struct imufreq_damped_mode modes[MAX_POLES];
 	double rms[MAX_POLES], amax = 0;
 	for (size_t i = 0; i < P; i++) {
 		double complex s = clog(keep[i]) * fs_hz;
-		double complex ci = im ? cb[i] : cb[2 * i];
-		double amp = im ? cabs(ci) : 2.0 * cabs(ci);
+		double complex ci = yi ? cb[i] : cb[2 * i];
+		double amp = yi ? cabs(ci) : 2.0 * cabs(ci);
 		fill_mode(&modes[i], amp, carg(ci), -creal(s), cimag(s));
 		rms[i] = amp * window_rms(-creal(s), fs_hz, n);
 		modes[i].rms = rms[i];
@@ -726,23 +797,53 @@ int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
 	for (size_t i = 0; i < P && r->n_modes < IMUFREQ_DAMPFIT_MAX_MODES; i++)
 		if (modes[i].rms >= o->min_rel_amplitude * amax)
 			r->mode[r->n_modes++] = modes[i];
-	/* Residual of the pencil model (replaced by the refined one below). */
-	{
-		double ss = 0;
-		double complex pw[2 * MAX_POLES];
-		for (size_t i = 0; i < nb; i++)
-			pw[i] = 1.0;
-		for (size_t j = 0; j < n; j++) {
-			double complex m = cb[nb];
-			for (size_t i = 0; i < nb; i++) {
-				m += cb[i] * pw[i];
-				pw[i] *= basis[i];
-			}
-			ss += gsl_pow_2(creal(m) - yr[j]) +
-			      (yi ? gsl_pow_2(cimag(m) - yi[j]) : 0.0);
-		}
-		r->rms_residual = sqrt(ss / (double)(yi ? 2 * n : n));
+	/* Residual of the pencil model (replaced by the refined one). */
+	r->rms_residual = pencil_residual(yr, yi, n, basis, nb, cb);
+	return IMUFREQ_OK;
+}
+
+int imufreq_dampfit(const double *re, const double *im, size_t n, double fs_hz,
+                    const struct imufreq_dampfit_options *o,
+                    struct imufreq_dampfit_result *r, struct imufreq_error *err)
+{
+	if (!re || !o || !r)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "dampfit: NULL argument");
+	memset(r, 0, sizeof *r);
+	double mr = 0, mi = 0;
+	int rc = dampfit_check(n, fs_hz, o, err);
+	if (rc || (rc = dampfit_means(re, im, n, &mr, &mi, err)))
+		return rc;
+	/* With the trend, the least-squares line about the centre (the mean and the slope
+	 * sum tau x / sum tau^2, tau = t - t_c) comes out before the pencil. */
+	const double tc = 0.5 * (double)(n - 1) / fs_hz;
+	double br = 0, bi = 0;
+	if (o->trend)
+		dampfit_slopes(re, im, n, fs_hz, tc, &br, &bi);
+	double *y = malloc(2 * n * sizeof *y);
+	if (!y)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "dampfit: out of memory");
+	double *yr = y, *yi = im ? y + n : NULL;
+	for (size_t j = 0; j < n; j++) {
+		double tau = (double)j / fs_hz - tc;
+		yr[j] = re[j] - mr - br * tau;
+		if (yi)
+			yi[j] = im[j] - mi - bi * tau;
 	}
+	double complex z[MAX_POLES], keep[MAX_POLES + 1];
+	int npole = pencil_poles(yr, yi, n, o, z, &r->pencil_order, err);
+	if (npole < 0) {
+		rc = -npole;
+		goto done;
+	}
+	size_t P = oscillatory_poles(z, npole, im != NULL, n, fs_hz, o, keep);
+	if (P == 0) {
+		rc = imufreq_error_set(err, IMUFREQ_ENODATA,
+		                       "dampfit: no oscillatory mode (pencil order %zu)",
+		                       r->pencil_order);
+		goto done;
+	}
+	if ((rc = pencil_modes(yr, yi, n, fs_hz, o, keep, P, r, err)))
+		goto done;
 	if (o->refine) {
 		rc = refine(yr, yi, n, fs_hz, o, r);
 		if (rc) {
