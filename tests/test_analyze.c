@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
+#include <cjson/cJSON.h>
 
 #include "imufreq/analyze.h"
 #include "imufreq/report.h"
@@ -51,12 +52,15 @@ static void run(const struct flight *f, double t_end, const struct noise *nz,
 	tap_ok(*rc == 0, "analyze runs (%s)", err.msg);
 	if (*rc == 0) {
 		/* The report builds and carries the schema and a null-with-reason where needed. */
-		cJSON *root = cJSON_CreateObject();
-		int r2 = imufreq_report_analyze(root, "synthetic", log, &o, a, &err);
-		tap_ok(r2 == 0 && cJSON_GetObjectItem(root, "track") &&
-		       strcmp(cJSON_GetObjectItem(root, "schema")->valuestring,
-		              IMUFREQ_REPORT_ANALYZE_SCHEMA) == 0, "report builds (%s)", err.msg);
+		char *text = NULL;
+		int r2 = imufreq_report_analyze_json(&text, "synthetic", log, &o, a, &err);
+		cJSON *root = r2 == 0 ? cJSON_Parse(text) : NULL;
+		const cJSON *schema = cJSON_GetObjectItem(root, "schema");
+		tap_ok(r2 == 0 && cJSON_GetObjectItem(root, "track") && cJSON_IsString(schema) &&
+		       strcmp(schema->valuestring, IMUFREQ_REPORT_ANALYZE_SCHEMA) == 0,
+		       "report builds (%s)", err.msg);
 		cJSON_Delete(root);
+		free(text);
 	}
 	imufreq_series_free(log);
 }

@@ -19,6 +19,7 @@
 #include "imufreq/prepare.h"
 #include "imufreq/report.h"
 #include "jsonw.h"
+#include "report_internal.h"
 
 #define RAD2DEG (180.0 / M_PI)
 

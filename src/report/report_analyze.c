@@ -14,6 +14,7 @@
 #include "imufreq/analyze.h"
 #include "imufreq/report.h"
 #include "jsonw.h"
+#include "report_internal.h"
 #include "imufreq/stft.h"
 #include "imufreq/track.h"
 
