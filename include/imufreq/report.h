@@ -52,4 +52,23 @@ IMUFREQ_API int imufreq_report_analyze_json(char **text, const char *input_path,
 /* The ten-second summary for a terminal. IMUFREQ_EIO on a write error. */
 IMUFREQ_API int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a);
 
+/* ---- imufreq theory (imufreq/theory.h: imufreq_theory_run) ---- */
+struct imufreq_theory_run_options;
+struct imufreq_theory_run_result;
+/* The table as CSV: phase, the columns of imufreq-report(5) "theory table", undefined.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_theory_csv(FILE *fp, const struct imufreq_theory_run_result *r,
+                                          struct imufreq_error *err);
+/* The theory report (rocket, trajectory, summary, points column by column) as compact JSON
+ * text with a final newline into *text (malloc'd; free()). IMUFREQ_ENOMEM with a message. */
+IMUFREQ_API int imufreq_report_theory_json(char **text,
+                                           const struct imufreq_theory_run_options *o,
+                                           const struct imufreq_theory_run_result *r,
+                                           struct imufreq_error *err);
+/* The terminal summary: rocket, trajectory, frequency ranges, damping, resonance windows.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_theory_summary(FILE *fp,
+                                              const struct imufreq_theory_run_options *o,
+                                              const struct imufreq_theory_run_result *r);
+
 #endif

@@ -140,4 +140,40 @@ struct imufreq_theory_summary {
 IMUFREQ_API void imufreq_theory_summarize(const struct imufreq_theory_point *p, size_t n, double tol,
                               struct imufreq_theory_summary *s);
 
+/* ---- `imufreq theory` as one library call ---- */
+
+/* Default roll-resonance band: |p| within 10 % of p_crit. */
+#define IMUFREQ_THEORY_BAND_DEFAULT 0.1
+
+struct imufreq_theory_run_options {
+	const struct imufreq_rocket *rocket;          /* borrowed; required */
+	/* Borrowed; NULL (default): the 3-DOF point-mass trajectory of the rocket. */
+	const struct imufreq_trajectory *trajectory;
+	/* Names of the two inputs for messages and the report (rocket.file, trajectory.file);
+	 * trajectory_name NULL for the point-mass trajectory. */
+	const char *rocket_name, *trajectory_name;
+	struct imufreq_theory_options theory;         /* imufreq_theory_options_init */
+	struct imufreq_point_mass_options point_mass; /* imufreq_point_mass_options_init */
+	double band;       /* roll-resonance band, 0 < band < 1 (IMUFREQ_THEORY_BAND_DEFAULT) */
+};
+IMUFREQ_API void imufreq_theory_run_options_init(struct imufreq_theory_run_options *o);
+
+struct imufreq_theory_run_result {
+	/* The trajectory used: the caller's (borrowed) or the point-mass one (owned here). */
+	const struct imufreq_trajectory *trajectory;
+	struct imufreq_trajectory *point_mass;        /* owned; NULL with a caller's trajectory */
+	struct imufreq_theory_point *points;          /* trajectory->n, owned */
+	struct imufreq_theory_summary summary;        /* with options.band */
+};
+
+/*
+ * The model along the trajectory and its summary (what `imufreq theory` prints and writes;
+ * the report writers are in imufreq/report.h). Errors name rocket_name. On success *out is
+ * owned by the caller (imufreq_theory_run_result_free).
+ */
+IMUFREQ_API int imufreq_theory_run(const struct imufreq_theory_run_options *o,
+                                   struct imufreq_theory_run_result **out,
+                                   struct imufreq_error *err);
+IMUFREQ_API void imufreq_theory_run_result_free(struct imufreq_theory_run_result *r);
+
 #endif

@@ -4,6 +4,8 @@ stage_report = static_library('stage_report',
   files(
     'report.c',
     'report_analyze.c',
+    'report_theory.c',
+    'report_util.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
   dependencies: lib_deps,

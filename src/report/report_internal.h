@@ -42,4 +42,24 @@ int imufreq_report_analyze(cJSON *root, const char *input_path, const struct imu
                            const struct imufreq_analyze_options *o,
                            const struct imufreq_analysis *a, struct imufreq_error *err);
 
+/*
+ * Helpers of the command reports (theory, aero, inspect) whose schemas write a value that is
+ * not defined as a bare null (the schema says what null means there), not null plus a
+ * `_reason` sibling as analyze does. Each returns IMUFREQ_OK or IMUFREQ_ENOMEM.
+ */
+/* key: v when finite, else null. */
+int report_add_nullable(cJSON *obj, const char *key, double v);
+/* key: s, or null when s is NULL. */
+int report_add_string_or_null(cJSON *obj, const char *key, const char *s);
+/* Append item to arr; item NULL (a failed create) or a failed append is ENOMEM, and the
+ * item is then freed. */
+int report_append_item(cJSON *arr, cJSON *item);
+/* key: item, with the same rule. */
+int report_add_item(cJSON *obj, const char *key, cJSON *item);
+/*
+ * root printed without whitespace, plus a final newline, into *text (malloc'd; free() it).
+ * IMUFREQ_ENOMEM with a message.
+ */
+int report_text_compact(const cJSON *root, char **text, struct imufreq_error *err);
+
 #endif

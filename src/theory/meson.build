@@ -4,6 +4,7 @@ stage_theory = static_library('stage_theory',
   files(
     'pointmass.c',
     'theory.c',
+    'theory_run.c',
     'trajectory.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
