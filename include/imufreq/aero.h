@@ -242,4 +242,33 @@ IMUFREQ_API void imufreq_aero_rocket_describe(const struct imufreq_rocket *r, ch
 IMUFREQ_API const char *imufreq_aero_nose_name(enum imufreq_aero_nose_shape s);
 IMUFREQ_API const char *imufreq_aero_section_name(enum imufreq_aero_fin_section s);
 
+/* ---- `imufreq aero` as one library call ---- */
+
+struct imufreq_aero_run_options {
+	const struct imufreq_rocket *rocket; /* borrowed; needs a geometry section */
+	const char *rocket_name;             /* for messages */
+	const double *mach;                  /* borrowed grid, n_mach values in [0, MAX_MACH] */
+	size_t n_mach;
+	double x_ref_m;      /* moment reference; NaN (default): the burnout CG of the mass section */
+	double altitude_m;   /* Reynolds number at this altitude; NaN (default): the launch site */
+};
+IMUFREQ_API void imufreq_aero_run_options_init(struct imufreq_aero_run_options *o);
+
+struct imufreq_aero_run_result {
+	size_t n;                         /* = n_mach */
+	struct imufreq_aero_result *rows; /* one per Mach number, scaled to the rocket's
+	                                     reference area and length when it gives them */
+	double altitude_m;                /* the altitude of the Reynolds number (site or 0) */
+};
+
+/*
+ * The rocket's coefficient table from its geometry (what `imufreq aero` writes; writers in
+ * imufreq/report.h, the figure in imufreq/plot.h). EINVAL when there is no moment
+ * reference (no x_ref_m and no mass section); errors name rocket_name. *out is owned by
+ * the caller (imufreq_aero_run_result_free).
+ */
+IMUFREQ_API int imufreq_aero_run(const struct imufreq_aero_run_options *o,
+                                 struct imufreq_aero_run_result **out, struct imufreq_error *err);
+IMUFREQ_API void imufreq_aero_run_result_free(struct imufreq_aero_run_result *r);
+
 #endif

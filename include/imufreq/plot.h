@@ -250,4 +250,14 @@ IMUFREQ_API int imufreq_plot_analysis(const struct imufreq_analysis *a,
  */
 IMUFREQ_API void imufreq_plot_viridis(double t, double rgb[3]);
 
+/*
+ * The figure of `imufreq aero` (the six panels of the paper's Fig. 4: axial force power
+ * off and on, CN_alpha, Cm_alpha, Cl_p and the two dynamic derivatives, against Mach) for
+ * the table r of imufreq_aero_run() (imufreq/aero.h) to path (.png or .svg); name is the
+ * rocket file's name for the title.
+ */
+struct imufreq_aero_run_result;
+IMUFREQ_API int imufreq_plot_aero(const struct imufreq_aero_run_result *r, const char *name,
+                                  const char *path, struct imufreq_error *err);
+
 #endif

@@ -71,4 +71,15 @@ IMUFREQ_API int imufreq_report_theory_summary(FILE *fp,
                                               const struct imufreq_theory_run_options *o,
                                               const struct imufreq_theory_run_result *r);
 
+/* ---- imufreq aero (imufreq/aero.h: imufreq_aero_run) ---- */
+struct imufreq_aero_run_result;
+/* The table as CSV, one row per Mach number (columns in imufreq(1), AERO). IMUFREQ_EIO on
+ * a write error. */
+IMUFREQ_API int imufreq_report_aero_csv(FILE *fp, const struct imufreq_aero_run_result *r,
+                                        struct imufreq_error *err);
+/* The table as JSON in the shape of the rocket file's aero section (six significant
+ * digits, one line per coefficient) into *text (malloc'd; free()). IMUFREQ_ENOMEM. */
+IMUFREQ_API int imufreq_report_aero_json(char **text, const struct imufreq_aero_run_result *r,
+                                         struct imufreq_error *err);
+
 #endif

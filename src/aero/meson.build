@@ -3,6 +3,7 @@
 stage_aero = static_library('stage_aero',
   files(
     'aero.c',
+    'aero_run.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
   dependencies: lib_deps,

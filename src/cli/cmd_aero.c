@@ -7,17 +7,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cjson/cJSON.h>
-
 #include "cli/cli.h"
 #include "cli/commands.h"
-#include "imufreq-config.h"
 #include "imufreq/aero.h"
-#include "imufreq/atmosphere.h"
 #include "imufreq/plot.h"
+#include "imufreq/report.h"
 #include "imufreq/rocket.h"
 
+/* Largest --mach grid (a table of that many rows is already far beyond any use). */
 #define MAX_MACH_POINTS 100000
+/* --altitude range: the standard atmosphere's (imufreq/atmosphere.h). */
+#define ALT_MIN_M (-5000.0)
+#define ALT_MAX_M 86000.0
+/* A grid's last point A + k S is kept when within this many steps of B (rounding). */
+#define GRID_STEP_TOL 1e-9
 
 const char cmd_aero_usage[] =
 	"usage: imufreq aero [options] ROCKET.json\n\n"
@@ -62,7 +65,7 @@ static int parse_grid(const char *s, double **out, size_t *n)
 	}
 	if (!(a >= 0.0 && b >= a && b <= IMUFREQ_AERO_MAX_MACH && st > 0.0))
 		return -1;
-	double count = floor((b - a) / st + 1e-9) + 1.0;
+	double count = floor((b - a) / st + GRID_STEP_TOL) + 1.0;
 	if (count > MAX_MACH_POINTS)
 		return -1;
 	*n = (size_t)count;
@@ -74,154 +77,14 @@ static int parse_grid(const char *s, double **out, size_t *n)
 	return 0;
 }
 
-static void write_csv(FILE *fp, const struct imufreq_aero_result *r, size_t n)
-{
-	fputs("mach,cn_alpha_per_rad,x_cp_m,cm_q_per_rad,cm_alphadot_per_rad,ca_on,ca_off,"
-	      "cl_p_per_rad,cl_0,cl_delta_per_rad,cn_q_per_rad,cn_alphadot_per_rad,"
-	      "cn_alpha_body_per_rad,cn_alpha_fins_per_rad,ca_friction,ca_base_off,ca_wave_nose,"
-	      "ca_fins_pressure,x_ref_m\n", fp);
-	for (size_t i = 0; i < n; i++) {
-		const struct imufreq_aero_result *o = &r[i];
-		fprintf(fp, "%.6g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,%.8g,"
-		            "%.8g,%.8g,%.8g,%.8g,%.8g\n",
-		        o->mach, o->cn_alpha, o->x_cp_m, o->cm_q, o->cm_alphadot, o->ca_on, o->ca_off,
-		        o->cl_p, o->cl_0, o->cl_delta, o->cn_q, o->cn_alphadot, o->cn_alpha_body,
-		        o->cn_alpha_fins, o->ca_friction, o->ca_base_off, o->ca_wave_nose,
-		        o->ca_fins_pressure, o->x_ref_m);
-	}
-}
+struct aero_args {
+	const char *grid, *output, *format, *plot, *rocket;
+	double cg, alt;
+	int want_table;
+};
 
-/* Six significant digits: the model is not better, and the tables stay readable. */
-static double round6(double v)
-{
-	char b[32];
-	snprintf(b, sizeof b, "%.6g", v);
-	return strtod(b, NULL);
-}
-
-static char *make_json(const struct imufreq_aero_result *r, size_t n, double alt)
-{
-	static const char *const keys[] = {"cn_alpha", "x_cp_m", "cm_q", "cm_alphadot",
-	                                   "ca_on", "ca_off", "cl_p", "cl_0"};
-	cJSON *root = cJSON_CreateObject(), *aero = cJSON_AddObjectToObject(root, "aero");
-	if (!root || !aero)
-		goto fail;
-	char note[256];
-	snprintf(note, sizeof note,
-	         "computed by imufreq aero %s from the geometry; cm_q and cm_alphadot about "
-	         "x = %.6g m; Reynolds number at %.6g m altitude", IMUFREQ_VERSION,
-	         r[0].x_ref_m, alt);
-	if (!cJSON_AddStringToObject(aero, "notes", note))
-		goto fail;
-	for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
-		cJSON *arr = cJSON_AddArrayToObject(aero, keys[k]);
-		if (!arr)
-			goto fail;
-		for (size_t i = 0; i < n; i++) {
-			const struct imufreq_aero_result *o = &r[i];
-			double v[] = {o->cn_alpha, o->x_cp_m, o->cm_q, o->cm_alphadot,
-			              o->ca_on, o->ca_off, o->cl_p, o->cl_0};
-			cJSON *pair = cJSON_CreateArray();
-			if (!pair)
-				goto fail;
-			cJSON_AddItemToArray(arr, pair);
-			cJSON *x = cJSON_CreateNumber(round6(o->mach)), *y = cJSON_CreateNumber(round6(v[k]));
-			if (!x || !y) {
-				cJSON_Delete(x);
-				cJSON_Delete(y);
-				goto fail;
-			}
-			cJSON_AddItemToArray(pair, x);
-			cJSON_AddItemToArray(pair, y);
-		}
-	}
-	char *text = cJSON_PrintUnformatted(root);
-	cJSON_Delete(root);
-	return text;
-fail:
-	cJSON_Delete(root);
-	return NULL;
-}
-
-/* cJSON's unformatted text with one line per coefficient, for readable rocket files. */
-static int write_json(FILE *fp, const char *text)
-{
-	for (const char *p = text; *p; p++) {
-		fputc(*p, fp);
-		if (p[0] == ']' && p[1] == ']' && p[2] == ',') {
-			fputs("],\n ", fp);
-			p += 2;
-		}
-	}
-	fputc('\n', fp);
-	return ferror(fp) ? -1 : 0;
-}
-
-/* The six panels of the paper's Fig. 4: drag, CN_alpha, Cm_alpha, Cl_p and the two
- * dynamic derivatives, against Mach. */
-static int draw(const char *path, const char *name, const struct imufreq_aero_result *r,
-                size_t n, struct imufreq_error *err)
-{
-	int rc = IMUFREQ_ENOMEM;
-	struct imufreq_plot *p = NULL;
-	double *x = malloc(n * sizeof *x), *y = malloc(6 * n * sizeof *y), *y2 = malloc(n * sizeof *y2);
-	if (!x || !y || !y2) {
-		imufreq_error_set(err, rc, "out of memory");
-		goto out;
-	}
-	for (size_t i = 0; i < n; i++) {
-		const struct imufreq_aero_result *o = &r[i];
-		x[i] = o->mach;
-		y[0 * n + i] = o->ca_off;
-		y2[i] = o->ca_on;
-		y[1 * n + i] = o->cn_alpha;
-		y[2 * n + i] = -o->cn_alpha * (o->x_cp_m - o->x_ref_m) / o->l_ref_m;
-		y[3 * n + i] = o->cl_p;
-		y[4 * n + i] = o->cn_q + o->cn_alphadot;
-		y[5 * n + i] = o->cm_q + o->cm_alphadot;
-	}
-	char title[256];
-	const char *base = strrchr(name, '/');
-	snprintf(title, sizeof title, "%s: aerodynamic coefficients (moments about x = %.4g m)",
-	         base ? base + 1 : name, r[0].x_ref_m);
-	if ((rc = imufreq_plot_alloc(&p, 1000, 1500, title, err)))
-		goto out;
-	static const char *const ylab[] = {
-		"axial force coefficient", "CN_alpha (1/rad)", "Cm_alpha (1/rad)",
-		"Cl_p (per p d/2V)", "CN_q + CN_alphadot", "Cm_q + Cm_alphadot"};
-	for (size_t k = 0; k < 6; k++) {
-		struct imufreq_plot_axes ax;
-		imufreq_plot_axes_init(&ax);
-		ax.xlabel = k == 5 ? "Mach number" : NULL;
-		ax.ylabel = ylab[k];
-		ax.legend = k == 0;
-		size_t idx;
-		if ((rc = imufreq_plot_panel_add(p, &ax, &idx, err)))
-			goto out;
-		struct imufreq_plot_style st;
-		imufreq_plot_style_init(&st, 0x1f77b4, k == 0 ? "power off" : NULL);
-		if ((rc = imufreq_plot_series(p, idx, x, y + k * n, n, NULL, NULL, &st, err)))
-			goto out;
-		if (k == 0) {
-			imufreq_plot_style_init(&st, 0xd62728, "power on");
-			st.dashed = 1;
-			if ((rc = imufreq_plot_series(p, idx, x, y2, n, NULL, NULL, &st, err)))
-				goto out;
-		}
-	}
-	rc = imufreq_plot_write(p, path, err);
-out:
-	imufreq_plot_free(p);
-	/* The only figure of the run: drop cairo's and fontconfig's caches so that leak
-	 * checkers (the ASan build of cli_aero.sh) see a clean exit. */
-	imufreq_plot_release_caches();
-	free(x);
-	free(y);
-	free(y2);
-	return rc;
-}
-
-int cmd_aero(int argc, char **argv)
+/* Options into a; returns -1 to go on, else the exit status (usage error or --help). */
+static int parse_options(int argc, char **argv, struct aero_args *a)
 {
 	enum { OPT_CG = 256, OPT_ALT, OPT_PLOT };
 	static const struct option opts[] = {
@@ -234,28 +97,26 @@ int cmd_aero(int argc, char **argv)
 		{"help", no_argument, NULL, 'h'},
 		{NULL, 0, NULL, 0},
 	};
-	const char *grid = "0:4:0.05", *output = NULL, *format = NULL, *plot = NULL;
-	double cg = NAN, alt = NAN;
 	int ch;
 	while ((ch = getopt_long(argc, argv, "m:o:f:h", opts, NULL)) != -1) {
 		switch (ch) {
-		case 'm': grid = optarg; break;
-		case 'o': output = optarg; break;
+		case 'm': a->grid = optarg; break;
+		case 'o': a->output = optarg; break;
 		case 'f':
 			if (strcmp(optarg, "csv") && strcmp(optarg, "json"))
 				return cli_usage_error("aero", "--format: '%s' is not csv or json", optarg);
-			format = optarg;
+			a->format = optarg;
 			break;
 		case OPT_CG:
-			if (cli_parse_double(optarg, &cg))
+			if (cli_parse_double(optarg, &a->cg))
 				return cli_usage_error("aero", "--cg: '%s' is not a number", optarg);
 			break;
 		case OPT_ALT:
-			if (cli_parse_double(optarg, &alt) || alt < -5000.0 || alt > 86000.0)
+			if (cli_parse_double(optarg, &a->alt) || a->alt < ALT_MIN_M || a->alt > ALT_MAX_M)
 				return cli_usage_error("aero", "--altitude: '%s' is not an altitude "
-				                       "from -5000 to 86000 m", optarg);
+				                       "from %g to %g m", optarg, ALT_MIN_M, ALT_MAX_M);
 			break;
-		case OPT_PLOT: plot = optarg; break;
+		case OPT_PLOT: a->plot = optarg; break;
 		case 'h': return cli_print_usage("aero");
 		default: return cli_usage_error("aero", "unknown option");
 		}
@@ -263,106 +124,90 @@ int cmd_aero(int argc, char **argv)
 	if (optind != argc - 1)
 		return cli_usage_error("aero", argc - optind < 1 ? "no rocket file given"
 		                                                 : "more than one rocket file");
-	double *mach = NULL;
-	size_t n = 0;
-	if (parse_grid(grid, &mach, &n))
-		return cli_usage_error("aero", "--mach: '%s' is not A:B:S with 0 <= A <= B <= %g, "
-		                       "S > 0 (at most %d points)", grid, IMUFREQ_AERO_MAX_MACH,
-		                       MAX_MACH_POINTS);
-	int want_table = output != NULL || plot == NULL;
-	if (!output)
-		output = "-";
-	if (!format) {
-		size_t l = strlen(output);
-		format = l >= 5 && strcmp(output + l - 5, ".json") == 0 ? "json" : "csv";
+	a->rocket = argv[optind];
+	a->want_table = a->output != NULL || a->plot == NULL;
+	if (!a->output)
+		a->output = "-";
+	if (!a->format) {
+		size_t l = strlen(a->output);
+		a->format = l >= 5 && strcmp(a->output + l - 5, ".json") == 0 ? "json" : "csv";
 	}
+	return -1;
+}
 
-	int status = CLI_EXIT_FAILURE;
-	struct imufreq_error err = {0};
-	struct imufreq_rocket *r = NULL;
-	struct imufreq_aero_result *res = NULL;
-	struct imufreq_outfile *of = NULL;
+static int write_table(const struct aero_args *a, const struct imufreq_aero_run_result *res,
+                       struct imufreq_error *err)
+{
 	char *text = NULL;
-	struct imufreq_aero_geometry g;
-	if (imufreq_rocket_load(&r, argv[optind], &err)) {
-		cli_fail(&err);
-		goto out;
-	}
-	if (imufreq_aero_rocket_geometry(r, &g, &err)) {
-		imufreq_error_prefix(&err, "%s: ", argv[optind]);
-		cli_fail(&err);
-		goto out;
-	}
-	struct imufreq_aero_conditions c;
-	imufreq_aero_rocket_conditions(r, &c);
-	if (isfinite(cg))
-		c.x_ref_m = cg;
-	if (!isfinite(c.x_ref_m)) {
-		cli_error("%s: no mass section to take the CG from: give --cg", argv[optind]);
-		goto out;
-	}
-	if (isfinite(alt)) {
-		struct imufreq_atm atm;
-		imufreq_atmosphere(alt, &atm);
-		c.a_mps = atm.a_mps;
-		c.nu_m2s = atm.nu_m2s;
-	} else {
-		struct imufreq_launch_site site;
-		imufreq_rocket_launch(r, &site);
-		alt = isfinite(site.altitude_m) ? site.altitude_m : 0.0;
-	}
-	res = malloc(n * sizeof *res);
-	if (!res) {
-		cli_error("out of memory");
-		goto out;
-	}
-	if (imufreq_aero_table(&g, mach, n, &c, res, &err)) {
-		imufreq_error_prefix(&err, "%s: geometry: ", argv[optind]);
-		cli_fail(&err);
-		goto out;
-	}
-	struct imufreq_rocket_reference ref;
-	imufreq_rocket_reference(r, &ref);
-	if (isfinite(ref.s_m2) && ref.s_m2 > 0.0 && isfinite(ref.l_m) && ref.l_m > 0.0)
-		for (size_t i = 0; i < n; i++)
-			imufreq_aero_rescale(&res[i], ref.s_m2, ref.l_m);
-	if (plot && draw(plot, argv[optind], res, n, &err)) {
-		imufreq_error_prefix(&err, "%s: ", plot);
-		cli_fail(&err);
-		goto out;
-	}
-	if (!want_table) {
-		status = CLI_EXIT_OK;
-		goto out;
-	}
-	if (strcmp(format, "json") == 0 && !(text = make_json(res, n, alt))) {
-		cli_error("out of memory");
-		goto out;
-	}
-	if (cli_output_open(&of, output, &err)) {
-		cli_fail(&err);
-		goto out;
+	if (strcmp(a->format, "json") == 0 && imufreq_report_aero_json(&text, res, err))
+		return err->code;
+	struct imufreq_outfile *of = NULL;
+	int rc = cli_output_open(&of, a->output, err);
+	if (rc) {
+		free(text);
+		return rc;
 	}
 	FILE *fp = imufreq_outfile_stream(of);
 	if (text)
-		write_json(fp, text);
+		fputs(text, fp);
 	else
-		write_csv(fp, res, n);
-	int rc = cli_output_commit(of, &err);
-	of = NULL;
-	if (rc) {
-		cli_fail(&err);
-		goto out;
+		imufreq_report_aero_csv(fp, res, err); /* a write error fails the commit */
+	free(text);
+	return cli_output_commit(of, err);
+}
+
+/* The table of the rocket file; the CLI's own wording when --cg is needed. */
+static int run(const struct aero_args *a, const double *mach, size_t n,
+               struct imufreq_rocket **r, struct imufreq_aero_run_result **res,
+               struct imufreq_error *err)
+{
+	if (imufreq_rocket_load(r, a->rocket, err))
+		return cli_fail(err);
+	struct imufreq_aero_run_options o;
+	imufreq_aero_run_options_init(&o);
+	o.rocket = *r;
+	o.rocket_name = a->rocket;
+	o.mach = mach;
+	o.n_mach = n;
+	o.x_ref_m = a->cg;
+	o.altitude_m = a->alt;
+	if (imufreq_aero_run(&o, res, err) == 0)
+		return CLI_EXIT_OK;
+	struct imufreq_aero_conditions c;
+	imufreq_aero_rocket_conditions(*r, &c);
+	if (err->code == IMUFREQ_EINVAL && !isfinite(a->cg) && !isfinite(c.x_ref_m)) {
+		cli_error("%s: no mass section to take the CG from: give --cg", a->rocket);
+		return CLI_EXIT_FAILURE;
 	}
-	status = CLI_EXIT_OK;
-out:
-	if (of)
-		cli_output_abort(of);
-	cJSON_free(text);
-	free(res);
+	return cli_fail(err);
+}
+
+int cmd_aero(int argc, char **argv)
+{
+	struct aero_args a = {.grid = "0:4:0.05", .cg = (double)NAN, .alt = (double)NAN};
+	int st = parse_options(argc, argv, &a);
+	if (st >= 0)
+		return st;
+	double *mach = NULL;
+	size_t n = 0;
+	if (parse_grid(a.grid, &mach, &n))
+		return cli_usage_error("aero", "--mach: '%s' is not A:B:S with 0 <= A <= B <= %g, "
+		                       "S > 0 (at most %d points)", a.grid, IMUFREQ_AERO_MAX_MACH,
+		                       MAX_MACH_POINTS);
+	struct imufreq_error err = {0};
+	struct imufreq_rocket *r = NULL;
+	struct imufreq_aero_run_result *res = NULL;
+	int status = run(&a, mach, n, &r, &res, &err);
+	if (status == CLI_EXIT_OK && a.plot && imufreq_plot_aero(res, a.rocket, a.plot, &err)) {
+		imufreq_error_prefix(&err, "%s: ", a.plot);
+		status = cli_fail(&err);
+	}
+	if (status == CLI_EXIT_OK && a.want_table && write_table(&a, res, &err))
+		status = cli_fail(&err);
+	imufreq_aero_run_result_free(res);
 	free(mach);
 	imufreq_rocket_free(r);
-	if (plot) /* the figure is freed: let leak checkers see a clean exit */
+	if (a.plot) /* the figure is freed: let leak checkers see a clean exit */
 		imufreq_plot_release_caches();
 	return status;
 }

@@ -3,6 +3,7 @@
 stage_plot = static_library('stage_plot',
   files(
     'plot.c',
+    'plot_aero.c',
     'plot_analysis.c',
     'plot_figures.c',
   ),

@@ -3,6 +3,7 @@
 stage_report = static_library('stage_report',
   files(
     'report.c',
+    'report_aero.c',
     'report_analyze.c',
     'report_theory.c',
     'report_util.c',
