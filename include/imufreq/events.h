@@ -14,6 +14,7 @@
 
 #include <stddef.h>
 #include "imufreq/error.h"
+#include "imufreq/logstats.h"
 #include "imufreq/series.h"
 
 struct imufreq_events_params {
@@ -60,5 +61,32 @@ struct imufreq_flight_events {
  */
 IMUFREQ_API int imufreq_events_guess(const struct imufreq_series *s, const struct imufreq_events_params *p,
                          struct imufreq_flight_events *ev, struct imufreq_error *err);
+
+/* ---- `imufreq inspect` as one library call ---- */
+
+struct imufreq_inspect_run_options {
+	const struct imufreq_series *log;  /* borrowed: the log as read (imufreq_log_read) */
+	double gap_factor;                 /* a gap is a step over this many median intervals
+	                                      (default: imufreq_log_options_init's) */
+};
+IMUFREQ_API void imufreq_inspect_run_options_init(struct imufreq_inspect_run_options *o);
+
+struct imufreq_inspect_run_result {
+	struct imufreq_time_stats time;    /* the log's time base */
+	int have_events;                   /* events guessed (else events_error says why) */
+	struct imufreq_flight_events events;
+	char events_error[IMUFREQ_ERROR_MSG_MAX];
+};
+
+/*
+ * What `imufreq inspect` shows about a log: its time base and a first guess of the
+ * events. Too little data for the events is a result (have_events 0), not an error; out
+ * of memory is. *out is owned by the caller (imufreq_inspect_run_result_free). Writers
+ * (text and JSON) are in imufreq/report.h.
+ */
+IMUFREQ_API int imufreq_inspect_run(const struct imufreq_inspect_run_options *o,
+                                    struct imufreq_inspect_run_result **out,
+                                    struct imufreq_error *err);
+IMUFREQ_API void imufreq_inspect_run_result_free(struct imufreq_inspect_run_result *r);
 
 #endif

@@ -82,4 +82,18 @@ IMUFREQ_API int imufreq_report_aero_csv(FILE *fp, const struct imufreq_aero_run_
 IMUFREQ_API int imufreq_report_aero_json(char **text, const struct imufreq_aero_run_result *r,
                                          struct imufreq_error *err);
 
+/* ---- imufreq inspect (imufreq/events.h: imufreq_inspect_run) ---- */
+struct imufreq_inspect_run_options;
+struct imufreq_inspect_run_result;
+/* The text report: rows, time base, gaps, channels, events, warnings. IMUFREQ_EIO on a
+ * write error. */
+IMUFREQ_API int imufreq_report_inspect_text(FILE *fp, const struct imufreq_inspect_run_options *o,
+                                            const struct imufreq_inspect_run_result *r);
+/* The JSON object of imufreq-report(5), inspect, formatted, with a final newline, into
+ * *text (malloc'd; free()). IMUFREQ_ENOMEM with a message. */
+IMUFREQ_API int imufreq_report_inspect_json(char **text,
+                                            const struct imufreq_inspect_run_options *o,
+                                            const struct imufreq_inspect_run_result *r,
+                                            struct imufreq_error *err);
+
 #endif

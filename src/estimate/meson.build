@@ -4,6 +4,7 @@ stage_estimate = static_library('stage_estimate',
   files(
     'estimate.c',
     'events.c',
+    'inspect_run.c',
     'prepare.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
