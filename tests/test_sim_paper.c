@@ -24,6 +24,7 @@
 #include <cjson/cJSON.h>
 
 #include "imufreq/aero.h"
+#include "imufreq/report.h"
 #include "imufreq/rocket.h"
 #include "imufreq/sim.h"
 #include "imufreq/theory.h"
@@ -125,7 +126,7 @@ static void experiment(struct imufreq_rocket *rk, const char *label, double tol)
 	char *buf = NULL;
 	struct imufreq_trajectory *tr = NULL;
 	struct imufreq_theory_point *pts = NULL;
-	if (!tap_ok(fp && imufreq_sim_write_truth(fp, r, &err) == 0, "truth written %s", err.msg))
+	if (!tap_ok(fp && imufreq_report_truth_csv(fp, r, 1, &err) == 0, "truth written %s", err.msg))
 		goto done;
 	long len = ftell(fp);
 	rewind(fp);

@@ -96,4 +96,20 @@ IMUFREQ_API int imufreq_report_inspect_json(char **text,
                                             const struct imufreq_inspect_run_result *r,
                                             struct imufreq_error *err);
 
+/* ---- imufreq simulate (imufreq/sim.h: imufreq_simulate_run) ---- */
+struct imufreq_sim_result;
+/*
+ * The simulator's truth CSV: its events as "# event NAME T_S" lines, a header, then every
+ * every-th sample (every >= 1; 0 counts as 1), columns in imufreq-rocket(5), "Simulator
+ * truth". A valid trajectory input of `imufreq theory --trajectory`; the theory columns
+ * come from imufreq_theory_short_period() at each state. IMUFREQ_EIO on a write error.
+ */
+struct imufreq_simulate_run_result;
+/* The terminal summary: events, apogee, maximum Mach, rail exit speed, integration cost.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_simulate_summary(FILE *fp,
+                                                const struct imufreq_simulate_run_result *r);
+IMUFREQ_API int imufreq_report_truth_csv(FILE *fp, const struct imufreq_sim_result *r,
+                                         size_t every, struct imufreq_error *err);
+
 #endif

@@ -48,7 +48,10 @@ struct imufreq_sim_vehicle {
 	double nozzle_x_m;   /* nozzle exit from the nose tip */
 	double s_ref_m2, l_ref_m;
 	double length_m;     /* overall length (NaN when unknown) */
-	void *owned;         /* storage of imufreq_sim_vehicle_from_rocket (NULL otherwise) */
+	/* Storage the vehicle owns (from imufreq_sim_vehicle_from_rocket or _add_fin_cant;
+	 * NULL otherwise) and how imufreq_sim_vehicle_release frees it. */
+	void *owned;
+	void (*free_owned)(void *owned);
 };
 
 /*
@@ -64,8 +67,25 @@ struct imufreq_sim_vehicle {
 IMUFREQ_API int imufreq_sim_vehicle_from_rocket(struct imufreq_sim_vehicle *v,
                                     const struct imufreq_rocket *r,
                                     struct imufreq_error *err);
-/* Free what imufreq_sim_vehicle_from_rocket allocated (v->owned); NULL-safe, idempotent. */
+/* Free what the vehicle owns (v->owned); NULL-safe, idempotent. */
 IMUFREQ_API void imufreq_sim_vehicle_release(struct imufreq_sim_vehicle *v);
+
+/* Mach grid of the fin-cant rolling moment: 0 to 5 in steps of 0.05. */
+#define IMUFREQ_SIM_CANT_MACH_N 101
+#define IMUFREQ_SIM_CANT_MACH_STEP 0.05
+
+/*
+ * Cant every fin of v by cant_rad more than rocket r's (src/sim/vehicle.c): v's aero
+ * callback then adds the rolling moment Cl_delta(M) * cant_rad to cl_0 (a missing cl_0
+ * counts as 0), with Cl_delta from the geometry of r (imufreq_aero_table with the
+ * rocket's conditions, scaled to v's reference area and length) on the grid above,
+ * interpolated (Steffen) and held constant outside it. v takes over what it owned; on
+ * failure v is unchanged. Errors: r has no geometry section (IMUFREQ_ENODATA), ENOMEM,
+ * ENUMERIC.
+ */
+IMUFREQ_API int imufreq_sim_vehicle_add_fin_cant(struct imufreq_sim_vehicle *v,
+                                                 const struct imufreq_rocket *r, double cant_rad,
+                                                 struct imufreq_error *err);
 
 /* A force applied for a while: the paper's 0.2 s normal impulse. */
 struct imufreq_sim_impulse {
@@ -184,14 +204,6 @@ IMUFREQ_API int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struc
                     struct imufreq_sim_result **out, struct imufreq_error *err);
 IMUFREQ_API void imufreq_sim_result_free(struct imufreq_sim_result *r);
 
-/*
- * Truth CSV, one row per sample, header first (columns in imufreq-rocket(5),
- * "Simulator truth"); a valid trajectory input of `imufreq theory --trajectory`.
- * The theory columns come from imufreq_theory_short_period() at each state.
- */
-IMUFREQ_API int imufreq_sim_write_truth(FILE *fp, const struct imufreq_sim_result *r,
-                            struct imufreq_error *err);
-
 /* ---- sensor model (src/sim_sensor.c) ---- */
 
 /*
@@ -250,5 +262,49 @@ struct imufreq_imu_mount {
 IMUFREQ_API int imufreq_sim_imu(const struct imufreq_sim_result *r, const struct imufreq_sensor_model *m,
                     const struct imufreq_imu_mount *pos, unsigned long seed,
                     struct imufreq_series **out, struct imufreq_error *err);
+
+/* ---- `imufreq simulate` as one library call ---- */
+
+/* Seconds on the pad before ignition in `imufreq simulate` (the analysis needs a still pad). */
+#define IMUFREQ_SIMULATE_PAD_TIME_S 3.0
+
+struct imufreq_simulate_run_options {
+	const struct imufreq_rocket *rocket;  /* borrowed; REFERENCE, MASS, MOTOR and AERO */
+	const char *rocket_name;              /* for messages */
+	/*
+	 * The flight (imufreq_sim_options_init, pad_time_s IMUFREQ_SIMULATE_PAD_TIME_S). The
+	 * launch site (elevation, azimuth, rail, altitude, wind) is replaced by the rocket's
+	 * launch section when it has one; turb_seed by seed.
+	 */
+	struct imufreq_sim_options sim;
+	/* Constant wind that replaces the launch site's: speed (NaN, the default: none) and
+	 * the compass direction it blows from. */
+	double wind_speed_mps, wind_from_deg;
+	double fin_cant_rad;                  /* imufreq_sim_vehicle_add_fin_cant; 0: none */
+	const char *fin_cant_name;            /* names the cant in its errors ("fin cant") */
+	struct imufreq_sensor_model sensor;   /* default: the "ideal" preset */
+	/* IMU position (struct imufreq_imu_mount); x NaN (default): the lift-off CG, on the
+	 * axis. */
+	double imu_position_m[3];
+	unsigned long seed;                   /* sensor noise and turbulence (default 1) */
+};
+IMUFREQ_API void imufreq_simulate_run_options_init(struct imufreq_simulate_run_options *o);
+
+struct imufreq_simulate_run_result {
+	struct imufreq_sim_result *flight;    /* the true flight, owned */
+	struct imufreq_series *log;           /* what the IMU recorded, owned */
+	double wall_ms, cpu_ms;               /* time the integration took */
+};
+
+/*
+ * Fly the rocket and record its IMU (what `imufreq simulate` writes: the log with
+ * imufreq_log_write_csv or imufreq_imfb_write, the truth with imufreq_report_truth_csv,
+ * the summary with imufreq_report_simulate_summary). Errors name rocket_name. *out is
+ * owned by the caller (imufreq_simulate_run_result_free).
+ */
+IMUFREQ_API int imufreq_simulate_run(const struct imufreq_simulate_run_options *o,
+                                     struct imufreq_simulate_run_result **out,
+                                     struct imufreq_error *err);
+IMUFREQ_API void imufreq_simulate_run_result_free(struct imufreq_simulate_run_result *r);
 
 #endif

@@ -1,22 +1,18 @@
 /* imufreq simulate: fly a rocket file in 6-DOF and write the IMU log it would record. */
-#include <ctype.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_interp.h>
 #include <gsl/gsl_math.h>
 
 #include "cli/cli.h"
-#include "imufreq/aero.h"
 #include "cli/commands.h"
 #include "imufreq/aero.h"
 #include "imufreq/imfb.h"
 #include "imufreq/logwrite.h"
+#include "imufreq/report.h"
 #include "imufreq/rocket.h"
 #include "imufreq/sim.h"
 
@@ -57,15 +53,25 @@ const char cmd_simulate_usage[] =
 	"      --quiet              print nothing on success\n";
 
 #define MAX_IMPULSES 64
+/* Option limits (the usage errors quote them). */
+#define RATE_MAX_HZ 1e6
+#define PAD_TIME_MAX_S 3600.0
+#define DURATION_MAX_S 1e5
+#define ANGLE_MAX_DEG 20.0      /* --fin-misalignment, --thrust-misalignment */
+#define CANT_MAX_DEG 10.0       /* --fin-cant */
+#define OFFSET_MAX_M 1.0        /* --mass-offset, --thrust-offset */
+#define TOLERANCE_MAX 1e-2
+#define TOLERANCE_DEFAULT 1e-10
+#define TURB_TAU_DEFAULT_S 1.0
 
 struct sim_args {
 	const char *rocket, *out, *truth, *sensor, *format;
 	long truth_every;
-	unsigned long seed;
-	int have_imu, to_ground, quiet, have_wind, exact;
-	double imu[3], wind_speed, wind_from_deg;
+	int quiet;
+	double finmis_deg, thrmis_deg, cant_deg, tol;
 	struct imufreq_sim_impulse imp[MAX_IMPULSES];
 	size_t n_imp;
+	struct imufreq_simulate_run_options run;
 };
 
 /* Split s at commas into at most max numbers; returns the count or -1. */
@@ -126,92 +132,10 @@ static int add_impulse(struct sim_args *a, const char *s)
 	return 0;
 }
 
-/*
- * --fin-cant: the rocket's vehicle plus a rolling moment Cl_delta(M) * cant, with
- * Cl_delta from imufreq aero on the rocket's geometry at the Mach numbers of its tables.
- */
-#define CANT_N 101 /* Mach 0 to 5 by 0.05 */
-struct cant_vehicle {
-	struct imufreq_sim_vehicle base;
-	double cant_rad;
-	double mach[CANT_N], cl_delta[CANT_N];
-	gsl_interp *interp;
-	gsl_interp_accel *acc;
-};
-
-static void cant_aero(void *ctx, double mach, double x_cg_m, struct imufreq_aero_coeffs *out)
+/* Degrees to radians, rounded as (x * pi) / 180. */
+static double rad(double deg)
 {
-	struct cant_vehicle *c = ctx;
-	c->base.aero(c->base.ctx, mach, x_cg_m, out);
-	double m = fmin(fmax(mach, c->mach[0]), c->mach[CANT_N - 1]);
-	double cl0 = isnan(out->cl_0) ? 0.0 : out->cl_0;
-	out->cl_0 = cl0 + c->cant_rad * gsl_interp_eval(c->interp, c->mach, c->cl_delta, m, c->acc);
-}
-
-static void cant_mass(void *ctx, double t, struct imufreq_mass_props *o)
-{
-	struct cant_vehicle *c = ctx;
-	c->base.mass(c->base.ctx, t, o);
-}
-
-static double cant_thrust(void *ctx, double t)
-{
-	struct cant_vehicle *c = ctx;
-	return c->base.thrust(c->base.ctx, t);
-}
-
-static void cant_atm(void *ctx, double z, struct imufreq_atm *o)
-{
-	struct cant_vehicle *c = ctx;
-	c->base.atmosphere(c->base.ctx, z, o);
-}
-
-static int cant_init(struct cant_vehicle *c, const struct imufreq_rocket *r, double cant_rad,
-                     struct imufreq_sim_vehicle *v, struct imufreq_error *err)
-{
-	struct imufreq_aero_geometry *g = malloc(sizeof *g);
-	struct imufreq_aero_result *res = malloc(CANT_N * sizeof *res);
-	int rc = IMUFREQ_OK;
-	if (!g || !res) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "--fin-cant: out of memory");
-		goto done;
-	}
-	if ((rc = imufreq_aero_rocket_geometry(r, g, err))) {
-		imufreq_error_prefix(err, "--fin-cant: ");
-		goto done;
-	}
-	struct imufreq_aero_conditions cond;
-	imufreq_aero_rocket_conditions(r, &cond);
-	for (int i = 0; i < CANT_N; i++)
-		c->mach[i] = 0.05 * i;
-	if ((rc = imufreq_aero_table(g, c->mach, CANT_N, &cond, res, err))) {
-		imufreq_error_prefix(err, "--fin-cant: ");
-		goto done;
-	}
-	for (int i = 0; i < CANT_N; i++) {
-		imufreq_aero_rescale(&res[i], v->s_ref_m2, v->l_ref_m);
-		c->cl_delta[i] = res[i].cl_delta;
-	}
-done:
-	free(g);
-	free(res);
-	if (rc)
-		return rc;
-	c->interp = gsl_interp_alloc(gsl_interp_steffen, CANT_N);
-	c->acc = gsl_interp_accel_alloc();
-	if (!c->interp || !c->acc)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "--fin-cant: out of memory");
-	int st = gsl_interp_init(c->interp, c->mach, c->cl_delta, CANT_N);
-	if (st)
-		return imufreq_error_set(err, IMUFREQ_ENUMERIC, "--fin-cant: %s", gsl_strerror(st));
-	c->base = *v;
-	c->cant_rad = cant_rad;
-	v->ctx = c;
-	v->mass = cant_mass;
-	v->thrust = cant_thrust;
-	v->aero = cant_aero;
-	v->atmosphere = cant_atm;
-	return IMUFREQ_OK;
+	return deg * M_PI / 180.0;
 }
 
 static int ends_with(const char *s, const char *suf)
@@ -220,93 +144,121 @@ static int ends_with(const char *s, const char *suf)
 	return n >= m && strcmp(s + n - m, suf) == 0;
 }
 
-static double now_s(clockid_t clk)
+enum {
+	O_FORMAT = 256, O_TRUTH, O_TRUTH_EVERY, O_IMPULSE, O_RATE, O_PAD, O_DURATION,
+	O_TO_GROUND, O_SENSOR, O_SEED, O_IMU, O_FINMIS, O_MASSOFF, O_THRMIS, O_THROFF,
+	O_WIND, O_TURB, O_TOL, O_QUIET, O_EXACT, O_CANT,
+};
+
+/* The options of the flight and its asymmetries; 1 when c is not one of them, 0 when
+ * handled, else the exit status of a usage error. */
+static int flight_option(struct sim_args *a, int c, const char *arg)
 {
-	struct timespec ts;
-	clock_gettime(clk, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+	struct imufreq_sim_options *o = &a->run.sim;
+	double v[3];
+	int n;
+	switch (c) {
+	case O_RATE:
+		if (cli_parse_double(arg, &o->rate_hz) || !(o->rate_hz > 0) || o->rate_hz > RATE_MAX_HZ)
+			return cli_usage_error("simulate", "--rate '%s': 0 < HZ <= 1e6", arg);
+		return 0;
+	case O_PAD:
+		if (cli_parse_double(arg, &o->pad_time_s) || o->pad_time_s < 0 ||
+		    o->pad_time_s > PAD_TIME_MAX_S)
+			return cli_usage_error("simulate", "--pad-time '%s': 0 to 3600 s", arg);
+		return 0;
+	case O_DURATION:
+		if (cli_parse_double(arg, &o->t_max_s) || !(o->t_max_s > 0) || o->t_max_s > DURATION_MAX_S)
+			return cli_usage_error("simulate", "--duration '%s': 0 < S <= 1e5", arg);
+		return 0;
+	case O_FINMIS:
+		if (cli_parse_double(arg, &a->finmis_deg) || fabs(a->finmis_deg) > ANGLE_MAX_DEG)
+			return cli_usage_error("simulate", "--fin-misalignment '%s': degrees, |d| <= 20",
+			                       arg);
+		return 0;
+	case O_CANT:
+		if (cli_parse_double(arg, &a->cant_deg) || fabs(a->cant_deg) > CANT_MAX_DEG)
+			return cli_usage_error("simulate", "--fin-cant '%s': degrees, |d| <= 10", arg);
+		return 0;
+	case O_MASSOFF:
+		if (cli_parse_double(arg, &o->mass_offset_m) || fabs(o->mass_offset_m) > OFFSET_MAX_M)
+			return cli_usage_error("simulate", "--mass-offset '%s': metres, |m| <= 1", arg);
+		return 0;
+	case O_THRMIS:
+		if (cli_parse_double(arg, &a->thrmis_deg) || fabs(a->thrmis_deg) > ANGLE_MAX_DEG)
+			return cli_usage_error("simulate",
+			                       "--thrust-misalignment '%s': degrees, |d| <= 20", arg);
+		return 0;
+	case O_THROFF:
+		if (cli_parse_double(arg, &o->thrust_offset_m) || fabs(o->thrust_offset_m) > OFFSET_MAX_M)
+			return cli_usage_error("simulate", "--thrust-offset '%s': metres, |m| <= 1", arg);
+		return 0;
+	case O_WIND:
+		if (parse_list(arg, v, 2, NULL) != 2 || v[0] < 0)
+			return cli_usage_error("simulate", "--wind '%s': SPEED,FROM_DEG", arg);
+		a->run.wind_speed_mps = v[0];
+		a->run.wind_from_deg = v[1];
+		return 0;
+	case O_TURB:
+		n = parse_list(arg, v, 2, NULL);
+		if (n < 1 || v[0] < 0 || (n == 2 && !(v[1] > 0)))
+			return cli_usage_error("simulate", "--turbulence '%s': SIGMA[,TAU]", arg);
+		o->turb_sigma_mps = v[0];
+		o->turb_tau_s = n == 2 ? v[1] : TURB_TAU_DEFAULT_S;
+		return 0;
+	case O_TOL:
+		if (cli_parse_double(arg, &a->tol) || !(a->tol > 0) || a->tol >= TOLERANCE_MAX)
+			return cli_usage_error("simulate", "--tolerance '%s': 0 < E < 0.01", arg);
+		return 0;
+	default:
+		return 1;
+	}
 }
 
-static void print_summary(FILE *fp, const struct imufreq_sim_result *r, double ms, double cpu_ms)
+/* The options of the run and its outputs; the same return values as flight_option. */
+static int run_option(struct sim_args *a, int c, const char *arg)
 {
-	fprintf(fp, "%-14s %10s %10s %10s %7s\n", "event", "t_s", "alt_m", "v_mps", "mach");
-	for (size_t i = 0; i < r->n_events; i++) {
-		const struct imufreq_sim_event *e = &r->events[i];
-		fprintf(fp, "%-14s %10.4f %10.2f %10.2f %7.3f\n", imufreq_sim_event_name(e->type),
-		        e->t_s, e->alt_m, e->airspeed_mps, e->mach);
+	double v[3];
+	long l;
+	int n;
+	switch (c) {
+	case 'o': a->out = arg; return 0;
+	case O_FORMAT:
+		if (strcmp(arg, "csv") != 0 && strcmp(arg, "imfb") != 0)
+			return cli_usage_error("simulate", "--format '%s': csv or imfb", arg);
+		a->format = arg;
+		return 0;
+	case O_TRUTH: a->truth = arg; return 0;
+	case O_TRUTH_EVERY:
+		if (cli_parse_long(arg, &l) || l < 1)
+			return cli_usage_error("simulate", "--truth-every '%s': a count >= 1", arg);
+		a->truth_every = l;
+		return 0;
+	case O_IMPULSE: return add_impulse(a, arg) ? CLI_EXIT_USAGE : 0;
+	case O_TO_GROUND: a->run.sim.flags |= IMUFREQ_SIM_NO_APOGEE_STOP; return 0;
+	case O_SENSOR: a->sensor = arg; return 0;
+	case O_SEED:
+		if (cli_parse_long(arg, &l) || l < 0)
+			return cli_usage_error("simulate", "--seed '%s': a number >= 0", arg);
+		a->run.seed = (unsigned long)l;
+		return 0;
+	case O_IMU:
+		n = parse_list(arg, v, 3, NULL);
+		if (n != 1 && n != 3)
+			return cli_usage_error("simulate", "--imu-position '%s': X or X,Y,Z (m)", arg);
+		a->run.imu_position_m[0] = v[0];
+		a->run.imu_position_m[1] = n == 3 ? v[1] : 0;
+		a->run.imu_position_m[2] = n == 3 ? v[2] : 0;
+		return 0;
+	case O_QUIET: a->quiet = 1; return 0;
+	case O_EXACT: a->run.sim.flags |= IMUFREQ_SIM_EXACT_OUTPUT; return 0;
+	default: return flight_option(a, c, arg);
 	}
-	fprintf(fp, "apogee %.3f m at %.4f s; max Mach %.3f at %.3f s; rail exit at %.2f m/s\n",
-	        r->apogee_alt_m, r->apogee_t_s, r->max_mach, r->max_mach_t_s,
-	        r->rail_exit_speed_mps);
-	fprintf(fp, "integration %.1f ms CPU (%.1f ms wall), %lu RHS evaluations, %lu steps, "
-	        "%zu rows\n", cpu_ms, ms, r->rhs_evals, r->steps, r->n);
 }
 
-static int write_outputs(const struct sim_args *a, const struct imufreq_sim_result *res,
-                         const struct imufreq_series *log)
+/* Options into a; returns -1 to go on, else the exit status of a usage error. */
+static int parse_options(int argc, char **argv, struct sim_args *a)
 {
-	struct imufreq_error err = {0};
-	struct imufreq_outfile *of = NULL, *tf = NULL;
-	int rc = cli_output_open(&of, a->out, &err);
-	if (rc)
-		return cli_fail(&err);
-	int imfb = a->format ? strcmp(a->format, "imfb") == 0 : ends_with(a->out, ".imfb");
-	if (imfb)
-		rc = imufreq_imfb_write(imufreq_outfile_stream(of), log, &err);
-	else
-		rc = imufreq_log_write_csv(imufreq_outfile_stream(of), log, &err);
-	if (rc) {
-		cli_output_abort(of);
-		imufreq_error_prefix(&err, "%s: ", a->out);
-		return cli_fail(&err);
-	}
-	if (a->truth) {
-		rc = cli_output_open(&tf, a->truth, &err);
-		if (rc) {
-			cli_output_abort(of);
-			return cli_fail(&err);
-		}
-		struct imufreq_sim_result sub = *res;
-		struct imufreq_sim_sample *picked = NULL;
-		if (a->truth_every > 1) {
-			picked = malloc((res->n / (size_t)a->truth_every + 1) * sizeof *picked);
-			if (!picked) {
-				cli_output_abort(of);
-				cli_output_abort(tf);
-				cli_error("out of memory");
-				return CLI_EXIT_FAILURE;
-			}
-			sub.n = 0;
-			for (size_t i = 0; i < res->n; i += (size_t)a->truth_every)
-				picked[sub.n++] = res->s[i];
-			sub.s = picked;
-		}
-		rc = imufreq_sim_write_truth(imufreq_outfile_stream(tf), &sub, &err);
-		free(picked);
-		if (rc) {
-			cli_output_abort(of);
-			cli_output_abort(tf);
-			imufreq_error_prefix(&err, "%s: ", a->truth);
-			return cli_fail(&err);
-		}
-	}
-	rc = cli_output_commit(of, &err);
-	if (rc) {
-		cli_output_abort(tf);
-		return cli_fail(&err);
-	}
-	if (tf && cli_output_commit(tf, &err))
-		return cli_fail(&err);
-	return CLI_EXIT_OK;
-}
-
-int cmd_simulate(int argc, char **argv)
-{
-	enum {
-		O_FORMAT = 256, O_TRUTH, O_TRUTH_EVERY, O_IMPULSE, O_RATE, O_PAD, O_DURATION,
-		O_TO_GROUND, O_SENSOR, O_SEED, O_IMU, O_FINMIS, O_MASSOFF, O_THRMIS, O_THROFF,
-		O_WIND, O_TURB, O_TOL, O_QUIET, O_EXACT, O_CANT,
-	};
 	static const struct option longopts[] = {
 		{"output", required_argument, NULL, 'o'},
 		{"format", required_argument, NULL, O_FORMAT},
@@ -332,138 +284,93 @@ int cmd_simulate(int argc, char **argv)
 		{"exact-output", no_argument, NULL, O_EXACT},
 		{NULL, 0, NULL, 0},
 	};
-	struct sim_args a;
-	memset(&a, 0, sizeof a);
-	a.sensor = "ideal";
-	a.seed = 1;
-	a.truth_every = 1;
-	struct imufreq_sim_options o;
-	imufreq_sim_options_init(&o);
-	o.pad_time_s = 3.0;
-	double finmis = 0, thrmis = 0, tol = 1e-10, cant = 0;
 	int c;
 	while ((c = getopt_long(argc, argv, "o:", longopts, NULL)) != -1) {
-		double v[3];
-		long l;
-		int n;
-		switch (c) {
-		case 'o': a.out = optarg; break;
-		case O_FORMAT:
-			if (strcmp(optarg, "csv") != 0 && strcmp(optarg, "imfb") != 0)
-				return cli_usage_error("simulate", "--format '%s': csv or imfb", optarg);
-			a.format = optarg;
-			break;
-		case O_TRUTH: a.truth = optarg; break;
-		case O_TRUTH_EVERY:
-			if (cli_parse_long(optarg, &l) || l < 1)
-				return cli_usage_error("simulate", "--truth-every '%s': a count >= 1", optarg);
-			a.truth_every = l;
-			break;
-		case O_IMPULSE:
-			if (add_impulse(&a, optarg))
-				return CLI_EXIT_USAGE;
-			break;
-		case O_RATE:
-			if (cli_parse_double(optarg, &o.rate_hz) || !(o.rate_hz > 0) || o.rate_hz > 1e6)
-				return cli_usage_error("simulate", "--rate '%s': 0 < HZ <= 1e6", optarg);
-			break;
-		case O_PAD:
-			if (cli_parse_double(optarg, &o.pad_time_s) || o.pad_time_s < 0 ||
-			    o.pad_time_s > 3600)
-				return cli_usage_error("simulate", "--pad-time '%s': 0 to 3600 s", optarg);
-			break;
-		case O_DURATION:
-			if (cli_parse_double(optarg, &o.t_max_s) || !(o.t_max_s > 0) || o.t_max_s > 1e5)
-				return cli_usage_error("simulate", "--duration '%s': 0 < S <= 1e5", optarg);
-			break;
-		case O_TO_GROUND: a.to_ground = 1; break;
-		case O_SENSOR: a.sensor = optarg; break;
-		case O_SEED:
-			if (cli_parse_long(optarg, &l) || l < 0)
-				return cli_usage_error("simulate", "--seed '%s': a number >= 0", optarg);
-			a.seed = (unsigned long)l;
-			break;
-		case O_IMU:
-			n = parse_list(optarg, v, 3, NULL);
-			if (n != 1 && n != 3)
-				return cli_usage_error("simulate", "--imu-position '%s': X or X,Y,Z (m)",
-				                       optarg);
-			a.imu[0] = v[0];
-			a.imu[1] = n == 3 ? v[1] : 0;
-			a.imu[2] = n == 3 ? v[2] : 0;
-			a.have_imu = 1;
-			break;
-		case O_FINMIS:
-			if (cli_parse_double(optarg, &finmis) || fabs(finmis) > 20)
-				return cli_usage_error("simulate", "--fin-misalignment '%s': degrees, |d| <= 20",
-				                       optarg);
-			break;
-		case O_CANT:
-			if (cli_parse_double(optarg, &cant) || fabs(cant) > 10)
-				return cli_usage_error("simulate", "--fin-cant '%s': degrees, |d| <= 10", optarg);
-			break;
-		case O_MASSOFF:
-			if (cli_parse_double(optarg, &o.mass_offset_m) || fabs(o.mass_offset_m) > 1)
-				return cli_usage_error("simulate", "--mass-offset '%s': metres, |m| <= 1",
-				                       optarg);
-			break;
-		case O_THRMIS:
-			if (cli_parse_double(optarg, &thrmis) || fabs(thrmis) > 20)
-				return cli_usage_error("simulate",
-				                       "--thrust-misalignment '%s': degrees, |d| <= 20", optarg);
-			break;
-		case O_THROFF:
-			if (cli_parse_double(optarg, &o.thrust_offset_m) || fabs(o.thrust_offset_m) > 1)
-				return cli_usage_error("simulate", "--thrust-offset '%s': metres, |m| <= 1",
-				                       optarg);
-			break;
-		case O_WIND:
-			if (parse_list(optarg, v, 2, NULL) != 2 || v[0] < 0)
-				return cli_usage_error("simulate", "--wind '%s': SPEED,FROM_DEG", optarg);
-			a.have_wind = 1;
-			a.wind_speed = v[0];
-			a.wind_from_deg = v[1];
-			break;
-		case O_TURB:
-			n = parse_list(optarg, v, 2, NULL);
-			if (n < 1 || v[0] < 0 || (n == 2 && !(v[1] > 0)))
-				return cli_usage_error("simulate", "--turbulence '%s': SIGMA[,TAU]", optarg);
-			o.turb_sigma_mps = v[0];
-			o.turb_tau_s = n == 2 ? v[1] : 1.0;
-			break;
-		case O_TOL:
-			if (cli_parse_double(optarg, &tol) || !(tol > 0) || tol >= 1e-2)
-				return cli_usage_error("simulate", "--tolerance '%s': 0 < E < 0.01", optarg);
-			break;
-		case O_QUIET: a.quiet = 1; break;
-		case O_EXACT: a.exact = 1; break;
-		default: return cli_usage_error("simulate", "bad option");
-		}
+		int st = run_option(a, c, optarg);
+		if (st == 1)
+			return cli_usage_error("simulate", "bad option");
+		if (st)
+			return st;
 	}
 	if (optind + 1 != argc)
 		return cli_usage_error("simulate", optind >= argc ? "no rocket file given"
 		                                                  : "one rocket file only");
-	if (!a.out)
+	if (!a->out)
 		return cli_usage_error("simulate", "no output file (-o FILE)");
-	a.rocket = argv[optind];
+	a->rocket = argv[optind];
+	struct imufreq_simulate_run_options *o = &a->run;
+	o->rocket_name = a->rocket;
+	o->fin_cant_name = "--fin-cant";
+	o->fin_cant_rad = rad(a->cant_deg);
+	o->sim.fin_misalignment_rad = rad(a->finmis_deg);
+	o->sim.thrust_misalignment_rad = rad(a->thrmis_deg);
+	o->sim.impulses = a->imp;
+	o->sim.n_impulses = a->n_imp;
+	o->sim.rtol = o->sim.atol = a->tol;
+	return -1;
+}
 
-	struct imufreq_error err = {0};
-	struct imufreq_sensor_model sensor;
-	int rc;
-	if (strcmp(a.sensor, "ideal") == 0 || strcmp(a.sensor, "mems-16g") == 0 ||
-	    strcmp(a.sensor, "mems-32g") == 0 || strcmp(a.sensor, "tactical") == 0)
-		rc = imufreq_sensor_preset(&sensor, a.sensor, &err);
-	else
-		rc = imufreq_sensor_load(&sensor, a.sensor, &err);
+/* The IMU log and, with --truth, the truth CSV: both written, then both committed. */
+static int write_outputs(const struct sim_args *a, const struct imufreq_simulate_run_result *res,
+                         struct imufreq_error *err)
+{
+	struct imufreq_outfile *of = NULL, *tf = NULL;
+	int rc = cli_output_open(&of, a->out, err);
 	if (rc)
-		return cli_fail(&err);
+		return rc;
+	int imfb = a->format ? strcmp(a->format, "imfb") == 0 : ends_with(a->out, ".imfb");
+	FILE *fp = imufreq_outfile_stream(of);
+	rc = imfb ? imufreq_imfb_write(fp, res->log, err) : imufreq_log_write_csv(fp, res->log, err);
+	if (rc) {
+		imufreq_error_prefix(err, "%s: ", a->out);
+		goto fail;
+	}
+	if (a->truth) {
+		if ((rc = cli_output_open(&tf, a->truth, err)))
+			goto fail;
+		rc = imufreq_report_truth_csv(imufreq_outfile_stream(tf), res->flight,
+		                              (size_t)a->truth_every, err);
+		if (rc) {
+			imufreq_error_prefix(err, "%s: ", a->truth);
+			goto fail;
+		}
+	}
+	rc = cli_output_commit(of, err);
+	of = NULL;
+	if (rc)
+		goto fail;
+	return tf ? cli_output_commit(tf, err) : IMUFREQ_OK;
+fail:
+	cli_output_abort(of);
+	cli_output_abort(tf);
+	return rc;
+}
 
+/* The sensor model: a preset by name, else a sensor JSON file. */
+static int load_sensor(const char *name, struct imufreq_sensor_model *m, struct imufreq_error *err)
+{
+	static const char *const presets[] = {"ideal", "mems-16g", "mems-32g", "tactical"};
+	for (size_t i = 0; i < sizeof presets / sizeof presets[0]; i++)
+		if (strcmp(name, presets[i]) == 0)
+			return imufreq_sensor_preset(m, name, err);
+	return imufreq_sensor_load(m, name, err);
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+	struct sim_args a;
+	memset(&a, 0, sizeof a);
+	a.sensor = "ideal";
+	a.truth_every = 1;
+	a.tol = TOLERANCE_DEFAULT;
+	imufreq_simulate_run_options_init(&a.run);
+	int st = parse_options(argc, argv, &a);
+	if (st >= 0)
+		return st;
+	struct imufreq_error err = {0};
+	if (load_sensor(a.sensor, &a.run.sensor, &err))
+		return cli_fail(&err);
 	struct imufreq_rocket *rocket = NULL;
-	struct imufreq_sim_result *res = NULL;
-	struct cant_vehicle cv;
-	memset(&cv, 0, sizeof cv);
-	struct imufreq_series *log = NULL;
-	int status = CLI_EXIT_FAILURE;
 	if (imufreq_rocket_load(&rocket, a.rocket, &err))
 		return cli_fail(&err);
 	if (!a.quiet) { /* aero: say which tables came from the geometry */
@@ -472,66 +379,14 @@ int cmd_simulate(int argc, char **argv)
 		if (note[0])
 			fprintf(stderr, "imufreq: %s: %s\n", a.rocket, note);
 	}
-	struct imufreq_sim_vehicle veh;
-	if (imufreq_sim_vehicle_from_rocket(&veh, rocket, &err) ||
-	    (cant != 0 && cant_init(&cv, rocket, cant * M_PI / 180.0, &veh, &err))) {
-		imufreq_error_prefix(&err, "%s: ", a.rocket);
-		cli_fail(&err);
-		goto out;
-	}
-	if (imufreq_rocket_has(rocket) & IMUFREQ_ROCKET_LAUNCH) {
-		struct imufreq_launch_site ls;
-		imufreq_rocket_launch(rocket, &ls);
-		o.elevation_rad = ls.elevation_rad;
-		o.azimuth_rad = ls.azimuth_rad;
-		o.rail_length_m = ls.rail_length_m;
-		o.site_alt_m = ls.altitude_m;
-		memcpy(o.wind_ned_mps, ls.wind_ned_mps, sizeof o.wind_ned_mps);
-	}
-	if (a.have_wind) {
-		/* Wind from FROM_DEG blows toward FROM_DEG + 180. */
-		double to = (a.wind_from_deg + 180.0) * M_PI / 180.0;
-		o.wind_ned_mps[0] = a.wind_speed * cos(to);
-		o.wind_ned_mps[1] = a.wind_speed * sin(to);
-		o.wind_ned_mps[2] = 0;
-	}
-	o.fin_misalignment_rad = finmis * M_PI / 180.0;
-	o.thrust_misalignment_rad = thrmis * M_PI / 180.0;
-	o.impulses = a.imp;
-	o.n_impulses = a.n_imp;
-	o.turb_seed = a.seed;
-	o.rtol = o.atol = tol;
-	if (a.to_ground)
-		o.flags |= IMUFREQ_SIM_NO_APOGEE_STOP;
-	if (a.exact)
-		o.flags |= IMUFREQ_SIM_EXACT_OUTPUT;
-	double t0 = now_s(CLOCK_MONOTONIC), c0 = now_s(CLOCK_PROCESS_CPUTIME_ID);
-	if (imufreq_sim_run(&veh, &o, &res, &err)) {
-		imufreq_error_prefix(&err, "%s: ", a.rocket);
-		cli_fail(&err);
-		goto out;
-	}
-	double ms = 1e3 * (now_s(CLOCK_MONOTONIC) - t0);
-	double cpu_ms = 1e3 * (now_s(CLOCK_PROCESS_CPUTIME_ID) - c0);
-	struct imufreq_imu_mount mount = {a.imu[0], a.imu[1], a.imu[2]};
-	if (!a.have_imu) {
-		struct imufreq_mass_props mp;
-		imufreq_rocket_mass(rocket, 0.0, &mp);
-		mount.x_m = mp.x_cg_m;
-	}
-	if (imufreq_sim_imu(res, &sensor, &mount, a.seed, &log, &err)) {
-		cli_fail(&err);
-		goto out;
-	}
-	status = write_outputs(&a, res, log);
-	if (status == CLI_EXIT_OK && !a.quiet)
-		print_summary(strcmp(a.out, "-") == 0 ? stderr : stdout, res, ms, cpu_ms);
-out:
-	imufreq_sim_vehicle_release(&veh);
-	gsl_interp_free(cv.interp);
-	gsl_interp_accel_free(cv.acc);
-	imufreq_series_free(log);
-	imufreq_sim_result_free(res);
+	a.run.rocket = rocket;
+	struct imufreq_simulate_run_result *res = NULL;
+	int status = CLI_EXIT_OK;
+	if (imufreq_simulate_run(&a.run, &res, &err) || write_outputs(&a, res, &err))
+		status = cli_fail(&err);
+	else if (!a.quiet)
+		imufreq_report_simulate_summary(strcmp(a.out, "-") == 0 ? stderr : stdout, res);
+	imufreq_simulate_run_result_free(res);
 	imufreq_rocket_free(rocket);
 	return status;
 }

@@ -55,12 +55,19 @@ static void rv_free(struct rocket_vehicle *c)
 	free(c);
 }
 
+static void rv_free_owned(void *owned)
+{
+	rv_free(owned);
+}
+
 void imufreq_sim_vehicle_release(struct imufreq_sim_vehicle *v)
 {
 	if (!v)
 		return;
-	rv_free(v->owned);
+	if (v->owned && v->free_owned)
+		v->free_owned(v->owned);
 	v->owned = NULL;
+	v->free_owned = NULL;
 }
 
 /* The transfer tables, when the rocket computed cm_q or cm_alphadot from its geometry. */
@@ -190,6 +197,7 @@ int imufreq_sim_vehicle_from_rocket(struct imufreq_sim_vehicle *v,
 		return rc;
 	}
 	v->owned = c;
+	v->free_owned = rv_free_owned;
 	v->ctx = c; /* the callbacks only read it */
 	v->mass = r_mass;
 	v->thrust = r_thrust;
