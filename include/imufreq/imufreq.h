@@ -6,6 +6,7 @@
 #include "imufreq/analyze.h"
 #include "imufreq/atmosphere.h"
 #include "imufreq/compare.h"
+#include "imufreq/convert.h"
 #include "imufreq/dampfit.h"
 #include "imufreq/eng.h"
 #include "imufreq/error.h"

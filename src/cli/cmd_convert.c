@@ -10,9 +10,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
-#include "imufreq/imfb.h"
-#include "imufreq/log.h"
-#include "imufreq/logwrite.h"
+#include "imufreq/convert.h"
 #include "imufreq/series.h"
 
 const char cmd_convert_usage[] =
@@ -24,30 +22,30 @@ const char cmd_convert_usage[] =
 	"  -h, --help              show this help\n"
 	CLI_LOGOPTS_USAGE;
 
-enum out_format { FMT_NONE, FMT_CSV, FMT_IMFB };
-
-static enum out_format format_named(const char *s)
+/* The format named s, or -1. */
+static int format_named(const char *s)
 {
 	if (strcmp(s, "csv") == 0)
-		return FMT_CSV;
+		return IMUFREQ_CONVERT_CSV;
 	if (strcmp(s, "imfb") == 0)
-		return FMT_IMFB;
-	return FMT_NONE;
+		return IMUFREQ_CONVERT_IMFB;
+	return -1;
 }
 
-static enum out_format format_of_path(const char *path)
+/* The format of an output name (its extension; CSV for stdout), or -1. */
+static int format_of_path(const char *path)
 {
 	if (strcmp(path, "-") == 0)
-		return FMT_CSV;
+		return IMUFREQ_CONVERT_CSV;
 	const char *dot = strrchr(path, '.');
 	const char *slash = strrchr(path, '/');
 	if (!dot || (slash && dot < slash))
-		return FMT_NONE;
+		return -1;
 	if (strcmp(dot, ".csv") == 0 || strcmp(dot, ".CSV") == 0)
-		return FMT_CSV;
+		return IMUFREQ_CONVERT_CSV;
 	if (strcmp(dot, ".imfb") == 0)
-		return FMT_IMFB;
-	return FMT_NONE;
+		return IMUFREQ_CONVERT_IMFB;
+	return -1;
 }
 
 /* Warnings the reader attached (a truncated last block...): the user must see them. */
@@ -68,19 +66,18 @@ int cmd_convert(int argc, char **argv)
 		CLI_LOGOPTS_LONG_OPTIONS,
 		{NULL, 0, NULL, 0},
 	};
-	enum out_format fmt = FMT_NONE;
-	struct imufreq_log_options lo;
-	imufreq_log_options_init(&lo);
-	int c;
+	struct imufreq_convert_run_options o;
+	imufreq_convert_run_options_init(&o);
+	int fmt = -1, c;
 	while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-		int h = cli_logopts_handle(&lo, c, optarg, "convert");
+		int h = cli_logopts_handle(&o.log, c, optarg, "convert");
 		if (h < 0)
 			return CLI_EXIT_USAGE;
 		if (h > 0)
 			continue;
 		switch (c) {
 		case 't':
-			if ((fmt = format_named(optarg)) == FMT_NONE)
+			if ((fmt = format_named(optarg)) < 0)
 				return cli_usage_error("convert", "--to: '%s' is not csv or imfb", optarg);
 			break;
 		case 'h':
@@ -91,32 +88,27 @@ int cmd_convert(int argc, char **argv)
 	}
 	if (argc - optind != 2)
 		return cli_usage_error("convert", "need IN and OUT (got %d file names)", argc - optind);
-	const char *inpath = argv[optind], *outpath = argv[optind + 1];
-	if (fmt == FMT_NONE && (fmt = format_of_path(outpath)) == FMT_NONE)
+	const char *outpath = argv[optind + 1];
+	o.input = argv[optind];
+	if (fmt < 0 && (fmt = format_of_path(outpath)) < 0)
 		return cli_usage_error("convert",
 		                       "cannot tell the output format from '%s': use --to csv|imfb",
 		                       outpath);
+	o.format = (enum imufreq_convert_format)fmt;
 
 	struct imufreq_error err = {0};
-	struct imufreq_series *s = NULL;
-	if (imufreq_log_read(inpath, &lo, &s, &err))
+	struct imufreq_convert_run_result *r = NULL;
+	if (imufreq_convert_run(&o, &r, &err))
 		return cli_fail(&err);
-	print_warnings(s);
-
+	print_warnings(r->log);
 	struct imufreq_outfile *of = NULL;
-	if (cli_output_open(&of, outpath, &err)) {
-		imufreq_series_free(s);
-		return cli_fail(&err);
-	}
-	FILE *fp = imufreq_outfile_stream(of);
-	int rc = fmt == FMT_CSV ? imufreq_log_write_csv(fp, s, &err) : imufreq_imfb_write(fp, s, &err);
-	imufreq_series_free(s);
-	if (rc) {
+	int rc = cli_output_open(&of, outpath, &err);
+	if (!rc && (rc = imufreq_convert_write(imufreq_outfile_stream(of), &o, r, &err))) {
 		cli_output_abort(of);
 		imufreq_error_prefix(&err, "%s: ", outpath);
-		return cli_fail(&err);
+	} else if (!rc) {
+		rc = cli_output_commit(of, &err);
 	}
-	if (cli_output_commit(of, &err))
-		return cli_fail(&err);
-	return CLI_EXIT_OK;
+	imufreq_convert_run_result_free(r);
+	return rc ? cli_fail(&err) : CLI_EXIT_OK;
 }

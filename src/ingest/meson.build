@@ -2,6 +2,7 @@
 # Headers in this folder are private to it; what crosses folders is in include/imufreq/.
 stage_ingest = static_library('stage_ingest',
   files(
+    'convert.c',
     'imfb.c',
     'layout.c',
     'log.c',
