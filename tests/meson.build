@@ -28,6 +28,10 @@ if get_option('b_sanitize') == 'none'
   test('alloc_fail', find_program('sh'), args: [files('alloc_fail.sh'), failmalloc.full_path()],
        suite: 'alloc', env: test_env, protocol: 'tap', depends: [imufreq_exe, failmalloc],
        timeout: 600)
+  test('alloc_fail_outputs', find_program('sh'),
+       args: [files('alloc_fail_outputs.sh'), failmalloc.full_path()],
+       suite: 'alloc', env: test_env, protocol: 'tap', depends: [imufreq_exe, failmalloc],
+       timeout: 900)
 endif
 # `meson test -C build --setup=valgrind --num-processes 2`: C tests run under valgrind
 # (valgrind-wrap.sh); the shell tests' imufreq runs too (tap.sh, valgrind-imufreq.sh) and

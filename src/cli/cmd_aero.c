@@ -40,6 +40,9 @@ const char cmd_aero_usage[] =
 	"                      --plot and no --output, no table is written\n"
 	"  -h, --help          show this help\n";
 
+/* parse_grid: 0, -1 for a grid that is not A:B:S or a number, or GRID_NOMEM. */
+enum { GRID_NOMEM = -2 };
+
 static int parse_grid(const char *s, double **out, size_t *n)
 {
 	double a, b, st;
@@ -71,7 +74,7 @@ static int parse_grid(const char *s, double **out, size_t *n)
 	*n = (size_t)count;
 	*out = malloc(*n * sizeof **out);
 	if (!*out)
-		return -1;
+		return GRID_NOMEM;
 	for (size_t i = 0; i < *n; i++)
 		(*out)[i] = a + st * (double)i;
 	return 0;
@@ -190,7 +193,12 @@ int cmd_aero(int argc, char **argv)
 		return st;
 	double *mach = NULL;
 	size_t n = 0;
-	if (parse_grid(a.grid, &mach, &n))
+	int g = parse_grid(a.grid, &mach, &n);
+	if (g == GRID_NOMEM) {
+		cli_error("out of memory");
+		return CLI_EXIT_FAILURE;
+	}
+	if (g)
 		return cli_usage_error("aero", "--mach: '%s' is not A:B:S with 0 <= A <= B <= %g, "
 		                       "S > 0 (at most %d points)", a.grid, IMUFREQ_AERO_MAX_MACH,
 		                       MAX_MACH_POINTS);

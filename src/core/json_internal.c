@@ -1,4 +1,17 @@
+#include <errno.h>
+
 #include "json_internal.h"
+
+cJSON *json_parse(const char *text, size_t len, const char **end, int *nomem)
+{
+	int saved = errno;
+	errno = 0;
+	cJSON *root = cJSON_ParseWithLengthOpts(text, len, end, 0);
+	*nomem = !root && errno == ENOMEM;
+	if (root)
+		errno = saved;
+	return root;
+}
 
 void json_line_col(const char *text, size_t off, long *line, long *col)
 {

@@ -6,6 +6,7 @@
 #define IMUFREQ_JSON_INTERNAL_H
 
 #include <stddef.h>
+#include <cjson/cJSON.h>
 
 /* Line and column (both from 1) of byte off in text. */
 void json_line_col(const char *text, size_t off, long *line, long *col);
@@ -15,5 +16,13 @@ void json_line_col(const char *text, size_t off, long *line, long *col);
  * nesting limit, which deserves its own message.
  */
 long json_depth_at(const char *text, size_t off);
+
+/*
+ * cJSON_ParseWithLengthOpts (end may be NULL; trailing text allowed) that tells running out
+ * of memory from bad JSON, which cJSON reports alike (NULL): then *nomem is 1. A failed
+ * malloc sets errno to ENOMEM and nothing else the parser calls does (strtod sets ERANGE
+ * at most), so errno, cleared before the parse, tells; it is restored after a success.
+ */
+cJSON *json_parse(const char *text, size_t len, const char **end, int *nomem);
 
 #endif

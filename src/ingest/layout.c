@@ -599,7 +599,11 @@ int imufreq_layout_parse(const char *json, size_t len, const char *name,
 	if (len > IMUFREQ_LAYOUT_FILE_MAX)
 		return imufreq_error_set(err, IMUFREQ_ELIMIT, "%s: layout larger than %zu bytes", name,
 		                         IMUFREQ_LAYOUT_FILE_MAX);
-	cJSON *root = cJSON_ParseWithLength(json, len);
+	int oom;
+	cJSON *root = json_parse(json, len, NULL, &oom);
+	if (!root && oom)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory reading the JSON",
+		                         name);
 	if (!root) {
 		/* cJSON reports where it stopped; turn that into a line and column. */
 		const char *at = cJSON_GetErrorPtr();

@@ -702,7 +702,11 @@ int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t l
 	*out = NULL;
 	struct ctx c = {name ? name : "rocket", dir, err};
 	const char *end = NULL;
-	cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+	int oom;
+	cJSON *root = json_parse(text, len, &end, &oom);
+	if (root == NULL && oom)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory reading the JSON",
+		                         c.name);
 	if (root == NULL) {
 		size_t off = end && end >= text && end <= text + len ? (size_t)(end - text) : 0;
 		long line, col;

@@ -211,7 +211,11 @@ int imufreq_sensor_parse(struct imufreq_sensor_model *m, const char *text, size_
                          const char *name, struct imufreq_error *err)
 {
 	int rc = IMUFREQ_OK;
-	cJSON *root = cJSON_ParseWithLength(text, len);
+	int oom;
+	cJSON *root = json_parse(text, len, NULL, &oom);
+	if (!root && oom)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "%s: out of memory reading the JSON",
+		                         name);
 	if (!root) {
 		const char *ep = cJSON_GetErrorPtr();
 		long off = (ep && ep >= text && ep <= text + len) ? (long)(ep - text) : -1;
