@@ -67,6 +67,9 @@ unit_tests += [
   'test_plot_analysis',
 ]
 
+# -- every command through the library alone, against the program's outputs
+unit_tests += ['test_commands']
+
 # Unit tests link the shared library, so that they use the exported API only; the
 # white-box ones (they call a stage's internal functions) link the stages' archives.
 white_box_tests = ['test_aero', 'test_estimate', 'test_median']
