@@ -18,7 +18,7 @@ pc=$(pkg-config --cflags fftw3 gsl 2>/dev/null)
 $CC -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Werror -I"$inc" $pc -c "$T/api.c" -o "$T/api.o" 2>"$T/cc.err"
 ok $? "imufreq.h compiles alone with only include/ on the path"
 if grep -q 'cJSON' "$inc"/imufreq/*.h; then
-	# TODO until report.h and compare.h build their JSON behind the library (issue 14).
+	# TODO until compare.h builds its JSON behind the library as report.h does (issue 14).
 	n=$((n + 1)); echo "not ok $n - no public header names cJSON ($(grep -l cJSON "$inc"/imufreq/*.h | xargs -n1 basename | tr '\n' ' ')) # TODO"
 else
 	ok 0 "no public header names cJSON"

@@ -1,6 +1,9 @@
 /*
- * imufreq/report.h: JSON report writing (shared by analyze and compare) and the parts of
- * the analyze report that come from preparation and the estimator.
+ * imufreq/report.h: the report writers of the commands: the analyze report, the outputs of
+ * theory, aero, inspect and simulate (JSON as text, CSV and terminal summaries to a FILE),
+ * and the SHA-256 of an input. Each command's computation is one library call in its
+ * module's header (imufreq_theory_run, imufreq_aero_run, imufreq_inspect_run,
+ * imufreq_simulate_run); the writers here take its options and result.
  *
  * Conventions of every imufreq JSON report (imufreq-report(5)):
  *  - keys carry their unit (`t_s`, `freq_hz`, `alpha_deg`); key order is the order of
