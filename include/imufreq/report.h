@@ -1,6 +1,9 @@
 /*
- * imufreq/report.h: JSON report writing (shared by analyze and compare) and the parts of
- * the analyze report that come from preparation and the estimator.
+ * imufreq/report.h: the report writers of the commands: the analyze report, the outputs of
+ * theory, aero, inspect and simulate (JSON as text, CSV and terminal summaries to a FILE),
+ * and the SHA-256 of an input. Each command's computation is one library call in its
+ * module's header (imufreq_theory_run, imufreq_aero_run, imufreq_inspect_run,
+ * imufreq_simulate_run); the writers here take its options and result.
  *
  * Conventions of every imufreq JSON report (imufreq-report(5)):
  *  - keys carry their unit (`t_s`, `freq_hz`, `alpha_deg`); key order is the order of
@@ -8,8 +11,8 @@
  *  - a value that is not defined is `null`, and the object gets a sibling
  *    `<key>_reason` string saying why; never 0 in its place;
  *  - times say their base (the report's `time_base` field: log time or lift-off).
- * Objects are cJSON trees (<cjson/cJSON.h>). Adding an item hands its ownership to the
- * parent. Every add function returns IMUFREQ_OK or IMUFREQ_ENOMEM.
+ * The library builds reports internally and hands them out as text (or writes them to a
+ * FILE); the JSON library it uses is not part of the API.
  */
 #ifndef IMUFREQ_REPORT_H
 #define IMUFREQ_REPORT_H
@@ -18,7 +21,6 @@
 
 #include <stddef.h>
 #include <stdio.h>
-#include <cjson/cJSON.h>
 
 #include "imufreq/error.h"
 #include "imufreq/series.h"
@@ -36,37 +38,14 @@ IMUFREQ_API int imufreq_report_sha256_file(const char *path, char hex[65], unsig
 /* SHA-256 of a buffer (FIPS 180-4), for tests and small inputs. */
 IMUFREQ_API void imufreq_report_sha256(const void *data, size_t len, unsigned char digest[32]);
 
-/*
- * The "input" object: name, size_bytes, sha256 (null with the reason for stdin or a FIFO),
- * rows, the log's median rate, time span, channels (name -> source column and unit),
- * saturation and missing counts per channel, the reader's warnings (count and the kept ones).
- */
-struct imufreq_prepared;
-struct imufreq_estimate;
-IMUFREQ_API int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_series *log,
-                         double median_dt_s, struct imufreq_error *err);
-
-/* The "events" object (one entry per event: t_s, t_from_liftoff_s, method) and "pad". */
-IMUFREQ_API int imufreq_report_events(cJSON *parent, const struct imufreq_prepared *p);
-/* The "time_base" object: segments, gaps, rate used. */
-IMUFREQ_API int imufreq_report_time_base(cJSON *parent, const struct imufreq_prepared *p);
-/* The "estimator" summary: peaks, drift indicators, aids, saturation intervals. */
-IMUFREQ_API int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
-                             const struct imufreq_estimate *e);
-
-/*
- * The whole analyze report into root (an empty object): schema, version, input, settings,
- * time base, events, pad, estimator, signal, stft, track, roll, rolling_modes (complex
- * signal only), disturbances, damped_fits, summary, warnings — in that order.
- */
 struct imufreq_analysis;
 struct imufreq_analyze_options;
-IMUFREQ_API int imufreq_report_analyze(cJSON *root, const char *input_path, const struct imufreq_series *log,
-                           const struct imufreq_analyze_options *o,
-                           const struct imufreq_analysis *a, struct imufreq_error *err);
 /*
- * The analyze report of imufreq_report_analyze as JSON text with a final newline into *text
- * (malloc'd; free it with free()). IMUFREQ_ENOMEM with a message.
+ * The whole analyze report as JSON text with a final newline into *text (malloc'd; free
+ * it with free()): schema, version, input, settings, time base, events, pad, estimator,
+ * signal, stft, track, roll, rolling_modes (complex signal only), disturbances,
+ * damped_fits, summary, warnings, in that order. IMUFREQ_ENOMEM with a message;
+ * IMUFREQ_EIO when input_path cannot be hashed.
  */
 IMUFREQ_API int imufreq_report_analyze_json(char **text, const char *input_path,
                                             const struct imufreq_series *log,
@@ -75,5 +54,65 @@ IMUFREQ_API int imufreq_report_analyze_json(char **text, const char *input_path,
                                             struct imufreq_error *err);
 /* The ten-second summary for a terminal. IMUFREQ_EIO on a write error. */
 IMUFREQ_API int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a);
+
+/* ---- imufreq theory (imufreq/theory.h: imufreq_theory_run) ---- */
+struct imufreq_theory_run_options;
+struct imufreq_theory_run_result;
+/* The table as CSV: phase, the columns of imufreq-report(5) "theory table", undefined.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_theory_csv(FILE *fp, const struct imufreq_theory_run_result *r,
+                                          struct imufreq_error *err);
+/* The theory report (rocket, trajectory, summary, points column by column) as compact JSON
+ * text with a final newline into *text (malloc'd; free()). IMUFREQ_ENOMEM with a message. */
+IMUFREQ_API int imufreq_report_theory_json(char **text,
+                                           const struct imufreq_theory_run_options *o,
+                                           const struct imufreq_theory_run_result *r,
+                                           struct imufreq_error *err);
+/* The terminal summary: rocket, trajectory, frequency ranges, damping, resonance windows.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_theory_summary(FILE *fp,
+                                              const struct imufreq_theory_run_options *o,
+                                              const struct imufreq_theory_run_result *r);
+
+/* ---- imufreq aero (imufreq/aero.h: imufreq_aero_run) ---- */
+struct imufreq_aero_run_result;
+/* The table as CSV, one row per Mach number (columns in imufreq(1), AERO). IMUFREQ_EIO on
+ * a write error. */
+IMUFREQ_API int imufreq_report_aero_csv(FILE *fp, const struct imufreq_aero_run_result *r,
+                                        struct imufreq_error *err);
+/* The table as JSON in the shape of the rocket file's aero section (six significant
+ * digits, one line per coefficient) into *text (malloc'd; free()). IMUFREQ_ENOMEM. */
+IMUFREQ_API int imufreq_report_aero_json(char **text, const struct imufreq_aero_run_result *r,
+                                         struct imufreq_error *err);
+
+/* ---- imufreq inspect (imufreq/events.h: imufreq_inspect_run) ---- */
+struct imufreq_inspect_run_options;
+struct imufreq_inspect_run_result;
+/* The text report: rows, time base, gaps, channels, events, warnings. IMUFREQ_EIO on a
+ * write error. */
+IMUFREQ_API int imufreq_report_inspect_text(FILE *fp, const struct imufreq_inspect_run_options *o,
+                                            const struct imufreq_inspect_run_result *r);
+/* The JSON object of imufreq-report(5), inspect, formatted, with a final newline, into
+ * *text (malloc'd; free()). IMUFREQ_ENOMEM with a message. */
+IMUFREQ_API int imufreq_report_inspect_json(char **text,
+                                            const struct imufreq_inspect_run_options *o,
+                                            const struct imufreq_inspect_run_result *r,
+                                            struct imufreq_error *err);
+
+/* ---- imufreq simulate (imufreq/sim.h: imufreq_simulate_run) ---- */
+struct imufreq_sim_result;
+/*
+ * The simulator's truth CSV: its events as "# event NAME T_S" lines, a header, then every
+ * every-th sample (every >= 1; 0 counts as 1), columns in imufreq-rocket(5), "Simulator
+ * truth". A valid trajectory input of `imufreq theory --trajectory`; the theory columns
+ * come from imufreq_theory_short_period() at each state. IMUFREQ_EIO on a write error.
+ */
+struct imufreq_simulate_run_result;
+/* The terminal summary: events, apogee, maximum Mach, rail exit speed, integration cost.
+ * IMUFREQ_EIO on a write error. */
+IMUFREQ_API int imufreq_report_simulate_summary(FILE *fp,
+                                                const struct imufreq_simulate_run_result *r);
+IMUFREQ_API int imufreq_report_truth_csv(FILE *fp, const struct imufreq_sim_result *r,
+                                         size_t every, struct imufreq_error *err);
 
 #endif

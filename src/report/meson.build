@@ -3,7 +3,13 @@
 stage_report = static_library('stage_report',
   files(
     'report.c',
+    'report_aero.c',
     'report_analyze.c',
+    'report_inspect.c',
+    'report_simulate.c',
+    'report_theory.c',
+    'report_truth.c',
+    'report_util.c',
   ),
   include_directories: [inc, stage_core_inc, include_directories('.')],
   dependencies: lib_deps,
