@@ -509,6 +509,21 @@ static void peak_blocks_release(struct peak_blocks *b)
 }
 
 /* Everything spectral() allocates (before it runs again, or for a discarded pass). */
+/*
+ * The spectral stage's results in *a, forgotten without being freed: for a copy of the
+ * analysis that runs the stage again while *a keeps its own (the trim-window trial). The
+ * one list of what the stage owns, shared with release_spectral.
+ */
+static void forget_spectral(struct imufreq_analysis *a)
+{
+	a->track[0] = a->track[1] = NULL;
+	a->p_frame = a->omega_n = a->gyro_p = a->sigma_omega_n = a->omega_pitch = NULL;
+	a->res = NULL;
+	a->n_res = 0;
+	a->n_frames = 0;
+	a->n_unresolved = 0;
+}
+
 static void release_spectral(struct imufreq_analysis *a)
 {
 	free(a->track[0]);
@@ -519,12 +534,7 @@ static void release_spectral(struct imufreq_analysis *a)
 	free(a->sigma_omega_n);
 	free(a->omega_pitch);
 	free(a->res);
-	a->track[0] = a->track[1] = NULL;
-	a->p_frame = a->omega_n = a->gyro_p = a->sigma_omega_n = a->omega_pitch = NULL;
-	a->res = NULL;
-	a->n_res = 0;
-	a->n_frames = 0;
-	a->n_unresolved = 0;
+	forget_spectral(a);
 }
 
 /*
@@ -862,13 +872,10 @@ static int spectral_trim(struct imufreq_analysis *a, const struct imufreq_analyz
 		         "rate, fewer than %d)", rl0, TRIM_MIN_ROLL_LINES);
 		return IMUFREQ_OK;
 	}
-	struct imufreq_analysis b = *a;
+	struct imufreq_analysis b = *a; /* shares a's inputs; its own results and warnings */
 	b.warnings = NULL;
 	b.n_warnings = 0;
-	b.track[0] = b.track[1] = NULL;
-	b.p_frame = b.omega_n = b.gyro_p = b.sigma_omega_n = b.omega_pitch = NULL;
-	b.res = NULL;
-	b.n_res = b.n_frames = 0;
+	forget_spectral(&b);
 	b.trim_rows = (size_t)lround(o->window_s * fs);
 	rc = spectral(&b, o, err);
 	for (size_t i = 0; i < b.n_warnings; i++)
