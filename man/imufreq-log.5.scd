@@ -139,7 +139,9 @@ accel_high, pressure, baro_alt, temp, mx, my, mz, vn, ve, vd, state; a field wit
 *channel* is documentation only. Units by channel: acceleration m/s^2, g, mg; rate rad/s,
 deg/s, rev/s; pressure Pa, hPa, mbar, kPa; altitude m, cm, ft; temperature K, degC;
 magnetic field T, uT, gauss, mgauss; velocity m/s, cm/s; time s, ms, us, ns, ticks;
-state none. Each channel is fed by one field. Offsets are at most 65535.
+state none. Each channel is fed by one field. Offsets are at most 65535. A numeric record
+id fits its message id type and is at most 2^53 - 1 (the largest integer a JSON number
+holds exactly); a key given twice in one object is an error.
 
 *Time*: the message timestamp counts ticks of *tick_hz*: t = ticks / tick_hz +
 *origin_s*. A record's field with channel *time* is either in *ticks* of *tick_hz*, or in

@@ -15,6 +15,14 @@ static int parse(const char *json, struct imufreq_layout **l, struct imufreq_err
 	return imufreq_layout_parse(json, strlen(json), "t.json", l, err);
 }
 
+/* A tagged layout whose one record has the numeric id ID, the message id being of TYPE. */
+#define NUMID_LAYOUT(type, id)                                                               \
+	"{\"byte_order\":\"big\",\"framing\":\"tagged\",\"message\":{\"id\":{\"offset\":0,"        \
+	"\"type\":\"" type "\"},\"timestamp\":{\"offset\":8,\"type\":\"u32\"},\"length\":{\"offset\":12," \
+	"\"type\":\"u16\"},\"header_size\":14},\"time\":{\"tick_hz\":1000},"                        \
+	"\"records\":[{\"id\":" id ",\"fields\":[{\"offset\":0,"                               \
+	"\"type\":\"i16\",\"channel\":\"ax\",\"unit\":\"g\"}]}]}"
+
 /* Each case: a layout that must be refused, and the text its message must contain. */
 static void test_layout_errors(void)
 {
@@ -107,11 +115,39 @@ static void test_layout_errors(void)
 		 "records[1].id: the same id as an earlier record"},
 		{"{\"byte_order\":\"big\",\"framing\":\"fixed\",\"record_size\":2,\"tiem\":{}}",
 		 "t.json: tiem: unknown key"},
+		{"{\"byte_order\":\"big\",\"byte_order\":\"little\"}", "t.json: byte_order: duplicate key"},
+		{"{\"byte_order\":\"big\",\"framing\":\"fixed\",\"record_size\":4,\"records\":[{\"fields\":"
+		 "[{\"offset\":0,\"offset\":1,\"type\":\"u8\"}]}]}",
+		 "records[0].fields[0].offset: duplicate key"},
+		/* Numeric ids at and beyond the edges of their range (issue 19, item 1). */
+		{NUMID_LAYOUT("u64", "18446744073709551615"), "records[0].id: must be an integer from 0 "
+		 "to 9007199254740991"},
+		{NUMID_LAYOUT("u64", "18446744073709551616"), "records[0].id: must be an integer"},
+		{NUMID_LAYOUT("u64", "1e300"), "records[0].id: must be an integer"},
+		{NUMID_LAYOUT("u64", "9007199254740993"), "records[0].id: must be an integer"},
+		{NUMID_LAYOUT("u64", "9007199254740992"), "records[0].id: must be an integer"},
+		{NUMID_LAYOUT("u8", "256"), "records[0].id: must be an integer from 0 to 255"},
+		{NUMID_LAYOUT("u16", "-1"), "records[0].id: must be an integer from 0 to 65535"},
+		{NUMID_LAYOUT("u16", "-0.5"), "records[0].id: must be an integer"},
+		{NUMID_LAYOUT("u8", "[1]"), "records[0].id: must be an integer"},
 	};
 	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
 		int rc = parse(cases[i].json, &l, &err);
 		tap_ok(rc == IMUFREQ_EFORMAT && l == NULL && strstr(err.msg, cases[i].want),
 		       "refused: %s", err.msg);
+	}
+	static const struct {
+		const char *json, *what;
+	} edges[] = {
+		{NUMID_LAYOUT("u64", "9007199254740991"), "u64 id 2^53 - 1"},
+		{NUMID_LAYOUT("u8", "255"), "u8 id 255"},
+		{NUMID_LAYOUT("u16", "0"), "u16 id 0"},
+	};
+	for (size_t i = 0; i < sizeof edges / sizeof edges[0]; i++) {
+		tap_ok(parse(edges[i].json, &l, &err) == 0, "%s accepted: %s", edges[i].what,
+		       l ? "" : err.msg);
+		imufreq_layout_free(l);
+		l = NULL;
 	}
 	/* 100,000 nested arrays: an error, not a stack overflow. */
 	size_t deep = 100000;

@@ -22,6 +22,14 @@
 #define FIELDS_MAX 256
 #define RECORDS_MAX 256
 #define OFFSET_MAX 65535
+/* 2^64: the first double that no uint64_t (nor a 64-bit size_t) holds. */
+#define UINT64_RANGE 18446744073709551616.0
+/*
+ * 2^53 - 1: the largest numeric message id a layout can state. A JSON number is read as a
+ * double, which holds every integer up to 2^53 exactly but not above it (2^53 + 1 is read
+ * as 2^53, 2^64 - 1 as 2^64), so a larger id could silently match a different message.
+ */
+#define ID_EXACT_MAX (((size_t)1 << 53) - 1)
 
 enum { CH_TIME = -2, CH_NONE = -1 };
 
@@ -120,7 +128,10 @@ static char *dup_s(const char *s)
 	return d;
 }
 
-/* Keys not in allowed[] are errors (a typo must not be silently ignored). */
+/*
+ * Keys not in allowed[] are errors (a typo must not be silently ignored), and so is a key
+ * given twice: cJSON would silently use the first and ignore the second.
+ */
 static int check_keys(struct ctx *c, const cJSON *obj, const char *path,
                       const char *const *allowed)
 {
@@ -130,10 +141,14 @@ static int check_keys(struct ctx *c, const cJSON *obj, const char *path,
 		int ok = 0;
 		for (size_t i = 0; allowed[i]; i++)
 			ok |= strcmp(k->string, allowed[i]) == 0;
-		if (!ok) {
+		const char *why = ok ? NULL : "unknown key";
+		for (const cJSON *e = obj->child; ok && e != k; e = e->next)
+			if (strcmp(e->string, k->string) == 0)
+				why = "duplicate key";
+		if (why) {
 			char p[256];
 			snprintf(p, sizeof p, "%s%s%s", path, path[0] ? "." : "", k->string);
-			return bad(c, p, "%s", "unknown key");
+			return bad(c, p, "%s", why);
 		}
 	}
 	return IMUFREQ_OK;
@@ -155,8 +170,12 @@ static int json_uint(struct ctx *c, const cJSON *obj, const char *path, const ch
 			return bad(c, p, "%s", "missing");
 		return IMUFREQ_OK;
 	}
-	if (!cJSON_IsNumber(v) || v->valuedouble < 0 || v->valuedouble > (double)max ||
-	    v->valuedouble != floor(v->valuedouble)) {
+	/*
+	 * (double)max rounds up for max >= 2^53 (SIZE_MAX becomes 2^64), so the value is also
+	 * compared with 2^64 itself: converting a double at or above it to size_t is undefined.
+	 */
+	if (!cJSON_IsNumber(v) || !(v->valuedouble >= 0) || v->valuedouble > (double)max ||
+	    v->valuedouble >= UINT64_RANGE || v->valuedouble != floor(v->valuedouble)) {
 		char m[96];
 		snprintf(m, sizeof m, "must be an integer from 0 to %zu", max);
 		return bad(c, p, "%s", m);
@@ -443,7 +462,9 @@ static int parse_records(struct ctx *c, struct imufreq_layout *l, const cJSON *a
 				memcpy(r->str_id, id->valuestring, l->id.size);
 			} else {
 				size_t v = 0;
-				if ((rc = json_uint(c, ro, path, "id", 1, SIZE_MAX, &v)))
+				size_t max = l->id.size >= 7 ? ID_EXACT_MAX
+				                             : ((size_t)1 << (8 * l->id.size)) - 1;
+				if ((rc = json_uint(c, ro, path, "id", 1, max, &v)))
 					return rc;
 				r->num_id = v;
 			}
