@@ -112,7 +112,7 @@ cli_tests += [
 ]
 
 # -- hostile
-cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh']
+cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh', 'cli_hostile.sh']
 
 sh = find_program('sh')
 foreach t : cli_tests

@@ -41,6 +41,8 @@
 #define MAX_LINE_BREAKS 1000
 #define NUM_TEXT_MAX 256
 
+enum { FIELDS_TOO_MANY = 1, FIELDS_NO_MEMORY = 2 };
+
 struct col {
 	char *name;   /* cleaned header text, owned */
 	int role;     /* LOG_ROLE_* or a channel; LOG_ROLE_NONE: ignored */
@@ -69,7 +71,7 @@ struct reader {
 	size_t fbuf_len, fbuf_cap;
 	size_t *foff;
 	size_t nfields, foff_cap;
-	int fields_overflow;
+	int fields_overflow; /* 0, FIELDS_TOO_MANY or FIELDS_NO_MEMORY */
 	char *rec;
 	size_t rec_cap;
 	/* comment lines seen before the first content line */
@@ -103,6 +105,58 @@ struct reader {
 
 /* ---- input ---- */
 
+/*
+ * Lines ended by CR alone (classic Mac OS, some Windows exports saved as "Mac CSV"): the
+ * whole file is then one line, which would otherwise be reported as far too many fields
+ * or far too long.
+ */
+static int cr_only_error(struct reader *r, long line)
+{
+	return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
+	                         "%s:%ld: lines end with CR alone (old Mac OS line ends), not "
+	                         "LF or CR LF: convert them first, e.g. tr '\\r' '\\n'",
+	                         r->name, line);
+}
+
+/* A CR followed by more text on the same line: a line end, if LF never comes. */
+static int cr_inside(const char *line, size_t len)
+{
+	const char *cr = memchr(line, '\r', len);
+	for (; cr && cr < line + len; cr++)
+		if (*cr != '\r' && *cr != ' ' && *cr != '\t')
+			return 1;
+	return 0;
+}
+
+/*
+ * Text in UTF-16 or UTF-32 (a byte order mark, or NUL bytes between ASCII letters in the
+ * first bytes) is named as such: read as bytes, it looks like one field full of NULs.
+ */
+static int wide_text_error(struct reader *r)
+{
+	const unsigned char *b = (const unsigned char *)r->buf;
+	size_t n = r->len < 16 ? r->len : 16;
+	const char *what = NULL;
+	if (n >= 4 && b[0] == 0xFF && b[1] == 0xFE && b[2] == 0 && b[3] == 0)
+		what = "UTF-32 (little-endian byte order mark)";
+	else if (n >= 4 && b[0] == 0 && b[1] == 0 && b[2] == 0xFE && b[3] == 0xFF)
+		what = "UTF-32 (big-endian byte order mark)";
+	else if (n >= 2 && b[0] == 0xFF && b[1] == 0xFE)
+		what = "UTF-16 (little-endian byte order mark)";
+	else if (n >= 2 && b[0] == 0xFE && b[1] == 0xFF)
+		what = "UTF-16 (big-endian byte order mark)";
+	else if (n >= 4 && b[0] && !b[1] && b[2] && !b[3])
+		what = "UTF-16 little-endian (NUL bytes between the characters)";
+	else if (n >= 4 && !b[0] && b[1] && !b[2] && b[3])
+		what = "UTF-16 big-endian (NUL bytes between the characters)";
+	if (!what)
+		return IMUFREQ_OK;
+	return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
+	                         "%s: text encoded in %s: imufreq reads ASCII or UTF-8; convert "
+	                         "it first, e.g. iconv -t UTF-8",
+	                         r->name, what);
+}
+
 static int fill(struct reader *r)
 {
 	if (r->start > 0) {
@@ -111,6 +165,8 @@ static int fill(struct reader *r)
 		r->start = 0;
 	}
 	if (r->len + 1 >= r->cap) {
+		if (r->cap >= LINE_LIMIT && cr_inside(r->buf, r->len))
+			return cr_only_error(r, r->line + 1);
 		if (r->cap >= LINE_LIMIT)
 			return imufreq_error_set(r->err, IMUFREQ_ELIMIT,
 			                         "%s:%ld: line longer than %zu MiB", r->name,
@@ -185,10 +241,17 @@ static void on_field(void *s, size_t n, void *data)
 	if (r->fields_overflow)
 		return;
 	if (r->nfields == r->foff_cap) {
+		if (r->foff_cap >= MAX_COLUMNS) {
+			r->fields_overflow = FIELDS_TOO_MANY;
+			return;
+		}
+		/* Doubling from 64 would step from 8192 to 16384: stop at the limit itself. */
 		size_t nc = r->foff_cap ? r->foff_cap * 2 : 64;
-		size_t *no = nc <= MAX_COLUMNS + 1 ? realloc(r->foff, nc * sizeof *no) : NULL;
+		if (nc > MAX_COLUMNS)
+			nc = MAX_COLUMNS;
+		size_t *no = realloc(r->foff, nc * sizeof *no);
 		if (!no) {
-			r->fields_overflow = 1;
+			r->fields_overflow = FIELDS_NO_MEMORY;
 			return;
 		}
 		r->foff = no;
@@ -198,7 +261,7 @@ static void on_field(void *s, size_t n, void *data)
 		size_t nc = (r->fbuf_len + n + 1) * 2;
 		char *nb = realloc(r->fbuf, nc);
 		if (!nb) {
-			r->fields_overflow = 1;
+			r->fields_overflow = FIELDS_NO_MEMORY;
 			return;
 		}
 		r->fbuf = nb;
@@ -242,10 +305,12 @@ static int split_libcsv(struct reader *r, const char *text, size_t n, long line)
 		                         e == CSV_EPARSE ? "malformed quoted field" :
 		                         csv_strerror(e));
 	}
+	if (r->fields_overflow == FIELDS_NO_MEMORY)
+		return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "%s:%ld: out of memory", r->name,
+		                         line);
 	if (r->fields_overflow)
-		return imufreq_error_set(r->err, IMUFREQ_ELIMIT,
-		                         "%s:%ld: more than %d fields, or out of memory", r->name,
-		                         line, MAX_COLUMNS);
+		return imufreq_error_set(r->err, IMUFREQ_ELIMIT, "%s:%ld: more than %d fields",
+		                         r->name, line, MAX_COLUMNS);
 	return IMUFREQ_OK;
 }
 
@@ -1096,6 +1161,10 @@ static int read_all(struct reader *r)
 	char *line;
 	size_t len;
 	int complete, got, rc;
+	if (r->len < 16 && !r->eof && (rc = fill(r)))
+		return rc;
+	if ((rc = wide_text_error(r)))
+		return rc;
 	/* Comments and blank lines, up to the first content line. */
 	for (;;) {
 		got = next_line(r, &line, &len, &complete);
@@ -1108,6 +1177,8 @@ static int read_all(struct reader *r)
 				                         r->name);
 			return imufreq_error_set(r->err, IMUFREQ_EFORMAT, "%s: empty file", r->name);
 		}
+		if (cr_inside(line, len))
+			return cr_only_error(r, r->line);
 		const char *t = skip_blanks(line);
 		if (!*t)
 			continue;
