@@ -46,4 +46,10 @@ run 1 'u32.csv: text encoded in UTF-32' "UTF-32 CSV" "$IMUFREQ" inspect "$T/u32.
 run 1 '^imufreq: error: -: text encoded in UTF-16' "UTF-16 on standard input" \
 	sh -c 'exec "$0" inspect - <"$1"' "$IMUFREQ" "$T/u16le.csv"
 
+# -- item 11: a subnormal number is a number (strtod's ERANGE on underflow); an overflow is not.
+run 0 '' "--burnout 4.2e-320 (subnormal) accepted" \
+	"$IMUFREQ" analyze "$S/paper-flight.csv" --burnout 4.2e-320 -o "$T/a.json"
+run 2 "'1e999' is not a number" "--burnout 1e999 refused" \
+	"$IMUFREQ" analyze "$S/paper-flight.csv" --burnout 1e999 -o "$T/a.json"
+
 done_testing

@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <signal.h>
@@ -74,7 +75,11 @@ int cli_parse_double(const char *s, double *out)
 	char *end;
 	errno = 0;
 	double v = strtod(s, &end);
-	if (*end != '\0' || errno == ERANGE || !isfinite(v))
+	/*
+	 * ERANGE is also set on underflow, for a subnormal such as 4.2e-320 or a value rounded
+	 * to 0: both are numbers (C11 7.22.1.3); only an overflow (HUGE_VAL) is refused.
+	 */
+	if (*end != '\0' || end == s || !isfinite(v) || (errno == ERANGE && fabs(v) > DBL_MIN))
 		return -1;
 	*out = v;
 	return 0;
