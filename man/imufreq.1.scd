@@ -1052,20 +1052,32 @@ integrator failure, 2 for a bad option.
 	than 4 GiB of decoded samples from any log, e.g. an endless stream on a pipe), and
 	output that cannot be written (full disk, no permission, missing directory, file
 	size limit, *-* on a closed or full standard output). No output file is left
-	behind and an existing one is untouched.
+	behind and an existing one is untouched; a run with several outputs that fails
+	after writing some of them changes none.
 
 *2*
-	Usage error: unknown command or option, missing or malformed argument.
+	Usage error: unknown command or option, missing or malformed argument, or an
+	output that is the same file as an input or as another output (the same path,
+	hard link or symbolic link; devices such as */dev/null* excepted).
 
 *128* + _N_
-	Killed by signal _N_ (130 for *SIGINT*, 143 for *SIGTERM*, 129 for *SIGHUP*):
-	the temporary output files are removed first, so nothing partial remains.
+	Killed by signal _N_ (130 for *SIGINT*, 143 for *SIGTERM*, 129 for *SIGHUP*, also
+	*SIGQUIT*, *SIGPIPE*, *SIGUSR1*, *SIGUSR2*): the temporary output files are
+	removed first, so nothing partial remains. *SIGXFSZ* is ignored: a file size
+	limit is a write error (status 1).
 
 A log, imfb file or layout-decoded binary cut short is read up to its last whole
 row, block or record with exit status 0 and a warning saying what was cut (*inspect*
 lists it; other commands print it on standard error).
 
 # FILES
+
+Every output file is written to a temporary file *.NAME.XXXXXX* in its directory and
+renamed over _NAME_ when the whole run has succeeded: all outputs of a run appear
+together, or none. A replaced file keeps its permissions. An output that is a symbolic
+link is written through: the file it points to is replaced and the link stays (a link
+to a missing file is an error). Devices and FIFOs (*/dev/null*, *-* for standard output)
+are written directly.
 
 See *imufreq-log*(5), *imufreq-rocket*(5), *imufreq-report*(5) for the formats imufreq reads and writes.
 

@@ -88,8 +88,9 @@ chmod 755 "$T/ro"
 # existing output stays as it was and no temporary is left.
 python3 "$IMUFREQ_SRC/tests/imfb_gen.py" "$T/big.imfb" 20000 >/dev/null
 printf 'old output\n' >"$T/out.csv"
+# imufreq itself ignores SIGXFSZ (issue 19): the shell here leaves its default, which
+# would kill the process and leave the temporary behind.
 (
-	trap '' XFSZ
 	ulimit -f 64
 	exec "$IMUFREQ" convert "$T/big.imfb" "$T/out.csv"
 ) >/dev/null 2>"$T/stderr"
@@ -100,9 +101,10 @@ grep -q '^imufreq: error: .*File too large' "$T/stderr"; ok $? "says the file is
 
 # --- signals -------------------------------------------------------------------------
 # A long simulate (it writes its output for seconds after computing the flight):
-# SIGTERM and SIGINT mid-run leave no output and no temporary. The temporary must exist
-# before the signal, or the test would prove nothing.
-for sig in TERM INT; do
+# SIGTERM, SIGINT, SIGQUIT, SIGPIPE, SIGUSR1 and SIGUSR2 mid-run leave no output and no
+# temporary. The temporary must exist before the signal, or the test would prove nothing.
+ulimit -c 0 # SIGQUIT's default action dumps core
+for sig in TERM INT QUIT PIPE USR1 USR2; do
 	rm -f "$T/sim.csv"
 	"$IMUFREQ" simulate "$R" --rate $SIM_RATE -o "$T/sim.csv" >/dev/null 2>&1 &
 	pid=$!

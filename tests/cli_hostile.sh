@@ -52,4 +52,83 @@ run 0 '' "--burnout 4.2e-320 (subnormal) accepted" \
 run 2 "'1e999' is not a number" "--burnout 1e999 refused" \
 	"$IMUFREQ" analyze "$S/paper-flight.csv" --burnout 1e999 -o "$T/a.json"
 
+# -- item 5: the outputs of one run appear together or not at all. --angles to a full
+# disk fails the run after the report is written: the old report stays.
+FLIGHT="$S/paper-flight.csv"
+R="$S/paper-rocket.json"
+if [ -w /dev/full ]; then
+	printf 'old report\n' >"$T/r.json"
+	run 1 'cannot write' "analyze -o r.json --angles /dev/full" \
+		"$IMUFREQ" analyze "$FLIGHT" -q -o "$T/r.json" --angles /dev/full
+	[ "$(cat "$T/r.json")" = "old report" ]; ok $? "  ... r.json is untouched"
+else
+	ok 0 "# SKIP /dev/full is absent"
+fi
+run 1 'cannot create' "simulate -o new.csv --truth into a missing directory" \
+	"$IMUFREQ" simulate "$R" --rate 100 --duration 1 -o "$T/new.csv" --truth "$T/none/t.csv"
+[ ! -e "$T/new.csv" ] && [ "$(ls -a "$T" | grep -c '^\.new\.csv\.')" -eq 0 ]
+ok $? "  ... no new.csv and no temporary"
+
+# -- item 6: an output that is an input, or two outputs that are one file: exit 2, and
+# the file is untouched. Every command, and every way of naming the same file.
+cp "$FLIGHT" "$T/f.csv"
+cp "$R" "$T/rocket.json"
+sum0=$(cksum <"$T/f.csv")
+rsum0=$(cksum <"$T/rocket.json")
+ln -s f.csv "$T/link.csv"
+ln "$T/f.csv" "$T/hard.csv"
+run 2 "output '$T/f.csv' is the input" "convert f.csv f.csv" "$IMUFREQ" convert "$T/f.csv" "$T/f.csv"
+run 2 "is the input" "convert f.csv ./f.csv (another spelling)" \
+	sh -c 'cd "$1" && exec "$2" convert f.csv ./f.csv' sh "$T" "$IMUFREQ"
+run 2 "is the input" "analyze f.csv -o f.csv" "$IMUFREQ" analyze "$T/f.csv" -q -o "$T/f.csv"
+run 2 "is the input" "analyze f.csv --csv hard.csv (a hard link)" \
+	"$IMUFREQ" analyze "$T/f.csv" -q --csv "$T/hard.csv"
+run 2 "is the input" "analyze link.csv --angles f.csv (through a symlink)" \
+	"$IMUFREQ" analyze "$T/link.csv" -q --angles "$T/f.csv"
+run 2 "is the input" "analyze --rocket rocket.json --plot rocket.json" \
+	"$IMUFREQ" analyze "$T/f.csv" -q --rocket "$T/rocket.json" -o "$T/x.json" --plot "$T/rocket.json"
+run 2 "outputs '$T/o.json' and '$T/o.json' are the same file" "analyze -o o.json --csv o.json" \
+	"$IMUFREQ" analyze "$T/f.csv" -q -o "$T/o.json" --csv "$T/o.json"
+run 2 "is the input" "theory rocket.json -o rocket.json" "$IMUFREQ" theory "$T/rocket.json" -o "$T/rocket.json"
+run 2 "are the same file" "theory -o t.csv --save-trajectory t.csv" \
+	"$IMUFREQ" theory "$T/rocket.json" -o "$T/t.csv" --save-trajectory "$T/t.csv"
+run 2 "is the input" "aero rocket.json -o rocket.json" "$IMUFREQ" aero "$T/rocket.json" -o "$T/rocket.json"
+run 2 "are the same file" "aero -o a.png --plot a.png" "$IMUFREQ" aero "$T/rocket.json" -o "$T/a.png" --plot "$T/a.png"
+run 2 "is the input" "simulate rocket.json -o rocket.json" \
+	"$IMUFREQ" simulate "$T/rocket.json" --rate 100 -o "$T/rocket.json"
+run 2 "are the same file" "simulate -o s.csv --truth s.csv" \
+	"$IMUFREQ" simulate "$T/rocket.json" --rate 100 -o "$T/s.csv" --truth "$T/s.csv"
+run 2 "is the input" "compare f.csv --rocket rocket.json -o f.csv" \
+	"$IMUFREQ" compare "$T/f.csv" --rocket "$T/rocket.json" -o "$T/f.csv"
+run 2 "are the same file" "compare --csv c.csv --plot c.csv" \
+	"$IMUFREQ" compare "$T/f.csv" --rocket "$T/rocket.json" --csv "$T/c.svg" --plot "$T/c.svg"
+[ "$(cksum <"$T/f.csv")" = "$sum0" ] && [ "$(cksum <"$T/rocket.json")" = "$rsum0" ]
+ok $? "  ... the inputs are untouched"
+[ ! -e "$T/x.json" ] && [ ! -e "$T/o.json" ] && [ ! -e "$T/s.csv" ] && [ ! -e "$T/c.svg" ]
+ok $? "  ... and no output was written"
+run 0 '' "two outputs to /dev/null are not the same file" \
+	"$IMUFREQ" simulate "$T/rocket.json" --rate 100 --duration 1 -o /dev/null --truth /dev/null
+
+# -- item 10: modes, long names, symbolic links.
+printf 'old\n' >"$T/m.csv"
+chmod 600 "$T/m.csv"
+run 0 '' "convert over a 0600 file" "$IMUFREQ" convert "$T/f.csv" "$T/m.csv"
+[ "$(stat -c %a "$T/m.csv")" = 600 ]; ok $? "  ... it stays 0600 ($(stat -c %a "$T/m.csv"))"
+long=$(printf '%0250d.csv' 0) # 254 characters: a valid name, the temporary must fit too
+run 0 '' "convert to a 254-character name" "$IMUFREQ" convert "$T/f.csv" "$T/$long"
+[ -s "$T/$long" ] && [ "$(ls -a "$T" | grep -c '^\.0000')" -eq 0 ]; ok $? "  ... written, no temporary left"
+mkdir "$T/sub"
+printf 'old\n' >"$T/sub/target.csv"
+chmod 640 "$T/sub/target.csv"
+ln -s sub/target.csv "$T/sl.csv"
+run 0 '' "convert to a symbolic link" "$IMUFREQ" convert "$T/f.csv" "$T/sl.csv"
+[ -L "$T/sl.csv" ] && [ "$(readlink "$T/sl.csv")" = sub/target.csv ]; ok $? "  ... the link stays a link"
+[ "$(head -c 6 "$T/sub/target.csv")" = time_s ] && [ "$(stat -c %a "$T/sub/target.csv")" = 640 ]
+ok $? "  ... written through to its target, mode kept"
+[ "$(ls -a "$T/sub" "$T" | grep -c '^\.')" -eq 4 ]; ok $? "  ... no temporary left in either directory"
+ln -s nowhere.csv "$T/dangling.csv"
+run 1 "a symbolic link to '.*nowhere.csv', which does not exist" "convert to a dangling link" \
+	"$IMUFREQ" convert "$T/f.csv" "$T/dangling.csv"
+[ -L "$T/dangling.csv" ] && [ ! -e "$T/nowhere.csv" ]; ok $? "  ... nothing created"
+
 done_testing

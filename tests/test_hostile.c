@@ -18,6 +18,7 @@
 #include "imufreq/imfb.h"
 #include "imufreq/log.h"
 #include "imufreq/logwrite.h"
+#include "imufreq/outfile.h"
 #include "tap.h"
 
 static char dir[256];
@@ -243,6 +244,64 @@ static void test_limits(void)
 	imufreq_series_free(s);
 }
 
+/*
+ * Outputs (issue 19): finished but not committed, a file stays as it was; commit renames
+ * it; the replaced file's mode is kept; a 254-character name works; a symbolic link is
+ * written through.
+ */
+static void test_outfile_set(void)
+{
+	struct imufreq_error err = {0};
+	char a[300], b[300], link[300], longname[600];
+	snprintf(a, sizeof a, "%s/a.txt", dir);
+	snprintf(b, sizeof b, "%s/b.txt", dir);
+	snprintf(link, sizeof link, "%s/l.txt", dir);
+	FILE *fp = fopen(a, "w");
+	fputs("old a\n", fp);
+	fclose(fp);
+	chmod(a, 0640);
+	struct imufreq_outfile *oa = NULL, *ob = NULL;
+	tap_ok(imufreq_outfile_open(&oa, a, &err) == 0 && imufreq_outfile_open(&ob, b, &err) == 0,
+	       "two outputs open");
+	fputs("new a\n", imufreq_outfile_stream(oa));
+	fputs("new b\n", imufreq_outfile_stream(ob));
+	tap_ok(imufreq_outfile_finish(oa, &err) == 0 && imufreq_outfile_finish(ob, &err) == 0,
+	       "both finished");
+	size_t n = 0;
+	char *text = slurp(a, &n);
+	struct stat st;
+	tap_ok(text && strcmp(text, "old a\n") == 0 && stat(b, &st) != 0,
+	       "finished, not committed: a is old, b absent");
+	free(text);
+	tap_ok(imufreq_outfile_commit(oa, &err) == 0, "commit a");
+	imufreq_outfile_abort(ob);
+	text = slurp(a, &n);
+	tap_ok(text && strcmp(text, "new a\n") == 0 && stat(b, &st) != 0, "a replaced, b aborted");
+	free(text);
+	tap_ok(stat(a, &st) == 0 && (st.st_mode & 07777) == 0640, "mode 0640 kept (%o)",
+	       (unsigned)(st.st_mode & 07777));
+	tap_ok(symlink("a.txt", link) == 0, "symlink l.txt -> a.txt");
+	tap_ok(imufreq_outfile_open(&oa, link, &err) == 0, "open through the link: %s", err.msg);
+	if (oa) {
+		fputs("via link\n", imufreq_outfile_stream(oa));
+		tap_ok(imufreq_outfile_commit(oa, &err) == 0, "commit through the link");
+	}
+	text = slurp(a, &n);
+	tap_ok(lstat(link, &st) == 0 && S_ISLNK(st.st_mode) && text &&
+	       strcmp(text, "via link\n") == 0, "the link stays, its target is replaced");
+	free(text);
+	int k = snprintf(longname, sizeof longname, "%s/", dir);
+	memset(longname + k, 'x', 254);
+	longname[k + 254] = '\0';
+	tap_ok(imufreq_outfile_open(&oa, longname, &err) == 0, "a 254-character name: %s",
+	       oa ? "" : err.msg);
+	if (oa) {
+		fputs("x\n", imufreq_outfile_stream(oa));
+		tap_ok(imufreq_outfile_commit(oa, &err) == 0 && stat(longname, &st) == 0,
+		       "written under its name");
+	}
+}
+
 int main(void)
 {
 	snprintf(dir, sizeof dir, "%s/imufreq-hostile.XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
@@ -251,6 +310,7 @@ int main(void)
 	test_truncations();
 	test_special_inputs();
 	test_limits();
+	test_outfile_set();
 	char cmd[600];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)

@@ -61,12 +61,29 @@ int cli_parse_double(const char *s, double *out);
 int cli_parse_long(const char *s, long *out);
 
 /*
- * Output files: cli_output_open() opens through imufreq_outfile and registers the
- * temporary file so that SIGINT/SIGTERM remove it; cli_output_commit()/abort() finish it.
+ * Output files, all written or none. cli_output_open() opens through imufreq_outfile and
+ * registers the temporary file so that a fatal signal (SIGINT, SIGTERM, SIGHUP, SIGQUIT,
+ * SIGPIPE, SIGUSR1, SIGUSR2) removes it. cli_output_commit() finishes the file (written,
+ * flushed, synced; a write error is returned and the temporary removed) but renames
+ * nothing: main() calls cli_outputs_finish() with the command's status, which renames
+ * every finished output into place when the command succeeded and removes them all when
+ * it failed, so a run that fails after writing some outputs changes none. At most 16
+ * outputs per run. Outputs written directly (stdout, devices, FIFOs) are not deferred.
  */
 int cli_output_open(struct imufreq_outfile **of, const char *path, struct imufreq_error *err);
 int cli_output_commit(struct imufreq_outfile *of, struct imufreq_error *err);
 void cli_output_abort(struct imufreq_outfile *of);
+/* Rename or remove every registered output (see above); returns the run's exit status. */
+int cli_outputs_finish(int status);
+/*
+ * A usage error (returns CLI_EXIT_USAGE, message printed) when an output is the same file
+ * as an input or as another output: the same path, or the same device and inode (hard
+ * and symbolic links included), or, for files still to be created, the same directory
+ * and name. NULL entries are skipped; "-", devices and FIFOs are never compared. Call it
+ * once the options are parsed, with every file the command reads and writes.
+ */
+int cli_check_files(const char *cmd, const char *const *in, size_t n_in,
+                    const char *const *out, size_t n_out);
 void cli_install_signal_handlers(void);
 /*
  * GSL's error handler for the CLI: like gsl_set_error_handler_off() (callers check every

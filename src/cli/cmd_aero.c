@@ -269,6 +269,11 @@ int cmd_aero(int argc, char **argv)
 		return cli_usage_error("aero", "--mach: '%s' is not A:B:S with 0 <= A <= B <= %g, "
 		                       "S > 0 (at most %d points)", grid, IMUFREQ_AERO_MAX_MACH,
 		                       MAX_MACH_POINTS);
+	const char *files_in[] = {argv[optind]}, *files_out[] = {output, plot};
+	if (cli_check_files("aero", files_in, 1, files_out, 2)) {
+		free(mach);
+		return CLI_EXIT_USAGE;
+	}
 	int want_table = output != NULL || plot == NULL;
 	if (!output)
 		output = "-";

@@ -381,6 +381,10 @@ int cmd_analyze(int argc, char **argv)
 		return cli_usage_error("analyze", optind >= argc ? "no log file given" :
 		                       "exactly one log file is analysed");
 	const char *path = argv[optind];
+	const char *files_in[] = {path, rocket_path, lo.layout[0] ? lo.layout : NULL};
+	const char *files_out[] = {out_path, csv_path, angles_path, plot_path};
+	if (cli_check_files("analyze", files_in, 3, files_out, 4))
+		return CLI_EXIT_USAGE;
 	if (plot_path && strcmp(plot_path, "-") != 0) {
 		/* Refuse a bad extension before the analysis, not after it. */
 		enum imufreq_plot_format fmt;

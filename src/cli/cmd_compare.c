@@ -292,7 +292,10 @@ static int parse(int argc, char **argv, struct opts *o)
 		return cli_usage_error("compare", "--rocket is required");
 	o->log = argv[optind];
 	o->ao.prep.gap_factor = o->lo.gap_factor;
-	return CLI_EXIT_OK;
+	const char *files_in[] = {o->log, o->rocket, o->traj, o->sim_log,
+	                          o->lo.layout[0] ? o->lo.layout : NULL};
+	const char *files_out[] = {o->out, o->csv, o->plot};
+	return cli_check_files("compare", files_in, 5, files_out, 3);
 }
 
 /* Read and analyse one log. */

@@ -96,6 +96,9 @@ int cmd_convert(int argc, char **argv)
 		return cli_usage_error("convert",
 		                       "cannot tell the output format from '%s': use --to csv|imfb",
 		                       outpath);
+	const char *files_in[] = {inpath, lo.layout[0] ? lo.layout : NULL}, *files_out[] = {outpath};
+	if (cli_check_files("convert", files_in, 2, files_out, 1))
+		return CLI_EXIT_USAGE;
 
 	struct imufreq_error err = {0};
 	struct imufreq_series *s = NULL;

@@ -446,6 +446,9 @@ int cmd_simulate(int argc, char **argv)
 	if (!a.out)
 		return cli_usage_error("simulate", "no output file (-o FILE)");
 	a.rocket = argv[optind];
+	const char *files_in[] = {a.rocket, a.sensor}, *files_out[] = {a.out, a.truth};
+	if (cli_check_files("simulate", files_in, 2, files_out, 2))
+		return CLI_EXIT_USAGE;
 
 	struct imufreq_error err = {0};
 	struct imufreq_sensor_model sensor;

@@ -379,6 +379,9 @@ int cmd_theory(int argc, char **argv)
 		return cli_usage_error("theory", optind >= argc ? "a rocket file is required"
 		                                                : "only one rocket file");
 	const char *rocket_path = argv[optind];
+	const char *files_in[] = {rocket_path, traj_path}, *files_out[] = {out_path, save_path};
+	if (cli_check_files("theory", files_in, 2, files_out, 2))
+		return CLI_EXIT_USAGE;
 
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *r = NULL;

@@ -83,5 +83,9 @@ int main(int argc, char **argv)
 	/* `imufreq <command> --help` is answered here so that every command has it alike. */
 	if (argc == 3 && (strcmp(argv[2], "--help") == 0 || strcmp(argv[2], "-h") == 0))
 		return close_stdout(cli_print_usage(c->name));
-	return close_stdout(c->run(argc - 1, argv + 1));
+	/*
+	 * The output files are renamed into place (or all removed) only now, once the command
+	 * and its writes to stdout succeeded: a failed run changes no file.
+	 */
+	return cli_outputs_finish(close_stdout(c->run(argc - 1, argv + 1)));
 }
