@@ -131,4 +131,42 @@ run 1 "a symbolic link to '.*nowhere.csv', which does not exist" "convert to a d
 	"$IMUFREQ" convert "$T/f.csv" "$T/dangling.csv"
 [ -L "$T/dangling.csv" ] && [ ! -e "$T/nowhere.csv" ]; ok $? "  ... nothing created"
 
+# -- item 9: strings from an input reach the terminal escaped (\x1b), never raw: a CSV
+# header, a JSON key, an .eng field, an imfb channel name.
+no_raw_controls() { # description: stdout and stderr of the last run
+	! LC_ALL=C grep -q "$(printf '[\033\007]')" "$T/stdout" "$T/stderr"
+	ok $? "  ... no raw ESC or BEL in the output"
+}
+printf 'time_s,\033]0;PWNED\007x\n0,1\n' >"$T/esc.csv"
+run 1 'has "time_s", "\\x1b\]0;PWNED\\x07x"' "CSV header with a terminal title sequence" \
+	"$IMUFREQ" inspect "$T/esc.csv"
+no_raw_controls
+python3 - "$R" "$T" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["\x1b[2J"] = 1
+json.dump(r, open(sys.argv[2] + "/key.json", "w"))
+m = r.pop("\x1b[2J") and r["motor"]
+m.pop("thrust_n"); m.pop("burn_time_s"); m["thrust_curve"] = "esc.eng"
+json.dump(r, open(sys.argv[2] + "/eng.json", "w"))
+open(sys.argv[2] + "/esc.eng", "w").write("M1 75 500 0 3.0 5.0 Test\n0.1 \x1b[31m100\n1.0 0\n")
+PY
+run 1 'key.json: \\x1b\[2J: unknown key' "rocket file with an escape in a JSON key" \
+	"$IMUFREQ" theory "$T/key.json"
+no_raw_controls
+run 1 'esc.eng:2: thrust "\\x1b\[31m100" is not a number' ".eng with an escape in a field" \
+	"$IMUFREQ" theory "$T/eng.json"
+no_raw_controls
+python3 - "$IMUFREQ_SRC/tests/imfb_gen.py" "$T/esc.imfb" <<'PY'
+import sys
+src = open(sys.argv[1]).read().replace('["ax", "ay", "az"]', '["a\\x1b]0;PWNED\\x07", "ay", "az"]')
+sys.argv = ["imfb_gen.py", sys.argv[2], "100"]
+exec(compile(src, "imfb_gen.py", "exec"))
+PY
+"$IMUFREQ" inspect "$T/esc.imfb" >"$T/stdout" 2>"$T/stderr"
+ok $? "imfb with an escape in a channel name: inspect reads it"
+no_raw_controls
+"$IMUFREQ" inspect --json "$T/esc.imfb" >"$T/stdout" 2>"$T/stderr"
+no_raw_controls
+
 done_testing

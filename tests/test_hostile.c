@@ -302,6 +302,41 @@ static void test_outfile_set(void)
 	}
 }
 
+/* imufreq_text_escape (issue 19, item 9): what a terminal could act on is escaped. */
+static void test_escape(void)
+{
+	static const struct {
+		const char *in, *want;
+	} cases[] = {
+		{"plain text, \"quoted\"", "plain text, \"quoted\""},
+		{"a\033]0;PWNED\007b", "a\\x1b]0;PWNED\\x07b"},
+		{"tab\tand\nnewline", "tab\tand\nnewline"},
+		{"cr\rdel\177", "cr\\x0ddel\\x7f"},
+		{"\xc2\x9b" "31m", "\\xc2\\x9b" "31m"},   /* U+009B CSI in UTF-8 */
+		{"lone \x9b" "1m", "lone \\x9b" "1m"},       /* CSI on an 8-bit terminal */
+		{"caf\xc3\xa9 \xe2\x84\x83 \xf0\x9f\x9a\x80", "caf\xc3\xa9 \xe2\x84\x83 \xf0\x9f\x9a\x80"},
+		{"cut \xe2\x84", "cut \\xe2\\x84"},      /* a sequence cut short */
+		{"over \xc0\xaf", "over \\xc0\\xaf"},    /* an overlong '/' */
+	};
+	char out[128];
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		size_t n = imufreq_text_escape(out, sizeof out, cases[i].in);
+		tap_ok(strcmp(out, cases[i].want) == 0 && n == strlen(cases[i].want),
+		       "escape case %zu: %s", i, out);
+	}
+	/* Truncation keeps whole escapes: 7 bytes of room hold "ab" and one \xHH, not two. */
+	char small[8];
+	imufreq_text_escape(small, sizeof small, "ab\033\033");
+	tap_ok(strcmp(small, "ab\\x1b") == 0, "truncated at an escape's end: %s", small);
+	struct imufreq_error err = {0};
+	imufreq_error_set(&err, IMUFREQ_EFORMAT, "f.csv: column \"%s\"", "\033[2J");
+	tap_ok(strcmp(err.msg, "f.csv: column \"\\x1b[2J\"") == 0, "imufreq_error_set escapes: %s",
+	       err.msg);
+	imufreq_error_prefix(&err, "%s: ", "\007bell.json");
+	tap_ok(strcmp(err.msg, "\\x07bell.json: f.csv: column \"\\x1b[2J\"") == 0, "imufreq_error_prefix too: %s",
+	       err.msg);
+}
+
 int main(void)
 {
 	snprintf(dir, sizeof dir, "%s/imufreq-hostile.XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
@@ -311,6 +346,7 @@ int main(void)
 	test_special_inputs();
 	test_limits();
 	test_outfile_set();
+	test_escape();
 	char cmd[600];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)

@@ -41,7 +41,20 @@ IMUFREQ_API const char *imufreq_strerror(int code);
 IMUFREQ_API void imufreq_error_clear(struct imufreq_error *err);
 
 /*
- * Record an error: sets err->code and formats the message (truncated to fit).
+ * Copy src to dst (size bytes, always NUL-terminated when size > 0), writing every byte
+ * that could control a terminal as the four characters \xHH: C0 controls other than tab
+ * and newline (ESC, BEL, CR...), DEL, the C1 controls U+0080-U+009F in UTF-8, and bytes
+ * that are not valid UTF-8 (a lone 0x9B is CSI on an 8-bit terminal). Printable ASCII and
+ * valid UTF-8 are copied as they are. Truncation never splits a character or an escape.
+ * Returns the length written. Every message the library formats, and every line the CLI
+ * prints, goes through it: strings from an input (a CSV header, a JSON key, an .eng field,
+ * an imfb channel name) reach a terminal escaped.
+ */
+IMUFREQ_API size_t imufreq_text_escape(char *dst, size_t size, const char *src);
+
+/*
+ * Record an error: sets err->code and formats the message (truncated to fit, escaped by
+ * imufreq_text_escape).
  * Accepts err == NULL. Returns code, so callers can write `return imufreq_error_set(...)`.
  */
 IMUFREQ_API int imufreq_error_set(struct imufreq_error *err, int code, const char *fmt, ...)

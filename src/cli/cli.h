@@ -30,6 +30,16 @@ extern const struct cli_command cli_commands[];
 extern const size_t cli_command_count;
 const struct cli_command *cli_find_command(const char *name);
 
+/*
+ * fprintf, with the text escaped by imufreq_text_escape (terminal controls as \xHH):
+ * for anything printed that quotes an input. cli_error, cli_warning and cli_usage_error
+ * print through it.
+ */
+void cli_print_escaped(FILE *fp, const char *fmt, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 2, 3)))
+#endif
+	;
 /* "imufreq: error: <msg>" on stderr. */
 void cli_error(const char *fmt, ...)
 #if defined(__GNUC__)

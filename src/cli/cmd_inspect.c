@@ -261,11 +261,11 @@ static void print_text(const struct imufreq_series *s, const struct imufreq_time
                        const char *ev_error)
 {
 	const char *logger = meta(s, "logger");
-	printf("file:         %s (%s%s%s)\n", imufreq_series_source(s),
+	cli_print_escaped(stdout, "file:         %s (%s%s%s)\n", imufreq_series_source(s),
 	       meta(s, "format") ? meta(s, "format") : "?", logger ? ", " : "",
 	       logger ? logger : "");
 	printf("rows:         %zu\n", st->rows);
-	printf("time:         column \"%s\" in %s; %.6g .. %.6g s, duration %.6g s\n",
+	cli_print_escaped(stdout, "time:         column \"%s\" in %s; %.6g .. %.6g s, duration %.6g s\n",
 	       meta(s, "time.column") ? meta(s, "time.column") : "?",
 	       meta(s, "time.unit") ? meta(s, "time.unit") : "s", st->t_first_s, st->t_last_s,
 	       st->duration_s);
@@ -291,17 +291,17 @@ static void print_text(const struct imufreq_series *s, const struct imufreq_time
 			continue;
 		double mn, mx;
 		channel_range(s, ch, &mn, &mx);
-		printf("  %-10s %-34s %-14s %-7s %13.6g %13.6g %8zu %9zu\n", imufreq_channel_name(ch),
+		cli_print_escaped(stdout, "  %-10s %-34s %-14s %-7s %13.6g %13.6g %8zu %9zu\n", imufreq_channel_name(ch),
 		       inf->column, inf->unit[0] ? inf->unit : "-", imufreq_channel_unit(ch), mn, mx,
 		       inf->n_missing, inf->n_saturated);
 	}
 	if (meta(s, "state.codes"))
-		printf("state codes:  %s\n", meta(s, "state.codes"));
+		cli_print_escaped(stdout, "state codes:  %s\n", meta(s, "state.codes"));
 	if (meta(s, "sensor_to_body"))
-		printf("sensor to body matrix: %s\n", meta(s, "sensor_to_body"));
+		cli_print_escaped(stdout, "sensor to body matrix: %s\n", meta(s, "sensor_to_body"));
 	for (size_t i = 0; i < imufreq_series_meta_count(s); i++)
 		if (strncmp(imufreq_series_meta_key(s, i), "event.", 6) == 0)
-			printf("logged event: %s at t = %s s\n", imufreq_series_meta_key(s, i) + 6,
+			cli_print_escaped(stdout, "logged event: %s at t = %s s\n", imufreq_series_meta_key(s, i) + 6,
 			       imufreq_series_meta_value(s, i));
 	if (have_events) {
 		printf("events (first guess from %s):\n", ev->signal);
@@ -334,7 +334,7 @@ static void print_text(const struct imufreq_series *s, const struct imufreq_time
 	size_t nw = imufreq_series_warning_count(s);
 	printf("warnings:     %zu\n", nw);
 	for (size_t i = 0; i < imufreq_series_warnings_kept(s); i++)
-		printf("  %s\n", imufreq_series_warning(s, i));
+		cli_print_escaped(stdout, "  %s\n", imufreq_series_warning(s, i));
 	if (nw > imufreq_series_warnings_kept(s))
 		printf("  ... %zu more\n", nw - imufreq_series_warnings_kept(s));
 }

@@ -14,12 +14,51 @@
 
 #include "cli/cli.h"
 
+/*
+ * Format, then print escaped (imufreq_text_escape): a message may quote a string from an
+ * input (a header, a JSON key, a channel name), which must not reach the terminal raw.
+ * Messages longer than the first buffer are formatted again on the heap.
+ */
+static void vprint_escaped(FILE *fp, const char *fmt, va_list ap)
+{
+	char small[2048], *raw = small;
+	va_list again;
+	va_copy(again, ap);
+	int n = vsnprintf(small, sizeof small, fmt, ap);
+	if (n >= (int)sizeof small && (raw = malloc((size_t)n + 1)) != NULL)
+		vsnprintf(raw, (size_t)n + 1, fmt, again);
+	else
+		raw = small;
+	va_end(again);
+	size_t cap = 4 * strlen(raw) + 1;
+	char out[8192], *esc = cap <= sizeof out ? out : malloc(cap);
+	if (esc) {
+		imufreq_text_escape(esc, esc == out ? sizeof out : cap, raw);
+		fputs(esc, fp);
+	} else {
+		imufreq_text_escape(out, sizeof out, raw); /* out of memory: the start of it */
+		fputs(out, fp);
+	}
+	if (esc != out)
+		free(esc);
+	if (raw != small)
+		free(raw);
+}
+
+void cli_print_escaped(FILE *fp, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vprint_escaped(fp, fmt, ap);
+	va_end(ap);
+}
+
 void cli_error(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
 	fputs("imufreq: error: ", stderr);
-	vfprintf(stderr, fmt, ap);
+	vprint_escaped(stderr, fmt, ap);
 	fputc('\n', stderr);
 	va_end(ap);
 }
@@ -29,7 +68,7 @@ void cli_warning(const char *fmt, ...)
 	va_list ap;
 	va_start(ap, fmt);
 	fputs("imufreq: warning: ", stderr);
-	vfprintf(stderr, fmt, ap);
+	vprint_escaped(stderr, fmt, ap);
 	fputc('\n', stderr);
 	va_end(ap);
 }
@@ -50,7 +89,7 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 	fputs("imufreq: ", stderr);
 	if (cmd)
 		fprintf(stderr, "%s: ", cmd);
-	vfprintf(stderr, fmt, ap);
+	vprint_escaped(stderr, fmt, ap);
 	fputc('\n', stderr);
 	va_end(ap);
 	if (cmd)

@@ -28,15 +28,77 @@ void imufreq_error_clear(struct imufreq_error *err)
 	err->msg[0] = '\0';
 }
 
+/*
+ * Length of the valid UTF-8 sequence at s (2 to 4), or 0 when s[0] does not start one
+ * (RFC 3629: no overlong forms, no surrogates, nothing above U+10FFFF).
+ */
+static size_t utf8_length(const unsigned char *s)
+{
+	unsigned char c = s[0];
+	size_t n;
+	unsigned char lo = 0x80, hi = 0xBF; /* the range of the second byte */
+	if (c >= 0xC2 && c <= 0xDF)
+		n = 2;
+	else if (c >= 0xE0 && c <= 0xEF)
+		n = 3, lo = c == 0xE0 ? 0xA0 : 0x80, hi = c == 0xED ? 0x9F : 0xBF;
+	else if (c >= 0xF0 && c <= 0xF4)
+		n = 4, lo = c == 0xF0 ? 0x90 : 0x80, hi = c == 0xF4 ? 0x8F : 0xBF;
+	else
+		return 0;
+	if (s[1] < lo || s[1] > hi)
+		return 0;
+	for (size_t i = 2; i < n; i++)
+		if (s[i] < 0x80 || s[i] > 0xBF)
+			return 0;
+	return n;
+}
+
+size_t imufreq_text_escape(char *dst, size_t size, const char *src)
+{
+	static const char hex[] = "0123456789abcdef";
+	const unsigned char *s = (const unsigned char *)src;
+	size_t o = 0;
+	if (size == 0)
+		return 0;
+	while (*s) {
+		size_t n = *s < 0x80 ? 1 : utf8_length(s);
+		/* C1 controls: U+0080-U+009F, encoded C2 80 - C2 9F. */
+		int control = n == 0 || (*s < 0x20 && *s != '\t' && *s != '\n') || *s == 0x7F ||
+		              (n == 2 && s[0] == 0xC2 && s[1] < 0xA0);
+		if (control) {
+			size_t bytes = n ? n : 1;
+			if (o + 4 * bytes >= size)
+				break;
+			for (size_t i = 0; i < bytes; i++) {
+				dst[o++] = '\\';
+				dst[o++] = 'x';
+				dst[o++] = hex[s[i] >> 4];
+				dst[o++] = hex[s[i] & 15];
+			}
+			s += bytes;
+			continue;
+		}
+		if (o + n >= size)
+			break;
+		memcpy(dst + o, s, n);
+		o += n;
+		s += n;
+	}
+	dst[o] = '\0';
+	return o;
+}
+
 int imufreq_error_set(struct imufreq_error *err, int code, const char *fmt, ...)
 {
 	if (!err)
 		return code;
 	err->code = code;
+	char raw[IMUFREQ_ERROR_MSG_MAX];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+	vsnprintf(raw, sizeof raw, fmt, ap);
 	va_end(ap);
+	imufreq_text_escape(err->msg, sizeof err->msg, raw);
 	return code;
 }
 
@@ -48,8 +110,9 @@ int imufreq_error_prefix(struct imufreq_error *err, const char *fmt, ...)
 	char old[IMUFREQ_ERROR_MSG_MAX];
 	va_list ap;
 	va_start(ap, fmt);
-	vsnprintf(head, sizeof head, fmt, ap);
+	vsnprintf(old, sizeof old, fmt, ap);
 	va_end(ap);
+	imufreq_text_escape(head, sizeof head, old);
 	memcpy(old, err->msg, sizeof old);
 	/* Truncation is acceptable: a message longer than the buffer keeps its start. */
 	size_t h = strlen(head);
