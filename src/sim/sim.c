@@ -159,25 +159,44 @@ static int impulse_active(const struct sim *s, const struct imufreq_sim_impulse 
 }
 
 /*
- * The right-hand side and everything derived from it. The CG sits at x_cg on the axis,
- * displaced by the mass offset e along body y; a point at x (from the nose) on the axis
- * is at r = (x_cg - x, -e, 0) from the CG in body axes (x forward).
+ * What one evaluation of the right-hand side works out on the way, shared by its steps
+ * (evaluate below): each step adds its forces and moments to f and mom in the order of
+ * the equations, so that the sums are formed exactly as in one function.
  */
-static void evaluate(struct sim *s, double t, const double *y, struct eval *e)
+struct terms {
+	double qn;                 /* |q| of the state's quaternion */
+	double tm;                 /* time at which mass and thrust are looked up */
+	int thrusting;
+	double mdot, ixd, iyd;     /* propellant outflow, inertia rates (0 unless thrusting) */
+	double m, in[3], ind[3];   /* mass, principal inertias and their rates */
+	double xcg, ecg;           /* CG from the nose, CG offset along body y */
+	double gn[3], gb[3];       /* gravity, NED and body */
+	double wind_dot[3];
+	double u, vv, w, V;        /* air-relative velocity, body, and its magnitude */
+	int aero;                  /* aerodynamic forces on */
+	double qs;                 /* qbar S */
+	double re[3];              /* nozzle exit from the CG */
+	double f[3], mom[3];       /* force and moment about the CG, body */
+};
+
+/* Normalised quaternion and direction cosines of the state. */
+static void eval_attitude(const double *y, struct eval *e, struct terms *k)
+{
+	k->qn = sqrt(y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]);
+	for (int i = 0; i < 4; i++)
+		e->q[i] = y[6 + i] / k->qn;
+	quat_to_dcm(e->q, e->c);
+}
+
+/* Mass properties at t, and the mass flow and inertia rates while thrusting. */
+static void eval_mass(const struct sim *s, double t, struct eval *e, struct terms *k)
 {
 	const struct imufreq_sim_vehicle *v = s->v;
 	const struct imufreq_sim_options *o = s->o;
-	s->nrhs++;
-
-	double qn = sqrt(y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]);
-	for (int i = 0; i < 4; i++)
-		e->q[i] = y[6 + i] / qn;
-	quat_to_dcm(e->q, e->c);
-
 	/* Inside the boost segment t is kept below burnout, so that a thrust step there
 	 * (constant-thrust motors) is seen only by the next segment. */
 	int nothrust = (o->flags & IMUFREQ_SIM_NO_THRUST) != 0;
-	int thrusting = s->boost && !nothrust;
+	k->thrusting = s->boost && !nothrust;
 	double tm = t;
 	if (s->phase == PH_PAD)
 		tm = fmin(t, 0.0);
@@ -185,31 +204,50 @@ static void evaluate(struct sim *s, double t, const double *y, struct eval *e)
 		tm = s->tb_before;
 	else if (!s->boost && tm < v->burn_time_s)
 		tm = v->burn_time_s;
+	k->tm = tm;
 	v->mass(v->ctx, nothrust ? 0.0 : tm, &e->mp);
-	double mdot = 0, ixd = 0, iyd = 0;
-	if (thrusting) {
-		mdot = e->mp.mdot_kgs;
-		ixd = e->mp.ix_dot;
-		iyd = e->mp.iy_dot;
+	k->mdot = k->ixd = k->iyd = 0;
+	if (k->thrusting) {
+		k->mdot = e->mp.mdot_kgs;
+		k->ixd = e->mp.ix_dot;
+		k->iyd = e->mp.iy_dot;
 	}
-	double m = e->mp.mass_kg;
-	double in[3] = {e->mp.ix_kgm2, e->mp.iy_kgm2, e->mp.iy_kgm2 * o->iz_over_iy};
-	double ind[3] = {ixd, iyd, iyd * o->iz_over_iy};
-	e->iz = in[2];
-	double xcg = e->mp.x_cg_m, ecg = o->mass_offset_m;
+	k->m = e->mp.mass_kg;
+	k->in[0] = e->mp.ix_kgm2;
+	k->in[1] = e->mp.iy_kgm2;
+	k->in[2] = e->mp.iy_kgm2 * o->iz_over_iy;
+	k->ind[0] = k->ixd;
+	k->ind[1] = k->iyd;
+	k->ind[2] = k->iyd * o->iz_over_iy;
+	e->iz = k->in[2];
+	k->xcg = e->mp.x_cg_m;
+	k->ecg = o->mass_offset_m;
+}
 
+/* Atmosphere, gravity, wind, air-relative velocity, angles and aero coefficients. */
+static void eval_air(const struct sim *s, double t, const double *y, struct eval *e,
+                     struct terms *k)
+{
+	const struct imufreq_sim_vehicle *v = s->v;
+	const struct imufreq_sim_options *o = s->o;
 	double alt = o->site_alt_m - y[2];
 	v->atmosphere(v->ctx, alt, &e->atm);
 	double g = (o->flags & IMUFREQ_SIM_NO_GRAVITY) ? 0.0 : e->atm.g_mps2;
-	double gn[3] = {0, 0, g}, gb[3];
-	to_body(e->c, gn, gb);
+	k->gn[0] = 0;
+	k->gn[1] = 0;
+	k->gn[2] = g;
+	to_body(e->c, k->gn, k->gb);
 
-	double wind[3], wind_dot[3];
-	gust_eval(s, t, wind, wind_dot);
+	double wind[3];
+	gust_eval(s, t, wind, k->wind_dot);
 	double va[3] = {y[3] - wind[0], y[4] - wind[1], y[5] - wind[2]};
 	to_body(e->c, va, e->vb);
 	double u = e->vb[0], vv = e->vb[1], w = e->vb[2];
 	double V = sqrt(u * u + vv * vv + w * w);
+	k->u = u;
+	k->vv = vv;
+	k->w = w;
+	k->V = V;
 	e->vair = V;
 	e->mach = V / e->atm.a_mps;
 	e->qbar = 0.5 * e->atm.rho_kgm3 * V * V;
@@ -220,155 +258,215 @@ static void evaluate(struct sim *s, double t, const double *y, struct eval *e)
 	} else {
 		e->alpha = e->beta = e->alpha_t = NAN;
 	}
-	int aero = !(o->flags & IMUFREQ_SIM_NO_AERO) && V > 1e-6;
-	if (aero)
-		v->aero(v->ctx, e->mach, xcg, &e->ac);
+	k->aero = !(o->flags & IMUFREQ_SIM_NO_AERO) && V > 1e-6;
+	if (k->aero)
+		v->aero(v->ctx, e->mach, k->xcg, &e->ac);
 	else
 		memset(&e->ac, 0, sizeof e->ac);
 	e->ac.mach = e->mach;
+}
 
-	const double *om = y + 10;
-	double f[3] = {0, 0, 0}, mom[3] = {0, 0, 0}, tmp[3];
-
-	/* Thrust along body x, tilted by the misalignment in x-z, acting at the nozzle exit,
-	 * offset from the axis by thrust_offset along y: F_T and M_T of Eqs. 3-4. */
-	e->thrust = thrusting ? v->thrust(v->ctx, tm) : 0.0;
-	double re[3] = {xcg - v->nozzle_x_m, -ecg, 0.0}; /* nozzle exit from the CG */
+/*
+ * Thrust along body x, tilted by the misalignment in x-z, acting at the nozzle exit,
+ * offset from the axis by thrust_offset along y: F_T and M_T of Eqs. 3-4; then the
+ * Coriolis force of the exhaust leaving the rotating body, -2 mdot (omega x r_e): the
+ * paper's 2 mdot omega x r_Oe in Eq. 3 (there mdot = dm/dt < 0).
+ */
+static void eval_thrust(const struct sim *s, const double *om, struct eval *e,
+                        struct terms *k)
+{
+	const struct imufreq_sim_options *o = s->o;
+	double tmp[3];
+	e->thrust = k->thrusting ? s->v->thrust(s->v->ctx, k->tm) : 0.0;
+	k->re[0] = k->xcg - s->v->nozzle_x_m;
+	k->re[1] = -k->ecg;
+	k->re[2] = 0.0;
 	if (e->thrust != 0) {
 		double ft[3] = {e->thrust * cos(o->thrust_misalignment_rad), 0,
 		                e->thrust * sin(o->thrust_misalignment_rad)};
-		double rt[3] = {re[0], re[1] + o->thrust_offset_m, 0.0};
+		double rt[3] = {k->re[0], k->re[1] + o->thrust_offset_m, 0.0};
 		cross(rt, ft, tmp);
 		for (int i = 0; i < 3; i++) {
-			f[i] += ft[i];
-			mom[i] += tmp[i];
+			k->f[i] += ft[i];
+			k->mom[i] += tmp[i];
 		}
 	}
-	/* Coriolis force of the exhaust leaving the rotating body, -2 mdot (omega x r_e):
-	 * the paper's 2 mdot omega x r_Oe in Eq. 3 (there mdot = dm/dt < 0). */
-	if (mdot > 0 && s->phase == PH_FREE) {
-		cross(om, re, tmp);
+	if (k->mdot > 0 && s->phase == PH_FREE) {
+		cross(om, k->re, tmp);
 		for (int i = 0; i < 3; i++)
-			f[i] += -2.0 * mdot * tmp[i];
+			k->f[i] += -2.0 * k->mdot * tmp[i];
 	}
+}
 
-	/* Aerodynamic force at x_cp: axial -CA qbar S, normal force in the plane of the total
-	 * angle of attack, CN_alpha sin(alpha_t) qbar S, directed against the cross flow
-	 * (v, w). The fin misalignment acts as a body-fixed trim incidence delta in x-z:
-	 * an extra normal force CN_alpha sin(delta) qbar S along -z at x_cp. */
-	double S = v->s_ref_m2, l = v->l_ref_m, qs = e->qbar * S;
-	double rcp[3] = {0, 0, 0};
-	if (aero) {
-		double ca = e->thrust > 0 ? e->ac.ca_on : e->ac.ca_off;
-		if (isnan(ca))
-			ca = nan0(e->thrust > 0 ? e->ac.ca_off : e->ac.ca_on);
-		double cn = e->ac.cn_alpha;
-		double fa[3] = {-qs * ca, -qs * cn * vv / V,
-		                -qs * cn * (w / V + sin(o->fin_misalignment_rad))};
-		rcp[0] = xcg - e->ac.x_cp_m;
-		rcp[1] = -ecg;
-		cross(rcp, fa, tmp);
-		for (int i = 0; i < 3; i++) {
-			f[i] += fa[i];
-			mom[i] += tmp[i];
-		}
+/*
+ * Aerodynamic force at x_cp: axial -CA qbar S, normal force in the plane of the total
+ * angle of attack, CN_alpha sin(alpha_t) qbar S, directed against the cross flow (v, w).
+ * The fin misalignment acts as a body-fixed trim incidence delta in x-z: an extra normal
+ * force CN_alpha sin(delta) qbar S along -z at x_cp.
+ */
+static void eval_aero(const struct sim *s, const struct eval *e, struct terms *k)
+{
+	k->qs = e->qbar * s->v->s_ref_m2;
+	if (!k->aero)
+		return;
+	double qs = k->qs, V = k->V, tmp[3];
+	double ca = e->thrust > 0 ? e->ac.ca_on : e->ac.ca_off;
+	if (isnan(ca))
+		ca = nan0(e->thrust > 0 ? e->ac.ca_off : e->ac.ca_on);
+	double cn = e->ac.cn_alpha;
+	double fa[3] = {-qs * ca, -qs * cn * k->vv / V,
+	                -qs * cn * (k->w / V + sin(s->o->fin_misalignment_rad))};
+	double rcp[3] = {k->xcg - e->ac.x_cp_m, -k->ecg, 0};
+	cross(rcp, fa, tmp);
+	for (int i = 0; i < 3; i++) {
+		k->f[i] += fa[i];
+		k->mom[i] += tmp[i];
 	}
-	/* Impulses: body-axis forces at a point of the axis (or at the CG). */
-	for (size_t k = 0; k < o->n_impulses; k++) {
-		const struct imufreq_sim_impulse *im = &o->impulses[k];
+}
+
+/* Impulses: body-axis forces at a point of the axis (or at the CG). */
+static void eval_impulses(const struct sim *s, struct terms *k)
+{
+	const struct imufreq_sim_options *o = s->o;
+	double tmp[3];
+	for (size_t j = 0; j < o->n_impulses; j++) {
+		const struct imufreq_sim_impulse *im = &o->impulses[j];
 		if (!impulse_active(s, im))
 			continue;
 		double ri[3] = {0, 0, 0};
 		if (!isnan(im->x_m)) {
-			ri[0] = xcg - im->x_m;
-			ri[1] = -ecg;
+			ri[0] = k->xcg - im->x_m;
+			ri[1] = -k->ecg;
 		}
 		cross(ri, im->force_n, tmp);
 		for (int i = 0; i < 3; i++) {
-			f[i] += im->force_n[i];
-			mom[i] += tmp[i];
+			k->f[i] += im->force_n[i];
+			k->mom[i] += tmp[i];
 		}
 	}
+}
 
-	double *d = e->dydt;
-	for (int i = 0; i < 3; i++)
-		d[i] = y[3 + i];
-	if (s->phase != PH_FREE) {
-		/* On the rail (and the pad): motion along the rail only, no rotation; the rail
-		 * carries every other force. At rest with too little thrust it holds the rocket. */
-		double a = (s->phase == PH_RAIL) ? f[0] / m + gb[0] : 0.0;
-		e->rail_acc = a;
-		double sr = dot3(y, s->rail_dir), vr = dot3(y + 3, s->rail_dir);
-		if (sr <= 0 && vr <= 0 && a < 0)
-			a = 0;
-		for (int i = 0; i < 3; i++) {
-			e->acc_ned[i] = a * s->rail_dir[i];
-			d[3 + i] = e->acc_ned[i];
-		}
-		e->fb[0] = m * (a - gb[0]);
-		e->fb[1] = -m * gb[1];
-		e->fb[2] = -m * gb[2];
-		for (int i = 6; i < NY; i++)
-			d[i] = 0;
-		for (int i = 0; i < 3; i++)
-			e->wdot[i] = 0;
-		return;
-	}
-
-	to_ned(e->c, f, tmp);
+/*
+ * On the rail (and the pad): motion along the rail only, no rotation; the rail carries
+ * every other force. At rest with too little thrust it holds the rocket.
+ */
+static void eval_rail(const struct sim *s, const double *y, struct eval *e,
+                      const struct terms *k)
+{
+	double *d = e->dydt, m = k->m;
+	double a = (s->phase == PH_RAIL) ? k->f[0] / m + k->gb[0] : 0.0;
+	e->rail_acc = a;
+	double sr = dot3(y, s->rail_dir), vr = dot3(y + 3, s->rail_dir);
+	if (sr <= 0 && vr <= 0 && a < 0)
+		a = 0;
 	for (int i = 0; i < 3; i++) {
-		e->fb[i] = f[i];
-		e->acc_ned[i] = tmp[i] / m + gn[i];
+		e->acc_ned[i] = a * s->rail_dir[i];
 		d[3 + i] = e->acc_ned[i];
 	}
+	e->fb[0] = m * (a - k->gb[0]);
+	e->fb[1] = -m * k->gb[1];
+	e->fb[2] = -m * k->gb[2];
+	for (int i = 6; i < NY; i++)
+		d[i] = 0;
+	for (int i = 0; i < 3; i++)
+		e->wdot[i] = 0;
+}
 
-	if (aero && V > 1.0) {
-		/* alpha-dot and beta-dot from the air-relative acceleration in body axes,
-		 * dvb/dt = C^T (a - dwind/dt) - omega x vb; the forces above do not depend on
-		 * them (no CN_q, CN_alphadot), so there is no algebraic loop. */
-		double an[3] = {e->acc_ned[0] - wind_dot[0], e->acc_ned[1] - wind_dot[1],
-		                e->acc_ned[2] - wind_dot[2]};
-		double ab[3], wv[3];
-		to_body(e->c, an, ab);
-		cross(om, e->vb, wv);
-		double ud = ab[0] - wv[0], vd = ab[1] - wv[1], wd = ab[2] - wv[2];
-		double alphadot = (u * wd - w * ud) / (u * u + w * w);
-		double Vd = (u * ud + vv * vd + w * wd) / V;
-		double betadot = (vd * V - vv * Vd) / (V * sqrt(fmax(V * V - vv * vv, 1e-300)));
-		/* Damping per (q l/(2V)) (DESIGN.md); yaw uses -beta, the yaw image of alpha. */
-		double k = qs * l * l / (2.0 * V);
-		double cmq = e->ac.cm_q, cmad = nan0(e->ac.cm_alphadot);
-		mom[0] += qs * l * nan0(e->ac.cl_0) + k * nan0(e->ac.cl_p) * om[0];
-		mom[1] += k * (cmq * om[1] + cmad * alphadot);
-		mom[2] += k * (cmq * om[2] - cmad * betadot);
-	}
+/*
+ * Aerodynamic damping moments. alpha-dot and beta-dot from the air-relative
+ * acceleration in body axes, dvb/dt = C^T (a - dwind/dt) - omega x vb; the forces do not
+ * depend on them (no CN_q, CN_alphadot), so there is no algebraic loop.
+ */
+static void eval_damping(const struct sim *s, const double *om, struct eval *e,
+                         struct terms *k)
+{
+	double u = k->u, vv = k->vv, w = k->w, V = k->V, qs = k->qs, l = s->v->l_ref_m;
+	double an[3] = {e->acc_ned[0] - k->wind_dot[0], e->acc_ned[1] - k->wind_dot[1],
+	                e->acc_ned[2] - k->wind_dot[2]};
+	double ab[3], wv[3];
+	to_body(e->c, an, ab);
+	cross(om, e->vb, wv);
+	double ud = ab[0] - wv[0], vd = ab[1] - wv[1], wd = ab[2] - wv[2];
+	double alphadot = (u * wd - w * ud) / (u * u + w * w);
+	double Vd = (u * ud + vv * vd + w * wd) / V;
+	double betadot = (vd * V - vv * Vd) / (V * sqrt(fmax(V * V - vv * vv, 1e-300)));
+	/* Damping per (q l/(2V)) (DESIGN.md); yaw uses -beta, the yaw image of alpha. */
+	double kd = qs * l * l / (2.0 * V);
+	double cmq = e->ac.cm_q, cmad = nan0(e->ac.cm_alphadot);
+	k->mom[0] += qs * l * nan0(e->ac.cl_0) + kd * nan0(e->ac.cl_p) * om[0];
+	k->mom[1] += kd * (cmq * om[1] + cmad * alphadot);
+	k->mom[2] += kd * (cmq * om[2] - cmad * betadot);
+}
 
-	/* Variable-mass moments (Eq. 4): inertia rate -(dI/dt) omega and jet damping
-	 * -mdot r_e x (omega x r_e) (Cornelisse et al. 1979, ch. 11). */
-	if (mdot > 0 || ixd != 0 || iyd != 0) {
+/*
+ * Rotation: the variable-mass moments of Eq. 4 (inertia rate -(dI/dt) omega and jet
+ * damping -mdot r_e x (omega x r_e), Cornelisse et al. 1979, ch. 11), Euler's equations
+ * I domega/dt = M - omega x (I omega) in principal axes, and the quaternion kinematics.
+ */
+static void eval_rotation(const double *y, struct eval *e, struct terms *k)
+{
+	const double *om = y + 10;
+	double *d = e->dydt;
+	if (k->mdot > 0 || k->ixd != 0 || k->iyd != 0) {
 		double a1[3], a2[3];
-		cross(om, re, a1);
-		cross(re, a1, a2);
+		cross(om, k->re, a1);
+		cross(k->re, a1, a2);
 		for (int i = 0; i < 3; i++)
-			mom[i] += -ind[i] * om[i] - mdot * a2[i];
+			k->mom[i] += -k->ind[i] * om[i] - k->mdot * a2[i];
 	}
-	/* Euler: I domega/dt = M - omega x (I omega), principal axes. */
-	double h[3] = {in[0] * om[0], in[1] * om[1], in[2] * om[2]}, wh[3];
+	double h[3] = {k->in[0] * om[0], k->in[1] * om[1], k->in[2] * om[2]}, wh[3];
 	cross(om, h, wh);
 	for (int i = 0; i < 3; i++) {
-		e->wdot[i] = (mom[i] - wh[i]) / in[i];
+		e->wdot[i] = (k->mom[i] - wh[i]) / k->in[i];
 		d[10 + i] = e->wdot[i];
 	}
 	/* Quaternion kinematics qdot = q (x) (0, omega) / 2, plus a gentle pull back to |q| = 1
 	 * (a first-order correction that vanishes on the exact solution). */
 	const double *q = y + 6;
 	double p = om[0], qq = om[1], r = om[2];
-	double lam = 1.0 - (qn * qn);
+	double lam = 1.0 - (k->qn * k->qn);
 	d[6] = 0.5 * (-q[1] * p - q[2] * qq - q[3] * r) + lam * q[0];
 	d[7] = 0.5 * (q[0] * p + q[2] * r - q[3] * qq) + lam * q[1];
 	d[8] = 0.5 * (q[0] * qq - q[1] * r + q[3] * p) + lam * q[2];
 	d[9] = 0.5 * (q[0] * r + q[1] * qq - q[2] * p) + lam * q[3];
 	d[13] = p;
+}
+
+/*
+ * The right-hand side and everything derived from it. The CG sits at x_cg on the axis,
+ * displaced by the mass offset e along body y; a point at x (from the nose) on the axis
+ * is at r = (x_cg - x, -e, 0) from the CG in body axes (x forward).
+ */
+static void evaluate(struct sim *s, double t, const double *y, struct eval *e)
+{
+	struct terms k;
+	memset(&k, 0, sizeof k);
+	s->nrhs++;
+	eval_attitude(y, e, &k);
+	eval_mass(s, t, e, &k);
+	eval_air(s, t, y, e, &k);
+	const double *om = y + 10;
+	eval_thrust(s, om, e, &k);
+	eval_aero(s, e, &k);
+	eval_impulses(s, &k);
+
+	double *d = e->dydt;
+	for (int i = 0; i < 3; i++)
+		d[i] = y[3 + i];
+	if (s->phase != PH_FREE) {
+		eval_rail(s, y, e, &k);
+		return;
+	}
+	double tmp[3];
+	to_ned(e->c, k.f, tmp);
+	for (int i = 0; i < 3; i++) {
+		e->fb[i] = k.f[i];
+		e->acc_ned[i] = tmp[i] / k.m + k.gn[i];
+		d[3 + i] = e->acc_ned[i];
+	}
+	if (k.aero && k.V > 1.0)
+		eval_damping(s, om, e, &k);
+	eval_rotation(y, e, &k);
 }
 
 static int rhs(double t, const double y[], double dydt[], void *params)
@@ -533,7 +631,15 @@ struct run {
 	long next_k;               /* next output grid index */
 	int mach_above;            /* current side of Mach 1 */
 	int lifted;
+	int going_up;              /* the rocket has climbed (apogee can come) */
+	double hmax;               /* longest integrator step */
+	gsl_odeiv2_step *step;
+	gsl_odeiv2_control *ctl;
+	gsl_odeiv2_evolve *evo;
+	double *bp;                /* breakpoints: the right-hand side is smooth between them */
+	size_t nbp;
 };
+
 
 static int add_event(struct run *r, enum imufreq_sim_event_type type, double t, const double *y)
 {
@@ -694,50 +800,48 @@ static int cmp_double(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
-int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_sim_options *o,
-                    struct imufreq_sim_result **out, struct imufreq_error *err)
+/* The integrator, the breakpoints and the result with room for a typical flight. */
+static int run_alloc(struct run *R, struct imufreq_error *err)
 {
-	*out = NULL;
-	int rc = check_options(v, o, err);
-	if (rc)
-		return rc;
-	struct run R;
-	memset(&R, 0, sizeof R);
-	struct sim *s = &R.s;
-	s->v = v;
-	s->o = o;
-	s->tb_before = nextafter(v->burn_time_s, 0.0);
-	rc = gust_init(&s->gust, o, err);
-	if (rc)
-		return rc;
-	gsl_odeiv2_step *step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, NY);
-	gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(o->atol, o->rtol);
-	gsl_odeiv2_evolve *evo = gsl_odeiv2_evolve_alloc(NY);
-	double *bp = malloc((2 * o->n_impulses + 2) * sizeof *bp);
-	R.res = calloc(1, sizeof *R.res);
-	if (!step || !ctl || !evo || !bp || !R.res) {
-		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "simulate: out of memory");
-		goto out;
-	}
-	struct imufreq_sim_result *res = R.res;
+	const struct imufreq_sim_options *o = R->s.o;
+	R->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, NY);
+	R->ctl = gsl_odeiv2_control_y_new(o->atol, o->rtol);
+	R->evo = gsl_odeiv2_evolve_alloc(NY);
+	R->bp = malloc((2 * o->n_impulses + 2) * sizeof *R->bp);
+	R->res = calloc(1, sizeof *R->res);
+	if (!R->step || !R->ctl || !R->evo || !R->bp || !R->res)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "simulate: out of memory");
+	struct imufreq_sim_result *res = R->res;
 	res->mass_offset_m = o->mass_offset_m;
-	{
-		/* Reserve for a typical flight (up to 2 min) so that growth rarely copies. */
-		double est = o->rate_hz * (o->pad_time_s + fmin(o->t_max_s, 120.0)) + 16;
-		R.cap = (size_t)est;
-		res->s = malloc(R.cap * sizeof *res->s);
-		if (!res->s) {
-			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "simulate: out of memory");
-			goto out;
-		}
-	}
-	res->s_ref_m2 = v->s_ref_m2;
-	res->l_ref_m = v->l_ref_m;
+	/* Reserve for a typical flight (up to 2 min) so that growth rarely copies. */
+	double est = o->rate_hz * (o->pad_time_s + fmin(o->t_max_s, 120.0)) + 16;
+	R->cap = (size_t)est;
+	res->s = malloc(R->cap * sizeof *res->s);
+	if (!res->s)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "simulate: out of memory");
+	res->s_ref_m2 = R->s.v->s_ref_m2;
+	res->l_ref_m = R->s.v->l_ref_m;
 	res->max_mach = 0;
 	res->apogee_alt_m = -INFINITY;
+	return IMUFREQ_OK;
+}
 
-	/* Breakpoints: burnout, impulse edges, the end; the right-hand side is smooth
-	 * between them, so each segment restarts the integrator. */
+static void run_release(struct run *R)
+{
+	imufreq_sim_result_free(R->res);
+	gsl_odeiv2_evolve_free(R->evo);
+	gsl_odeiv2_control_free(R->ctl);
+	gsl_odeiv2_step_free(R->step);
+	free(R->bp);
+	gust_free(&R->s.gust);
+}
+
+/* Breakpoints: burnout, impulse edges, the end; each segment restarts the integrator. */
+static void run_breakpoints(struct run *R)
+{
+	const struct imufreq_sim_vehicle *v = R->s.v;
+	const struct imufreq_sim_options *o = R->s.o;
+	double *bp = R->bp;
 	size_t nbp = 0;
 	int nothrust = (o->flags & IMUFREQ_SIM_NO_THRUST) != 0;
 	if (!nothrust && v->burn_time_s > 0 && v->burn_time_s < o->t_max_s)
@@ -750,10 +854,17 @@ int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_si
 	}
 	bp[nbp++] = o->t_max_s;
 	qsort(bp, nbp, sizeof *bp, cmp_double);
+	R->nbp = nbp;
+}
 
-	/* Initial state: on the rail, body x along it, body y horizontal (ZYX yaw = azimuth,
-	 * pitch = elevation, roll 0); or the given free-flight state. */
-	double y[NY] = {0};
+/*
+ * Initial state: on the rail, body x along it, body y horizontal (ZYX yaw = azimuth,
+ * pitch = elevation, roll 0); or the given free-flight state.
+ */
+static int run_initial_state(struct run *R, double *y, struct imufreq_error *err)
+{
+	struct sim *s = &R->s;
+	const struct imufreq_sim_options *o = s->o;
 	double ce = cos(o->elevation_rad), se = sin(o->elevation_rad);
 	s->rail_dir[0] = ce * cos(o->azimuth_rad);
 	s->rail_dir[1] = ce * sin(o->azimuth_rad);
@@ -762,10 +873,8 @@ int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_si
 		double qn = 0;
 		for (int i = 0; i < 4; i++)
 			qn += o->init_quat[i] * o->init_quat[i];
-		if (!(qn > 0)) {
-			rc = imufreq_error_set(err, IMUFREQ_EINVAL, "simulate: initial quaternion is zero");
-			goto out;
-		}
+		if (!(qn > 0))
+			return imufreq_error_set(err, IMUFREQ_EINVAL, "simulate: initial quaternion is zero");
 		for (int i = 0; i < 3; i++) {
 			y[i] = o->init_pos_ned_m[i];
 			y[3 + i] = o->init_vel_ned_mps[i];
@@ -778,169 +887,237 @@ int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_si
 		euler_to_quat(o->azimuth_rad, o->elevation_rad, 0.0, y + 6);
 		s->phase = PH_RAIL;
 	}
-	s->boost = !nothrust && v->burn_time_s > 0;
+	s->boost = !(o->flags & IMUFREQ_SIM_NO_THRUST) && s->v->burn_time_s > 0;
 	s->seg_mid = 0;
+	return IMUFREQ_OK;
+}
 
-	/* The pad: at rest before ignition (grid from -pad_time). */
-	R.next_k = -(long)floor(o->pad_time_s * o->rate_hz + 1e-9);
+/* The pad: at rest before ignition (grid from -pad_time), then the ignition event. */
+static int run_pad(struct run *R, const double *y, struct imufreq_error *err)
+{
+	struct sim *s = &R->s;
+	const struct imufreq_sim_options *o = s->o;
+	R->next_k = -(long)floor(o->pad_time_s * o->rate_hz + 1e-9);
 	if (!(o->flags & IMUFREQ_SIM_FREE_START)) {
 		enum phase keep = s->phase;
 		s->phase = PH_PAD;
 		int boost = s->boost;
 		s->boost = 0;
-		while (R.next_k < 0) {
-			rc = push_sample(&R, (double)R.next_k / o->rate_hz, y, PH_PAD, err);
+		while (R->next_k < 0) {
+			int rc = push_sample(R, (double)R->next_k / o->rate_hz, y, PH_PAD, err);
 			if (rc)
-				goto out;
-			R.next_k++;
+				return rc;
+			R->next_k++;
 		}
 		s->boost = boost;
 		s->phase = keep;
-		add_event(&R, IMUFREQ_SIM_EV_IGNITION, 0.0, y);
+		add_event(R, IMUFREQ_SIM_EV_IGNITION, 0.0, y);
 	} else {
-		R.next_k = 0;
+		R->next_k = 0;
 	}
-	R.lifted = (o->flags & IMUFREQ_SIM_FREE_START) != 0;
+	R->lifted = (o->flags & IMUFREQ_SIM_FREE_START) != 0;
+	return IMUFREQ_OK;
+}
 
-	double t = 0, h = 1e-4;
-	size_t ib = 0;
+/* One accepted step from (t0, y0) to (t, y), with the derivatives at both ends. */
+struct step_ends {
+	double t0, t;
+	const double *y0, *f0, *y, *f1;
+};
+
+/* On the rail: lift-off (an event only) and rail exit (a stop, 2). */
+static int rail_events(struct run *R, const struct step_ends *st, double *tend,
+                       enum imufreq_sim_event_type *stop_ev)
+{
+	if (!R->lifted && dot3(st->y + 3, R->s.rail_dir) > 0) {
+		R->lifted = 1;
+		add_event(R, IMUFREQ_SIM_EV_LIFTOFF, liftoff_time(R, st->t0, st->t, st->y0), st->y0);
+	}
+	if (ev_rail(R, st->y) >= 0) {
+		*tend = locate(R, ev_rail, st->t0, st->y0, st->f0, st->t, st->y, st->f1);
+		*stop_ev = IMUFREQ_SIM_EV_RAIL_EXIT;
+		return 2;
+	}
+	return 0;
+}
+
+/* In free flight: apogee (a stop, or an event with NO_APOGEE_STOP) and ground impact. */
+static int flight_events(struct run *R, const struct step_ends *st, double *tend,
+                         enum imufreq_sim_event_type *stop_ev)
+{
+	const struct imufreq_sim_options *o = R->s.o;
+	const double *y0 = st->y0, *f0 = st->f0, *y = st->y, *f1 = st->f1;
+	double t0 = st->t0, t = st->t;
+	int stop = 0;
+	if (y[5] < 0)
+		R->going_up = 1;
+	if (R->going_up && !(o->flags & IMUFREQ_SIM_NO_APOGEE_STOP) &&
+	    ev_apogee(R, y0) < 0 && ev_apogee(R, y) >= 0) {
+		*tend = locate(R, ev_apogee, t0, y0, f0, t, y, f1);
+		stop = 1;
+		*stop_ev = IMUFREQ_SIM_EV_APOGEE;
+	}
+	if (ev_ground(R, y0) > 0 && ev_ground(R, y) <= 0) {
+		double tg = locate(R, ev_ground, t0, y0, f0, t, y, f1);
+		if (!stop || tg < *tend) {
+			*tend = tg;
+			stop = 1;
+			*stop_ev = IMUFREQ_SIM_EV_GROUND;
+		}
+	}
+	if (R->going_up && ev_apogee(R, y0) < 0 && ev_apogee(R, y) >= 0 &&
+	    (o->flags & IMUFREQ_SIM_NO_APOGEE_STOP)) {
+		double ta = locate(R, ev_apogee, t0, y0, f0, t, y, f1);
+		double ya[NY];
+		hermite(t0, y0, f0, t, y, f1, ta, ya);
+		add_event(R, IMUFREQ_SIM_EV_APOGEE, ta, ya);
+		R->res->apogee_alt_m = o->site_alt_m - ya[2];
+		R->res->apogee_t_s = ta;
+	}
+	return stop;
+}
+
+/* Mach 1 crossed within the step, at or before tend: an event. */
+static void mach_event(struct run *R, const struct step_ends *st, double tend)
+{
+	int above = ev_mach(R, st->y) > 0;
+	if (above == R->mach_above)
+		return;
+	double tmch = locate(R, ev_mach, st->t0, st->y0, st->f0, st->t, st->y, st->f1);
+	if (tmch <= tend) {
+		double ym[NY];
+		hermite(st->t0, st->y0, st->f0, st->t, st->y, st->f1, tmch, ym);
+		add_event(R, above ? IMUFREQ_SIM_EV_MACH1_UP : IMUFREQ_SIM_EV_MACH1_DOWN, tmch, ym);
+		R->mach_above = above;
+	}
+}
+
+/*
+ * Integrate the segment from *t to tseg, emitting samples and events; *done when the
+ * flight stops (apogee, ground) inside it.
+ */
+static int run_segment(struct run *R, double *t, double tseg, double *h, double *y,
+                       int *done, struct imufreq_error *err)
+{
+	struct sim *s = &R->s;
+	const struct imufreq_sim_options *o = s->o;
 	double y0[NY], f0[NY], f1[NY];
 	gsl_odeiv2_system sys = {rhs, NULL, NY, s};
+	while (*t < tseg && !*done) {
+		double t0 = *t;
+		memcpy(y0, y, sizeof y0);
+		if (*h > R->hmax)
+			*h = R->hmax;
+		double tgoal = tseg;
+		if (o->flags & IMUFREQ_SIM_EXACT_OUTPUT) {
+			double tk = (double)R->next_k / o->rate_hz;
+			if (tk < tgoal && tk > *t)
+				tgoal = tk;
+		}
+		int st = gsl_odeiv2_evolve_apply(R->evo, R->ctl, R->step, &sys, t, tgoal, h, y);
+		if (st != GSL_SUCCESS)
+			return imufreq_error_set(err, IMUFREQ_ENUMERIC,
+			                         "simulate: integrator failed at t = %.6f s: %s", t0,
+			                         gsl_strerror(st));
+		R->res->steps++;
+		int rc;
+		memcpy(f0, R->evo->dydt_in, sizeof f0);
+		memcpy(f1, R->evo->dydt_out, sizeof f1);
+		struct step_ends ends = {t0, *t, y0, f0, y, f1};
+		double tend = *t;
+		enum imufreq_sim_event_type stop_ev = IMUFREQ_SIM_EV_APOGEE;
+		int stop = s->phase == PH_RAIL ? rail_events(R, &ends, &tend, &stop_ev)
+		                               : flight_events(R, &ends, &tend, &stop_ev);
+		mach_event(R, &ends, tend);
+		rc = emit(R, t0, y0, f0, *t, y, f1, tend, s->phase, err);
+		if (rc)
+			return rc;
+		if (!stop)
+			continue;
+		double ye[NY];
+		hermite(t0, y0, f0, *t, y, f1, tend, ye);
+		memcpy(y, ye, sizeof ye);
+		*t = tend;
+		add_event(R, stop_ev, *t, y);
+		if (stop == 2) {
+			/* Rail exit: free flight from here (no tip-off: attitude and rates as on
+			 * the rail). */
+			R->res->rail_exit_speed_mps = sqrt(dot3(y + 3, y + 3));
+			s->phase = PH_FREE;
+			R->lifted = 1;
+			gsl_odeiv2_evolve_reset(R->evo);
+			gsl_odeiv2_step_reset(R->step);
+			continue;
+		}
+		if (stop_ev == IMUFREQ_SIM_EV_APOGEE) {
+			R->res->apogee_alt_m = o->site_alt_m - y[2];
+			R->res->apogee_t_s = *t;
+		}
+		*done = 1;
+	}
+	return IMUFREQ_OK;
+}
+
+/* End of a segment: report what begins or ends here; *done at the time limit. */
+static void segment_end_events(struct run *R, double t, const double *y, int *done)
+{
+	const struct imufreq_sim_options *o = R->s.o;
+	for (size_t k = 0; k < o->n_impulses; k++) {
+		if (o->impulses[k].t_s == t)
+			add_event(R, IMUFREQ_SIM_EV_IMPULSE_START, t, y);
+		if (o->impulses[k].t_s + o->impulses[k].dur_s == t)
+			add_event(R, IMUFREQ_SIM_EV_IMPULSE_END, t, y);
+	}
+	if (!(o->flags & IMUFREQ_SIM_NO_THRUST) && t == R->s.v->burn_time_s)
+		add_event(R, IMUFREQ_SIM_EV_BURNOUT, t, y);
+	if (t >= o->t_max_s) {
+		add_event(R, IMUFREQ_SIM_EV_TIME_LIMIT, t, y);
+		*done = 1;
+	}
+}
+
+/* From t = 0 to the stop: segment by segment between the breakpoints. */
+static int run_flight(struct run *R, double *y, struct imufreq_error *err)
+{
+	struct sim *s = &R->s;
+	const struct imufreq_sim_vehicle *v = s->v;
+	const struct imufreq_sim_options *o = s->o;
+	int nothrust = (o->flags & IMUFREQ_SIM_NO_THRUST) != 0;
+	double t = 0, h = 1e-4;
+	size_t ib = 0;
 	int done = 0;
-	R.mach_above = ev_mach(&R, y) > 0;
+	R->mach_above = ev_mach(R, y) > 0;
 	/* Longest step: with Hermite output the interpolation error grows as (omega h)^4;
 	 * 20 ms keeps it near 1e-4 of the oscillation at the paper rocket's 48 rad/s. */
-	const double hmax = (o->flags & IMUFREQ_SIM_EXACT_OUTPUT) ? 0.25 : 0.02;
-	int going_up = 0;
+	R->hmax = (o->flags & IMUFREQ_SIM_EXACT_OUTPUT) ? 0.25 : 0.02;
+	R->going_up = 0;
 	/* Emit the sample at t = 0. */
-	rc = emit(&R, 0, y, y, 0, y, y, 0, s->phase, err);
+	int rc = emit(R, 0, y, y, 0, y, y, 0, s->phase, err);
 	if (rc)
-		goto out;
+		return rc;
 	while (!done) {
-		while (ib < nbp && bp[ib] <= t)
+		while (ib < R->nbp && R->bp[ib] <= t)
 			ib++;
-		double tseg = ib < nbp ? bp[ib] : o->t_max_s;
+		double tseg = ib < R->nbp ? R->bp[ib] : o->t_max_s;
 		s->boost = !nothrust && t < v->burn_time_s;
 		s->seg_mid = 0.5 * (t + tseg);
-		gsl_odeiv2_evolve_reset(evo);
-		gsl_odeiv2_step_reset(step);
+		gsl_odeiv2_evolve_reset(R->evo);
+		gsl_odeiv2_step_reset(R->step);
 		if (h > tseg - t)
 			h = tseg - t;
-		while (t < tseg && !done) {
-			double t0 = t;
-			memcpy(y0, y, sizeof y0);
-			if (h > hmax)
-				h = hmax;
-			double tgoal = tseg;
-			if (o->flags & IMUFREQ_SIM_EXACT_OUTPUT) {
-				double tk = (double)R.next_k / o->rate_hz;
-				if (tk < tgoal && tk > t)
-					tgoal = tk;
-			}
-			int st = gsl_odeiv2_evolve_apply(evo, ctl, step, &sys, &t, tgoal, &h, y);
-			if (st != GSL_SUCCESS) {
-				rc = imufreq_error_set(err, IMUFREQ_ENUMERIC,
-				                       "simulate: integrator failed at t = %.6f s: %s",
-				                       t0, gsl_strerror(st));
-				goto out;
-			}
-			res->steps++;
-			memcpy(f0, evo->dydt_in, sizeof f0);
-			memcpy(f1, evo->dydt_out, sizeof f1);
-			double tend = t;
-			int stop = 0;
-			enum imufreq_sim_event_type stop_ev = IMUFREQ_SIM_EV_APOGEE;
-			if (s->phase == PH_RAIL) {
-				if (!R.lifted && dot3(y + 3, s->rail_dir) > 0) {
-					R.lifted = 1;
-					add_event(&R, IMUFREQ_SIM_EV_LIFTOFF, liftoff_time(&R, t0, t, y0), y0);
-				}
-				if (ev_rail(&R, y) >= 0) {
-					tend = locate(&R, ev_rail, t0, y0, f0, t, y, f1);
-					stop = 2;
-					stop_ev = IMUFREQ_SIM_EV_RAIL_EXIT;
-				}
-			} else {
-				if (y[5] < 0)
-					going_up = 1;
-				if (going_up && !(o->flags & IMUFREQ_SIM_NO_APOGEE_STOP) &&
-				    ev_apogee(&R, y0) < 0 && ev_apogee(&R, y) >= 0) {
-					tend = locate(&R, ev_apogee, t0, y0, f0, t, y, f1);
-					stop = 1;
-					stop_ev = IMUFREQ_SIM_EV_APOGEE;
-				}
-				if (ev_ground(&R, y0) > 0 && ev_ground(&R, y) <= 0) {
-					double tg = locate(&R, ev_ground, t0, y0, f0, t, y, f1);
-					if (!stop || tg < tend) {
-						tend = tg;
-						stop = 1;
-						stop_ev = IMUFREQ_SIM_EV_GROUND;
-					}
-				}
-				if (going_up && ev_apogee(&R, y0) < 0 && ev_apogee(&R, y) >= 0 &&
-				    (o->flags & IMUFREQ_SIM_NO_APOGEE_STOP)) {
-					double ta = locate(&R, ev_apogee, t0, y0, f0, t, y, f1);
-					double ya[NY];
-					hermite(t0, y0, f0, t, y, f1, ta, ya);
-					add_event(&R, IMUFREQ_SIM_EV_APOGEE, ta, ya);
-					res->apogee_alt_m = o->site_alt_m - ya[2];
-					res->apogee_t_s = ta;
-				}
-			}
-			int above = ev_mach(&R, y) > 0;
-			if (above != R.mach_above) {
-				double tmch = locate(&R, ev_mach, t0, y0, f0, t, y, f1);
-				if (tmch <= tend) {
-					double ym[NY];
-					hermite(t0, y0, f0, t, y, f1, tmch, ym);
-					add_event(&R, above ? IMUFREQ_SIM_EV_MACH1_UP : IMUFREQ_SIM_EV_MACH1_DOWN,
-					          tmch, ym);
-					R.mach_above = above;
-				}
-			}
-			rc = emit(&R, t0, y0, f0, t, y, f1, tend, s->phase, err);
-			if (rc)
-				goto out;
-			if (stop) {
-				double ye[NY];
-				hermite(t0, y0, f0, t, y, f1, tend, ye);
-				memcpy(y, ye, sizeof ye);
-				t = tend;
-				add_event(&R, stop_ev, t, y);
-				if (stop == 2) {
-					/* Rail exit: free flight from here (no tip-off: attitude and
-					 * rates as on the rail). */
-					res->rail_exit_speed_mps = sqrt(dot3(y + 3, y + 3));
-					s->phase = PH_FREE;
-					R.lifted = 1;
-					gsl_odeiv2_evolve_reset(evo);
-					gsl_odeiv2_step_reset(step);
-					continue;
-				}
-				if (stop_ev == IMUFREQ_SIM_EV_APOGEE) {
-					res->apogee_alt_m = o->site_alt_m - y[2];
-					res->apogee_t_s = t;
-				}
-				done = 1;
-			}
-		}
+		if ((rc = run_segment(R, &t, tseg, &h, y, &done, err)))
+			return rc;
 		if (done)
 			break;
-		/* End of a segment: report what begins or ends here. */
-		for (size_t k = 0; k < o->n_impulses; k++) {
-			if (o->impulses[k].t_s == t)
-				add_event(&R, IMUFREQ_SIM_EV_IMPULSE_START, t, y);
-			if (o->impulses[k].t_s + o->impulses[k].dur_s == t)
-				add_event(&R, IMUFREQ_SIM_EV_IMPULSE_END, t, y);
-		}
-		if (!nothrust && t == v->burn_time_s)
-			add_event(&R, IMUFREQ_SIM_EV_BURNOUT, t, y);
-		if (t >= o->t_max_s) {
-			add_event(&R, IMUFREQ_SIM_EV_TIME_LIMIT, t, y);
-			done = 1;
-		}
+		segment_end_events(R, t, y, &done);
 	}
-	/* Quaternions renormalised in the samples; max Mach from the samples. */
+	return IMUFREQ_OK;
+}
+
+/* Max Mach from the samples; the apogee from them when the flight did not stop there. */
+static void run_summary(struct run *R)
+{
+	struct imufreq_sim_result *res = R->res;
 	for (size_t i = 0; i < res->n; i++)
 		if (res->s[i].mach > res->max_mach) {
 			res->max_mach = res->s[i].mach;
@@ -953,18 +1130,35 @@ int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_si
 				res->apogee_t_s = res->s[i].t_s;
 			}
 	}
-	res->rhs_evals = s->nrhs;
-	res->failed_steps = evo->failed_steps;
-	*out = res;
-	res = NULL;
-	R.res = NULL;
-	rc = IMUFREQ_OK;
-out:
-	imufreq_sim_result_free(R.res);
-	gsl_odeiv2_evolve_free(evo);
-	gsl_odeiv2_control_free(ctl);
-	gsl_odeiv2_step_free(step);
-	free(bp);
-	gust_free(&s->gust);
+	res->rhs_evals = R->s.nrhs;
+	res->failed_steps = R->evo->failed_steps;
+}
+
+int imufreq_sim_run(const struct imufreq_sim_vehicle *v, const struct imufreq_sim_options *o,
+                    struct imufreq_sim_result **out, struct imufreq_error *err)
+{
+	*out = NULL;
+	int rc = check_options(v, o, err);
+	if (rc)
+		return rc;
+	struct run R;
+	memset(&R, 0, sizeof R);
+	R.s.v = v;
+	R.s.o = o;
+	R.s.tb_before = nextafter(v->burn_time_s, 0.0);
+	rc = gust_init(&R.s.gust, o, err);
+	if (rc)
+		return rc;
+	double y[NY] = {0};
+	if (!(rc = run_alloc(&R, err))) {
+		run_breakpoints(&R);
+		if (!(rc = run_initial_state(&R, y, err)) && !(rc = run_pad(&R, y, err)) &&
+		    !(rc = run_flight(&R, y, err))) {
+			run_summary(&R);
+			*out = R.res;
+			R.res = NULL;
+		}
+	}
+	run_release(&R);
 	return rc;
 }
