@@ -14,6 +14,22 @@ run() { # expected-status pattern description command...
 	grep -q -- "$pat" "$T/stderr"; ok $? "  ... $(head -1 "$T/stderr" | cut -c1-120)"
 }
 
+# -- item 2: a divergent flight (cm_q of +1e6 pumps the pitch rate up without bound) ends
+# with a clear error within seconds, not after minutes of ever shorter steps. timeout
+# turns a hang into exit 124.
+python3 - "$S/paper-rocket.json" "$T/diverge.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+r["aero"]["cm_q"] = [[0, 1e6]]
+json.dump(r, open(sys.argv[2], "w"))
+PY
+TIMEOUT=60
+[ "${IMUFREQ_VALGRIND:-0}" = 1 ] && TIMEOUT=1200
+run 1 'the flight diverges or is too stiff to integrate: at t = 0.3' \
+	"simulate a divergent flight (aero.cm_q +1e6)" \
+	timeout $TIMEOUT "$IMUFREQ" simulate "$T/diverge.json" -o "$T/d.csv" --rate 100
+[ ! -e "$T/d.csv" ]; ok $? "  ... and writes no log"
+
 # -- item 7: the CSV column limit is 10000 fields, as documented (it was 8192).
 python3 - "$T" <<'PY'
 import sys

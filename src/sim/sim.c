@@ -640,6 +640,18 @@ struct run {
 	size_t nbp;
 };
 
+/*
+ * A divergent or stiff flight makes the integrator shrink its step without end (aero.cm_q
+ * of +1e6: pitch rate 1e8 rad/s after 0.3 s, steps of 1e-8 s, minutes of computing).
+ * The run stops with an error when the error control cuts a step below SIM_MIN_STEP_S,
+ * or when the steps taken by flight time t pass SIM_STEP_BUDGET_BASE + SIM_STEPS_PER_S t.
+ * A sound flight takes one step per 20 ms at most (hmax), 50 per second: the paper
+ * rocket's 40 s to apogee take 2000 steps. The budget is 100 times that rate, and the
+ * divergent example above stops after about a second of computing.
+ */
+#define SIM_MIN_STEP_S 1e-9
+#define SIM_STEP_BUDGET_BASE 100000.0
+#define SIM_STEPS_PER_S 5000.0
 
 static int add_event(struct run *r, enum imufreq_sim_event_type type, double t, const double *y)
 {
@@ -993,6 +1005,32 @@ static void mach_event(struct run *R, const struct step_ends *st, double tend)
 }
 
 /*
+ * The step failed, the error control cut it below the shortest step (h_next < h_tried on
+ * a step that did not end at tgoal: a step only shortened to reach a breakpoint or a
+ * sample does not count), or the step budget is spent.
+ */
+static int step_check(const struct run *R, int st, double t0, double h_tried, double tgoal,
+                      double t, double h_next, const double *y, struct imufreq_error *err)
+{
+	if (st != GSL_SUCCESS)
+		return imufreq_error_set(err, IMUFREQ_ENUMERIC,
+		                         "simulate: integrator failed at t = %.6f s: %s", t0,
+		                         gsl_strerror(st));
+	double taken = (double)R->res->steps + (double)R->evo->failed_steps;
+	double budget = SIM_STEP_BUDGET_BASE + SIM_STEPS_PER_S * fmax(t, 0.0);
+	int tiny = h_next < SIM_MIN_STEP_S && h_next < h_tried && t < tgoal;
+	if (!tiny && taken <= budget)
+		return IMUFREQ_OK;
+	return imufreq_error_set(err, IMUFREQ_ENUMERIC,
+	                         "simulate: the flight diverges or is too stiff to integrate: at "
+	                         "t = %.6f s the step is %.3g s after %.0f steps (at most %.0f by "
+	                         "then, none below %g s); rotation rate %.3g rad/s, speed %.3g "
+	                         "m/s: check the aerodynamic tables (cm_q, cm_alphadot, x_cp_m) "
+	                         "and the mass properties", t, h_next, taken, budget,
+	                         SIM_MIN_STEP_S, sqrt(dot3(y + 10, y + 10)), sqrt(dot3(y + 3, y + 3)));
+}
+
+/*
  * Integrate the segment from *t to tseg, emitting samples and events; *done when the
  * flight stops (apogee, ground) inside it.
  */
@@ -1014,13 +1052,13 @@ static int run_segment(struct run *R, double *t, double tseg, double *h, double 
 			if (tk < tgoal && tk > *t)
 				tgoal = tk;
 		}
+		double h_tried = *h;
 		int st = gsl_odeiv2_evolve_apply(R->evo, R->ctl, R->step, &sys, t, tgoal, h, y);
-		if (st != GSL_SUCCESS)
-			return imufreq_error_set(err, IMUFREQ_ENUMERIC,
-			                         "simulate: integrator failed at t = %.6f s: %s", t0,
-			                         gsl_strerror(st));
-		R->res->steps++;
-		int rc;
+		if (st == GSL_SUCCESS)
+			R->res->steps++;
+		int rc = step_check(R, st, t0, h_tried, tgoal, *t, *h, y, err);
+		if (rc)
+			return rc;
 		memcpy(f0, R->evo->dydt_in, sizeof f0);
 		memcpy(f1, R->evo->dydt_out, sizeof f1);
 		struct step_ends ends = {t0, *t, y0, f0, y, f1};
