@@ -4,6 +4,8 @@
 # generated in $T.
 . "$IMUFREQ_SRC/tests/tap.sh"
 S="$IMUFREQ_SRC/samples"
+R="$S/paper-rocket.json"
+FLIGHT="$S/paper-flight.csv"
 
 run() { # expected-status pattern description command...
 	want=$1 pat=$2 what=$3
@@ -29,6 +31,64 @@ run 1 'the flight diverges or is too stiff to integrate: at t = 0.3' \
 	"simulate a divergent flight (aero.cm_q +1e6)" \
 	timeout $TIMEOUT "$IMUFREQ" simulate "$T/diverge.json" -o "$T/d.csv" --rate 100
 [ ! -e "$T/d.csv" ]; ok $? "  ... and writes no log"
+
+# -- item 8: physical ranges, checked where the values enter, naming the JSON path or
+# file:line. Each of these was exit 0 with garbage.
+python3 - "$S/paper-rocket.json" "$T" <<'PY'
+import json, sys
+src, d = sys.argv[1], sys.argv[2]
+def variant(name, edit):
+    r = json.load(open(src))
+    edit(r)
+    json.dump(r, open("%s/%s.json" % (d, name), "w"))
+variant("thrust", lambda r: r["motor"].update(thrust_n=1e300))
+variant("mass", lambda r: (r["mass"]["liftoff"].update(mass_kg=1e-300),
+                           r["mass"]["burnout"].update(mass_kg=1e-301)))
+variant("xcg", lambda r: r["mass"]["burnout"].update(x_cg_m=-1e300))
+def eng(r):
+    r["motor"].pop("thrust_n"); r["motor"].pop("burn_time_s")
+    r["motor"]["thrust_curve"] = "huge.eng"
+variant("eng", eng)
+open(d + "/huge.eng", "w").write("M1 75 500 0 16.7 27.3 Test\n0.1 1e300\n4.0 0\n")
+json.dump({"preset": "mems-16g", "accel": {"noise_density_mps2_rthz": 1e300}},
+          open(d + "/noisy.json", "w"))
+json.dump({"gyro": {"bias_dps": [0, 0, -1e300]}}, open(d + "/bias.json", "w"))
+PY
+run 1 'thrust.json: motor.thrust_n: 1e+300 N is not physical' "rocket file: thrust_n 1e300" \
+	"$IMUFREQ" simulate "$T/thrust.json" -o "$T/x.csv" --rate 100
+run 1 'mass.json: mass.liftoff.mass_kg: 1e-300 kg is not physical' "rocket file: mass_kg 1e-300" \
+	"$IMUFREQ" simulate "$T/mass.json" -o "$T/x.csv" --rate 100
+run 1 'xcg.json: mass.burnout.x_cg_m: -1e+300 m is not physical' "rocket file: x_cg_m -1e300" \
+	"$IMUFREQ" theory "$T/xcg.json"
+run 1 'eng.json: motor (thrust): .* N is not physical' "rocket file: a .eng point of 1e300 N" \
+	"$IMUFREQ" theory "$T/eng.json"
+run 1 'noisy.json: accel.noise_density_mps2_rthz: 1e+300 is not physical' \
+	"sensor file: noise 1e300" "$IMUFREQ" simulate "$R" --sensor "$T/noisy.json" -o "$T/x.csv" --rate 100
+run 1 'bias.json: gyro.bias_dps\[2\]: -1e+300 is not physical' "sensor file: bias -1e300" \
+	"$IMUFREQ" simulate "$R" --sensor "$T/bias.json" -o "$T/x.csv" --rate 100
+[ ! -e "$T/x.csv" ]; ok $? "  ... no log written"
+"$IMUFREQ" theory "$R" --save-trajectory "$T/traj.csv" >/dev/null 2>&1
+ok $? "a trajectory to spoil"
+# Row 3 of the data (file line 10 after 6 event lines and the header): one column at a
+# time made negative, each refused with file:line and the column.
+for col in mach qbar_pa rho_kgm3 v_mps mass_kg; do
+	python3 - "$T/traj.csv" "$T/bad-$col.csv" "$col" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+h = next(i for i, l in enumerate(lines) if not l.startswith("#"))
+cols = lines[h].split(",")
+row = lines[h + 3].split(",")
+j = cols.index(sys.argv[3])
+row[j] = "-5"
+lines[h + 3] = ",".join(row)
+open(sys.argv[2], "w").write("\n".join(lines))
+print(h + 4)  # the 1-based line number of that row
+PY
+	line=$(python3 -c "import sys; l=open(sys.argv[1]).read().split('\n'); print(next(i for i,x in enumerate(l) if not x.startswith('#')) + 4)" "$T/traj.csv")
+	run 1 "bad-$col.csv:$line: ${col}.* -5.* is not physical" "trajectory: $col -5" \
+		"$IMUFREQ" theory "$R" -t "$T/bad-$col.csv" -o "$T/th.json"
+done
+[ ! -e "$T/th.json" ]; ok $? "  ... no report written"
 
 # -- item 7: the CSV column limit is 10000 fields, as documented (it was 8192).
 python3 - "$T" <<'PY'
@@ -70,8 +130,6 @@ run 2 "'1e999' is not a number" "--burnout 1e999 refused" \
 
 # -- item 5: the outputs of one run appear together or not at all. --angles to a full
 # disk fails the run after the report is written: the old report stays.
-FLIGHT="$S/paper-flight.csv"
-R="$S/paper-rocket.json"
 if [ -w /dev/full ]; then
 	printf 'old report\n' >"$T/r.json"
 	run 1 'cannot write' "analyze -o r.json --angles /dev/full" \

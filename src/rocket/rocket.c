@@ -22,6 +22,7 @@
 #include "rocket_internal.h"
 #include "readall.h"
 #include "json_internal.h"
+#include "rocket_check.h"
 
 #define ROCKET_MAX_BYTES (16u << 20)
 #define ROCKET_MAX_TABLE 100000
@@ -769,7 +770,8 @@ int imufreq_rocket_parse(struct imufreq_rocket **out, const char *text, size_t l
 	if ((s = cJSON_GetObjectItemCaseSensitive(root, "geometry")) &&
 	    (st = rocket_geometry_hook(r, s, c.name, err)))
 		goto done;
-	if ((st = check_consistency(r, &c)))
+	if ((st = rocket_check_json(root, c.name, err)) || (st = check_consistency(r, &c)) ||
+	    (st = rocket_check_ranges(r, c.name, err)))
 		goto done;
 	*out = r;
 	r = NULL;

@@ -116,7 +116,23 @@ int imufreq_sensor_preset(struct imufreq_sensor_model *m, const char *name,
 
 /* ---- sensor JSON ---- */
 
-static int get_num(const cJSON *j, const char *path, double *out, int positive,
+/*
+ * Physical bounds of a sensor file's values, in the file's units: far beyond any real
+ * sensor and still finite, so that a noise of 1e300 is refused where it enters rather
+ * than filling the log with inf (issue 19). Noise densities up to 10 m/s^2/sqrt(Hz)
+ * (1 g/sqrt(Hz); MEMS parts are 1e-3) and 100 deg/s/sqrt(Hz); biases and ranges up to
+ * 1e5 m/s^2 (10,000 g) and 1e5 deg/s; scale factor errors and misalignments of at most 1
+ * (100 %, 1 rad); barometer noise and resolution up to 1e5 Pa (one atmosphere).
+ */
+#define ACCEL_NOISE_MAX 10.0
+#define GYRO_NOISE_MAX 100.0
+#define ACCEL_MAX_MPS2 1e5
+#define GYRO_MAX_DPS 1e5
+#define FRACTION_MAX 1.0
+#define BARO_MAX_PA 1e5
+#define MOUNT_MAX_DEG 360.0
+
+static int get_num(const cJSON *j, const char *path, double *out, int positive, double max,
                    struct imufreq_error *err)
 {
 	if (!cJSON_IsNumber(j) || !isfinite(j->valuedouble))
@@ -124,17 +140,20 @@ static int get_num(const cJSON *j, const char *path, double *out, int positive,
 	if (positive && j->valuedouble < 0)
 		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: %g must not be negative", path,
 		                         j->valuedouble);
+	if (!(fabs(j->valuedouble) <= max))
+		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: %g is not physical (at most %g "
+		                         "in magnitude)", path, j->valuedouble, max);
 	*out = j->valuedouble;
 	return IMUFREQ_OK;
 }
 
-/* A number (the same on every element) or an array of exactly n numbers. */
+/* A number (the same on every element) or an array of exactly n numbers, |v| <= max. */
 static int get_vec(const cJSON *j, const char *path, double *out, int n, double scale,
-                   struct imufreq_error *err)
+                   double max, struct imufreq_error *err)
 {
 	if (cJSON_IsNumber(j)) {
 		double v = 0;
-		int rc = get_num(j, path, &v, 0, err);
+		int rc = get_num(j, path, &v, 0, max, err);
 		if (rc)
 			return rc;
 		for (int i = 0; i < n; i++)
@@ -148,7 +167,7 @@ static int get_vec(const cJSON *j, const char *path, double *out, int n, double 
 		char p[160];
 		snprintf(p, sizeof p, "%s[%d]", path, i);
 		double v = 0;
-		int rc = get_num(cJSON_GetArrayItem(j, i), p, &v, 0, err);
+		int rc = get_num(cJSON_GetArrayItem(j, i), p, &v, 0, max, err);
 		if (rc)
 			return rc;
 		out[i] = v * scale;
@@ -162,6 +181,8 @@ static int parse_triad(const cJSON *obj, const char *sect, int gyro,
 	if (!cJSON_IsObject(obj))
 		return imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: expected an object", sect);
 	const double k = gyro ? DEG : 1.0;
+	const double noise_max = gyro ? GYRO_NOISE_MAX : ACCEL_NOISE_MAX;
+	const double max = gyro ? GYRO_MAX_DPS : ACCEL_MAX_MPS2;
 	const char *u = gyro ? "dps" : "mps2";
 	char kn[64], kb[64], ks[64], kr[64], kq[64];
 	snprintf(kn, sizeof kn, "noise_density_%s_rthz", u);
@@ -177,24 +198,24 @@ static int parse_triad(const cJSON *obj, const char *sect, int gyro,
 		double v = 0;
 		const char *key = it->string ? it->string : "";
 		if (strcmp(key, kn) == 0) {
-			rc = get_num(it, path, &v, 1, err);
+			rc = get_num(it, path, &v, 1, noise_max, err);
 			t->noise_density = v * k;
 		} else if (strcmp(key, kb) == 0) {
-			rc = get_vec(it, path, t->bias, 3, k, err);
+			rc = get_vec(it, path, t->bias, 3, k, max, err);
 		} else if (strcmp(key, ks) == 0) {
-			rc = get_num(it, path, &v, 1, err);
+			rc = get_num(it, path, &v, 1, max, err);
 			t->bias_sigma = v * k;
 		} else if (strcmp(key, "scale_factor") == 0) {
-			rc = get_vec(it, path, t->scale_factor, 3, 1.0, err);
+			rc = get_vec(it, path, t->scale_factor, 3, 1.0, FRACTION_MAX, err);
 		} else if (strcmp(key, "misalignment_rad") == 0) {
-			rc = get_vec(it, path, t->misalignment, 6, 1.0, err);
+			rc = get_vec(it, path, t->misalignment, 6, 1.0, FRACTION_MAX, err);
 		} else if (strcmp(key, kr) == 0) {
-			rc = get_num(it, path, &v, 1, err);
+			rc = get_num(it, path, &v, 1, max, err);
 			if (!rc && !(v > 0))
 				rc = imufreq_error_set(err, IMUFREQ_EFORMAT, "%s: must be > 0", path);
 			t->range = v * k;
 		} else if (strcmp(key, kq) == 0) {
-			rc = get_num(it, path, &v, 1, err);
+			rc = get_num(it, path, &v, 1, max, err);
 			t->resolution = v * k;
 		} else {
 			rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
@@ -268,9 +289,9 @@ int imufreq_sensor_parse(struct imufreq_sensor_model *m, const char *text, size_
 				char path[96];
 				snprintf(path, sizeof path, "baro.%s", bk);
 				if (strcmp(bk, "noise_pa") == 0)
-					rc = get_num(b, path, &m->baro_noise_pa, 1, err);
+					rc = get_num(b, path, &m->baro_noise_pa, 1, BARO_MAX_PA, err);
 				else if (strcmp(bk, "resolution_pa") == 0)
-					rc = get_num(b, path, &m->baro_resolution_pa, 1, err);
+					rc = get_num(b, path, &m->baro_resolution_pa, 1, BARO_MAX_PA, err);
 				else
 					rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
 					                       "%s: unknown key (known: noise_pa, resolution_pa)", path);
@@ -282,7 +303,7 @@ int imufreq_sensor_parse(struct imufreq_sensor_model *m, const char *text, size_
 				rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
 				                       "mount_deg: expected [roll, pitch, yaw]");
 			else
-				rc = get_vec(it, "mount_deg", m->mount_deg, 3, 1.0, err);
+				rc = get_vec(it, "mount_deg", m->mount_deg, 3, 1.0, MOUNT_MAX_DEG, err);
 		} else {
 			rc = imufreq_error_set(err, IMUFREQ_EFORMAT,
 			                       "%s: unknown key (known: preset, name, accel, gyro, "

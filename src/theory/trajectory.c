@@ -16,6 +16,7 @@
 #include "imufreq/atmosphere.h"
 #include "imufreq/trajectory.h"
 #include "readall.h"
+#include "trajectory_check.h"
 
 /* Read cap: /dev/zero or a runaway FIFO ends with an error, and memory stays bounded
  * (the parse needs about 16 bytes per input byte at worst: line table plus columns).
@@ -838,6 +839,8 @@ int imufreq_trajectory_parse(struct imufreq_trajectory **out, const char *text, 
 			if (isfinite(a) && a > 0)
 				t->s_ref_m2 = a;
 		}
+		if ((st = trajectory_check_row(t, r, c.name, l->no, err)))
+			goto done;
 		r++;
 	}
 	/* OpenRocket: airspeed from Mach and speed of sound (Total velocity is over ground). */
