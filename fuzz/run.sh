@@ -11,6 +11,11 @@
 # FUZZ_RUNS=N stops a target early once it has made N executions (libFuzzer -runs=N), so
 # FUZZ_RUNS=10000000 fuzz/run.sh build-fuzz 3600 gives "10 million or an hour".
 #
+# The table is also written, with the commit, its date and the settings, to
+# fuzz/CAMPAIGN.md of the source tree (FUZZ_CAMPAIGN=FILE elsewhere, FUZZ_CAMPAIGN=- not
+# at all): commit that file after each campaign, so that the repository says what was
+# fuzzed, for how long, and what was found.
+#
 # Seeds come from fuzz/corpus/<target>/ (copied, never modified) and, for the csv target,
 # the first 64 KiB of each real CSV log under $IMUFREQ_SHARED/flights when present (kept
 # in the work directory only: real logs never go into the repository). New corpus inputs
@@ -30,10 +35,18 @@ SHARED=${IMUFREQ_SHARED:-$SRC/../shared}
 if [ $# -eq 0 ]; then
 	set -- $(ls "$B"/fuzz/ | sed -n 's/^fuzz_\([a-z_]*\)$/\1/p')
 fi
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
+# quarantine_size_mb=16: AddressSanitizer keeps freed memory out of reuse for a while (256
+# MB by default under libFuzzer), so every allocation of every run lands on fresh pages;
+# on this VM a page fault costs about 11 us and the CSV target ran at 2,000 executions/s
+# instead of 4,500 (same seed, 20 s). 16 MB still holds the blocks of many runs.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1:quarantine_size_mb=16}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 runs=
 [ -n "${FUZZ_RUNS:-}" ] && runs="-runs=$FUZZ_RUNS"
+CAMPAIGN=${FUZZ_CAMPAIGN:-$SRC/fuzz/CAMPAIGN.md}
+ROWS="$W/campaign-rows.md"
+mkdir -p "$W"
+: >"$ROWS"
 printf '%-14s %11s %7s %6s %6s %7s %7s %8s\n' target executions time_s cov ft corpus rss_mb crashes
 total_crashes=0
 for t in "$@"; do
@@ -71,9 +84,33 @@ for t in "$@"; do
 	total_crashes=$((total_crashes + crashes))
 	printf '%-14s %11s %7s %6s %6s %7s %7s %8s\n' "$t" "${execs:-?}" "$secs" "${cov:-?}" \
 		"${ft:-?}" "$ncorpus" "${rss:-?}" "$crashes"
+	rate=?
+	[ -n "${execs:-}" ] && [ "$secs" -gt 0 ] && rate=$((execs / secs))
+	printf '| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n' "$t" "${execs:-?}" "$secs" \
+		"$rate" "${cov:-?}" "${ft:-?}" "$ncorpus" "${rss:-?}" "$crashes" >>"$ROWS"
 	[ "$status" -eq 72 ] && echo "    $t: interrupted (SIGINT)"
 	[ "$status" -ne 0 ] && [ "$status" -ne 72 ] && echo "    $t: fuzzer exit status $status, see $log"
 	[ -n "$found" ] && printf '%s\n' "$found" | sed 's/^/    /'
 done
 echo "log and artifacts in $W"
+if [ "$CAMPAIGN" != - ]; then
+	commit=$(git -C "$SRC" rev-parse HEAD 2>/dev/null || echo unknown)
+	git -C "$SRC" diff --quiet HEAD 2>/dev/null || commit="$commit (with uncommitted changes)"
+	{
+		echo "# Fuzz campaign"
+		echo
+		echo "Written by fuzz/run.sh; commit this file after each campaign."
+		echo
+		echo "- commit: $commit"
+		echo "- date: $(date -u '+%Y-%m-%d %H:%M UTC')"
+		echo "- limits: ${S} s per target${FUZZ_RUNS:+, at most $FUZZ_RUNS executions}; -max_len=65536, -timeout=10, -rss_limit_mb=2048"
+		echo "- compiler: $(sed -n 's/^C compiler for the host machine: //p' "$B/meson-logs/meson-log.txt" 2>/dev/null | head -1)"
+		echo "- sanitizers: ASAN_OPTIONS=$ASAN_OPTIONS UBSAN_OPTIONS=$UBSAN_OPTIONS"
+		echo "- crashes in total: $total_crashes"
+		echo
+		echo "| target | executions | time_s | exec/s | cov | ft | corpus | rss_mb | crashes |"
+		echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+		cat "$ROWS"
+	} >"$CAMPAIGN" && echo "campaign table written to $CAMPAIGN"
+fi
 [ "$total_crashes" -eq 0 ]

@@ -112,7 +112,8 @@ cli_tests += [
 ]
 
 # -- hostile
-cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh', 'cli_hostile.sh']
+cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh', 'cli_hostile.sh',
+  'fuzz_campaign.sh']
 
 sh = find_program('sh')
 foreach t : cli_tests

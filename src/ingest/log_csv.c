@@ -40,6 +40,8 @@
 #define MAX_STATES 64
 #define MAX_LINE_BREAKS 1000
 #define NUM_TEXT_MAX 256
+/* The series' first growth step (core/series.c grow_to): 1024 rows. */
+#define SERIES_FIRST_ROWS 1024.0
 
 enum { FIELDS_TOO_MANY = 1, FIELDS_NO_MEMORY = 2 };
 
@@ -872,6 +874,35 @@ static size_t count_fields(const char *line, size_t len, int sep)
 	return n;
 }
 
+/*
+ * The most rows the rest of a log of known size can hold beyond `rows`: a row takes at
+ * least one byte per column (a separator, or its line end), plus one for a last row
+ * without a line end. 0 when the size is unknown (a stream).
+ */
+static double rows_bound(const struct reader *r, size_t rows)
+{
+	if (!r->file_size || r->ncols <= 0)
+		return 0;
+	double rest = (double)(r->file_size - (r->consumed < r->file_size ? r->consumed :
+	                                       r->file_size));
+	return (double)rows + rest / (double)r->ncols + 1;
+}
+
+/*
+ * Before the first row: a small log of known size gets room for the rows it can hold,
+ * not the series' first growth step of 1024 rows. Under AddressSanitizer, whose
+ * quarantine hands out fresh pages, the page faults of that step on every tiny input made
+ * the CSV fuzz target 60 times slower than the .eng one (perf: 14 % in page faults and
+ * memset); the reservation changes no result.
+ */
+static int reserve_from_size(struct reader *r)
+{
+	double bound = rows_bound(r, 0) + 1; /* + the first row, when it was data */
+	if (bound <= 1 || bound >= SERIES_FIRST_ROWS)
+		return IMUFREQ_OK;
+	return imufreq_series_reserve(r->s, (size_t)bound, r->err);
+}
+
 static void maybe_reserve(struct reader *r, size_t rows)
 {
 	/* After 64 rows the average line length predicts the rest of a regular file. */
@@ -884,6 +915,9 @@ static void maybe_reserve(struct reader *r, size_t rows)
 	double rest = (double)(r->file_size - (r->consumed < r->file_size ? r->consumed :
 	                                       r->file_size));
 	double want = (double)rows + rest / per * 1.05 + 1024;
+	double most = rows_bound(r, rows);
+	if (most > 0 && want > most)
+		want = most;
 	/* imufreq_series_reserve also asks for huge pages on the arrays (src/mem.h). */
 	if (want < 1e12)
 		(void)imufreq_series_reserve(r->s, (size_t)want, NULL);
@@ -1305,6 +1339,8 @@ data:
 	if ((rc = guess_logger(r)))
 		return rc;
 	r->line_minus_row = 0;
+	if ((rc = reserve_from_size(r)))
+		return rc;
 	if (first_is_data && (rc = process_fields(r, first_line)))
 		return rc;
 	/* Data rows. */
