@@ -36,6 +36,8 @@ static char *slurp(const char *path, size_t *n)
 		free(b);
 		b = NULL;
 	}
+	if (b)
+		b[len] = '\0'; /* text files are compared as strings */
 	fclose(fp);
 	*n = (size_t)len;
 	return b;
