@@ -619,8 +619,9 @@ static int match_phrase(const char *ph, int *prio, double *sign)
 	int t = match_triple(ph);
 	if (t != LOG_ROLE_NONE)
 		return t;
+	/* The first letter first: most headers match no phrase, and strcmp is the cost. */
 	for (size_t i = 0; i < sizeof phrases / sizeof phrases[0]; i++)
-		if (strcmp(phrases[i].text, ph) == 0) {
+		if (phrases[i].text[0] == ph[0] && strcmp(phrases[i].text, ph) == 0) {
 			*prio = phrases[i].prio;
 			*sign = phrases[i].sign;
 			return phrases[i].role;
