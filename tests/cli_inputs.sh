@@ -186,7 +186,7 @@ check_named design.xml "XML, not a log" "named XML"
 check_named random.bin "binary data, not a CSV log: give its layout with --layout" \
 	"random bytes named binary"
 check_named page.csv "page.csv: an HTML page, not a log" "named an HTML page"
-check_named utf16.csv "UTF-16 text" "named UTF-16 text"
+check_named utf16.csv "text encoded in UTF-16" "named UTF-16 text"
 gzip -c "$T/plot.png" >"$T/plot.png.gz" 2>/dev/null ||
 	python3 -c "import gzip,sys; open(sys.argv[2],'wb').write(gzip.compress(open(sys.argv[1],'rb').read()))" "$T/plot.png" "$T/plot.png.gz"
 "$IMUFREQ" inspect "$T/plot.png.gz" >/dev/null 2>"$T/err"

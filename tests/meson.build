@@ -121,7 +121,8 @@ cli_tests += [
 ]
 
 # -- hostile
-cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh']
+cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh', 'cli_hostile.sh',
+  'fuzz_campaign.sh']
 
 # -- docs: the numbers and examples README.md and the man pages quote (issue 14)
 cli_tests += ['docs_numbers.sh', 'readme_examples.sh']

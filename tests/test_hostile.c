@@ -18,6 +18,7 @@
 #include "imufreq/imfb.h"
 #include "imufreq/log.h"
 #include "imufreq/logwrite.h"
+#include "imufreq/outfile.h"
 #include "tap.h"
 
 static char dir[256];
@@ -35,6 +36,8 @@ static char *slurp(const char *path, size_t *n)
 		free(b);
 		b = NULL;
 	}
+	if (b)
+		b[len] = '\0'; /* text files are compared as strings */
 	fclose(fp);
 	*n = (size_t)len;
 	return b;
@@ -243,6 +246,99 @@ static void test_limits(void)
 	imufreq_series_free(s);
 }
 
+/*
+ * Outputs (issue 19): finished but not committed, a file stays as it was; commit renames
+ * it; the replaced file's mode is kept; a 254-character name works; a symbolic link is
+ * written through.
+ */
+static void test_outfile_set(void)
+{
+	struct imufreq_error err = {0};
+	char a[300], b[300], link[300], longname[600];
+	snprintf(a, sizeof a, "%s/a.txt", dir);
+	snprintf(b, sizeof b, "%s/b.txt", dir);
+	snprintf(link, sizeof link, "%s/l.txt", dir);
+	FILE *fp = fopen(a, "w");
+	fputs("old a\n", fp);
+	fclose(fp);
+	chmod(a, 0640);
+	struct imufreq_outfile *oa = NULL, *ob = NULL;
+	tap_ok(imufreq_outfile_open(&oa, a, &err) == 0 && imufreq_outfile_open(&ob, b, &err) == 0,
+	       "two outputs open");
+	fputs("new a\n", imufreq_outfile_stream(oa));
+	fputs("new b\n", imufreq_outfile_stream(ob));
+	tap_ok(imufreq_outfile_finish(oa, &err) == 0 && imufreq_outfile_finish(ob, &err) == 0,
+	       "both finished");
+	size_t n = 0;
+	char *text = slurp(a, &n);
+	struct stat st;
+	tap_ok(text && strcmp(text, "old a\n") == 0 && stat(b, &st) != 0,
+	       "finished, not committed: a is old, b absent");
+	free(text);
+	tap_ok(imufreq_outfile_commit(oa, &err) == 0, "commit a");
+	imufreq_outfile_abort(ob);
+	text = slurp(a, &n);
+	tap_ok(text && strcmp(text, "new a\n") == 0 && stat(b, &st) != 0, "a replaced, b aborted");
+	free(text);
+	tap_ok(stat(a, &st) == 0 && (st.st_mode & 07777) == 0640, "mode 0640 kept (%o)",
+	       (unsigned)(st.st_mode & 07777));
+	tap_ok(symlink("a.txt", link) == 0, "symlink l.txt -> a.txt");
+	tap_ok(imufreq_outfile_open(&oa, link, &err) == 0, "open through the link: %s", err.msg);
+	if (oa) {
+		fputs("via link\n", imufreq_outfile_stream(oa));
+		tap_ok(imufreq_outfile_commit(oa, &err) == 0, "commit through the link");
+	}
+	text = slurp(a, &n);
+	tap_ok(lstat(link, &st) == 0 && S_ISLNK(st.st_mode) && text &&
+	       strcmp(text, "via link\n") == 0, "the link stays, its target is replaced");
+	free(text);
+	int k = snprintf(longname, sizeof longname, "%s/", dir);
+	memset(longname + k, 'x', 254);
+	longname[k + 254] = '\0';
+	tap_ok(imufreq_outfile_open(&oa, longname, &err) == 0, "a 254-character name: %s",
+	       oa ? "" : err.msg);
+	if (oa) {
+		fputs("x\n", imufreq_outfile_stream(oa));
+		tap_ok(imufreq_outfile_commit(oa, &err) == 0 && stat(longname, &st) == 0,
+		       "written under its name");
+	}
+}
+
+/* imufreq_text_escape (issue 19, item 9): what a terminal could act on is escaped. */
+static void test_escape(void)
+{
+	static const struct {
+		const char *in, *want;
+	} cases[] = {
+		{"plain text, \"quoted\"", "plain text, \"quoted\""},
+		{"a\033]0;PWNED\007b", "a\\x1b]0;PWNED\\x07b"},
+		{"tab\tand\nnewline", "tab\tand\nnewline"},
+		{"cr\rdel\177", "cr\\x0ddel\\x7f"},
+		{"\xc2\x9b" "31m", "\\xc2\\x9b" "31m"},   /* U+009B CSI in UTF-8 */
+		{"lone \x9b" "1m", "lone \\x9b" "1m"},       /* CSI on an 8-bit terminal */
+		{"caf\xc3\xa9 \xe2\x84\x83 \xf0\x9f\x9a\x80", "caf\xc3\xa9 \xe2\x84\x83 \xf0\x9f\x9a\x80"},
+		{"cut \xe2\x84", "cut \\xe2\\x84"},      /* a sequence cut short */
+		{"over \xc0\xaf", "over \\xc0\\xaf"},    /* an overlong '/' */
+	};
+	char out[128];
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		size_t n = imufreq_text_escape(out, sizeof out, cases[i].in);
+		tap_ok(strcmp(out, cases[i].want) == 0 && n == strlen(cases[i].want),
+		       "escape case %zu: %s", i, out);
+	}
+	/* Truncation keeps whole escapes: 7 bytes of room hold "ab" and one \xHH, not two. */
+	char small[8];
+	imufreq_text_escape(small, sizeof small, "ab\033\033");
+	tap_ok(strcmp(small, "ab\\x1b") == 0, "truncated at an escape's end: %s", small);
+	struct imufreq_error err = {0};
+	imufreq_error_set(&err, IMUFREQ_EFORMAT, "f.csv: column \"%s\"", "\033[2J");
+	tap_ok(strcmp(err.msg, "f.csv: column \"\\x1b[2J\"") == 0, "imufreq_error_set escapes: %s",
+	       err.msg);
+	imufreq_error_prefix(&err, "%s: ", "\007bell.json");
+	tap_ok(strcmp(err.msg, "\\x07bell.json: f.csv: column \"\\x1b[2J\"") == 0, "imufreq_error_prefix too: %s",
+	       err.msg);
+}
+
 int main(void)
 {
 	snprintf(dir, sizeof dir, "%s/imufreq-hostile.XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
@@ -251,6 +347,8 @@ int main(void)
 	test_truncations();
 	test_special_inputs();
 	test_limits();
+	test_outfile_set();
+	test_escape();
 	char cmd[600];
 	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
 	if (system(cmd) != 0)

@@ -202,6 +202,11 @@ int cmd_aero(int argc, char **argv)
 		return cli_usage_error("aero", "--mach: '%s' is not A:B:S with 0 <= A <= B <= %g, "
 		                       "S > 0 (at most %d points)", a.grid, IMUFREQ_AERO_MAX_MACH,
 		                       MAX_MACH_POINTS);
+	const char *files_in[] = {a.rocket}, *files_out[] = {a.output, a.plot};
+	if (cli_check_files("aero", files_in, 1, files_out, 2)) {
+		free(mach);
+		return CLI_EXIT_USAGE;
+	}
 	struct imufreq_error err = {0};
 	struct imufreq_rocket *r = NULL;
 	struct imufreq_aero_run_result *res = NULL;

@@ -293,6 +293,10 @@ static int parse(int argc, char **argv, struct opts *o)
 		return cli_usage_error("analyze", optind >= argc ? "no log file given" :
 		                       "exactly one log file is analysed");
 	o->log = argv[optind];
+	const char *files_in[] = {o->log, o->rocket, o->lo.layout[0] ? o->lo.layout : NULL};
+	const char *files_out[] = {o->out, o->csv, o->angles, o->plot};
+	if (cli_check_files("analyze", files_in, 3, files_out, 4))
+		return CLI_EXIT_USAGE;
 	return check_options(o);
 }
 

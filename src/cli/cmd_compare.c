@@ -194,7 +194,11 @@ static int parse(int argc, char **argv, struct opts *o)
 		return cli_usage_error("compare", "--rocket is required");
 	o->co.log_path = argv[optind];
 	cli_analyzeopts_finish(&o->co.analyze, &o->co.log_opts);
-	return CLI_EXIT_OK;
+	const char *files_in[] = {o->co.log_path, o->co.rocket_path, o->co.trajectory,
+	                          o->co.sim_log_path,
+	                          o->co.log_opts.layout[0] ? o->co.log_opts.layout : NULL};
+	const char *files_out[] = {o->out, o->csv, o->plot};
+	return cli_check_files("compare", files_in, 5, files_out, 3);
 }
 
 static const char *traj_source_name(int s)

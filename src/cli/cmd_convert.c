@@ -95,6 +95,10 @@ int cmd_convert(int argc, char **argv)
 		                       "cannot tell the output format from '%s': use --to csv|imfb",
 		                       outpath);
 	o.format = (enum imufreq_convert_format)fmt;
+	const char *files_in[] = {o.input, o.log.layout[0] ? o.log.layout : NULL};
+	const char *files_out[] = {outpath};
+	if (cli_check_files("convert", files_in, 2, files_out, 1))
+		return CLI_EXIT_USAGE;
 
 	struct imufreq_error err = {0};
 	struct imufreq_convert_run_result *r = NULL;

@@ -298,6 +298,9 @@ static int parse_options(int argc, char **argv, struct sim_args *a)
 	if (!a->out)
 		return cli_usage_error("simulate", "no output file (-o FILE)");
 	a->rocket = argv[optind];
+	const char *files_in[] = {a->rocket, a->sensor}, *files_out[] = {a->out, a->truth};
+	if (cli_check_files("simulate", files_in, 2, files_out, 2))
+		return CLI_EXIT_USAGE;
 	struct imufreq_simulate_run_options *o = &a->run;
 	o->rocket_name = a->rocket;
 	o->fin_cant_name = "--fin-cant";

@@ -103,6 +103,10 @@ static int parse_options(int argc, char **argv, struct theory_args *a)
 		                                                : "only one rocket file");
 	a->run.rocket_name = argv[optind];
 	a->run.trajectory_name = a->traj_path;
+	const char *files_in[] = {a->run.rocket_name, a->traj_path};
+	const char *files_out[] = {a->out_path, a->save_path};
+	if (cli_check_files("theory", files_in, 2, files_out, 2))
+		return CLI_EXIT_USAGE;
 	return -1;
 }
 

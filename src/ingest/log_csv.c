@@ -30,6 +30,7 @@
 #include "fastnum.h"
 #include "imufreq/log.h"
 #include "log_internal.h"
+#include "sniff.h"
 #include "dialect.h"
 #include "ingest_internal.h"
 
@@ -42,6 +43,10 @@
 #define MAX_STATES 64
 #define MAX_LINE_BREAKS 1000
 #define NUM_TEXT_MAX 256
+/* The series' first growth step (core/series.c grow_to): 1024 rows. */
+#define SERIES_FIRST_ROWS 1024.0
+
+enum { FIELDS_TOO_MANY = 1, FIELDS_NO_MEMORY = 2 };
 
 struct col {
 	char *name;   /* cleaned header text, owned */
@@ -72,7 +77,7 @@ struct reader {
 	size_t fbuf_len, fbuf_cap;
 	size_t *foff;
 	size_t nfields, foff_cap;
-	int fields_overflow;
+	int fields_overflow; /* 0, FIELDS_TOO_MANY or FIELDS_NO_MEMORY */
 	char *rec;
 	size_t rec_cap;
 	/* comment lines seen before the first content line */
@@ -107,6 +112,45 @@ struct reader {
 
 /* ---- input ---- */
 
+/*
+ * Lines ended by CR alone (classic Mac OS, some Windows exports saved as "Mac CSV"): the
+ * whole file is then one line, which would otherwise be reported as far too many fields
+ * or far too long.
+ */
+static int cr_only_error(struct reader *r, long line)
+{
+	return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
+	                         "%s:%ld: lines end with CR alone (old Mac OS line ends), not "
+	                         "LF or CR LF: convert them first, e.g. tr '\\r' '\\n'",
+	                         r->name, line);
+}
+
+/* A CR followed by more text on the same line: a line end, if LF never comes. */
+static int cr_inside(const char *line, size_t len)
+{
+	const char *cr = memchr(line, '\r', len);
+	for (; cr && cr < line + len; cr++)
+		if (*cr != '\r' && *cr != ' ' && *cr != '\t')
+			return 1;
+	return 0;
+}
+
+/*
+ * Text in UTF-16 or UTF-32 (a byte order mark, or NUL bytes between ASCII letters in the
+ * first bytes) is named as such: read as bytes, it looks like one field full of NULs.
+ */
+static int wide_text_error(struct reader *r)
+{
+	const unsigned char *b = (const unsigned char *)r->buf;
+	const char *what = sniff_wide_text(b, r->len < 16 ? r->len : 16);
+	if (!what)
+		return IMUFREQ_OK;
+	return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
+	                         "%s: %s: imufreq reads ASCII or UTF-8; convert "
+	                         "it first, e.g. iconv -t UTF-8",
+	                         r->name, what);
+}
+
 static int fill(struct reader *r)
 {
 	if (r->start > 0) {
@@ -115,6 +159,8 @@ static int fill(struct reader *r)
 		r->start = 0;
 	}
 	if (r->len + 1 >= r->cap) {
+		if (r->cap >= LINE_LIMIT && cr_inside(r->buf, r->len))
+			return cr_only_error(r, r->line + 1);
 		if (r->cap >= LINE_LIMIT)
 			return imufreq_error_set(r->err, IMUFREQ_ELIMIT,
 			                         "%s:%ld: line longer than %zu MiB", r->name,
@@ -191,10 +237,17 @@ static void on_field(void *s, size_t n, void *data)
 	if (r->fields_overflow)
 		return;
 	if (r->nfields == r->foff_cap) {
+		if (r->foff_cap >= MAX_COLUMNS) {
+			r->fields_overflow = FIELDS_TOO_MANY;
+			return;
+		}
+		/* Doubling from 64 would step from 8192 to 16384: stop at the limit itself. */
 		size_t nc = r->foff_cap ? r->foff_cap * 2 : 64;
-		size_t *no = nc <= MAX_COLUMNS + 1 ? realloc(r->foff, nc * sizeof *no) : NULL;
+		if (nc > MAX_COLUMNS)
+			nc = MAX_COLUMNS;
+		size_t *no = realloc(r->foff, nc * sizeof *no);
 		if (!no) {
-			r->fields_overflow = 1;
+			r->fields_overflow = FIELDS_NO_MEMORY;
 			return;
 		}
 		r->foff = no;
@@ -204,7 +257,7 @@ static void on_field(void *s, size_t n, void *data)
 		size_t nc = (r->fbuf_len + n + 1) * 2;
 		char *nb = realloc(r->fbuf, nc);
 		if (!nb) {
-			r->fields_overflow = 1;
+			r->fields_overflow = FIELDS_NO_MEMORY;
 			return;
 		}
 		r->fbuf = nb;
@@ -248,10 +301,12 @@ static int split_libcsv(struct reader *r, const char *text, size_t n, long line)
 		                         e == CSV_EPARSE ? "malformed quoted field" :
 		                         csv_strerror(e));
 	}
+	if (r->fields_overflow == FIELDS_NO_MEMORY)
+		return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "%s:%ld: out of memory", r->name,
+		                         line);
 	if (r->fields_overflow)
-		return imufreq_error_set(r->err, IMUFREQ_ELIMIT,
-		                         "%s:%ld: more than %d fields, or out of memory", r->name,
-		                         line, MAX_COLUMNS);
+		return imufreq_error_set(r->err, IMUFREQ_ELIMIT, "%s:%ld: more than %d fields",
+		                         r->name, line, MAX_COLUMNS);
 	return IMUFREQ_OK;
 }
 
@@ -818,6 +873,35 @@ static size_t count_fields(const char *line, size_t len, int sep)
 	return n;
 }
 
+/*
+ * The most rows the rest of a log of known size can hold beyond `rows`: a row takes at
+ * least one byte per column (a separator, or its line end), plus one for a last row
+ * without a line end. 0 when the size is unknown (a stream).
+ */
+static double rows_bound(const struct reader *r, size_t rows)
+{
+	if (!r->file_size || r->ncols <= 0)
+		return 0;
+	double rest = (double)(r->file_size - (r->consumed < r->file_size ? r->consumed :
+	                                       r->file_size));
+	return (double)rows + rest / (double)r->ncols + 1;
+}
+
+/*
+ * Before the first row: a small log of known size gets room for the rows it can hold,
+ * not the series' first growth step of 1024 rows. Under AddressSanitizer, whose
+ * quarantine hands out fresh pages, the page faults of that step on every tiny input made
+ * the CSV fuzz target 60 times slower than the .eng one (perf: 14 % in page faults and
+ * memset); the reservation changes no result.
+ */
+static int reserve_from_size(struct reader *r)
+{
+	double bound = rows_bound(r, 0) + 1; /* + the first row, when it was data */
+	if (bound <= 1 || bound >= SERIES_FIRST_ROWS)
+		return IMUFREQ_OK;
+	return imufreq_series_reserve(r->s, (size_t)bound, r->err);
+}
+
 static void maybe_reserve(struct reader *r, size_t rows)
 {
 	/* After 64 rows the average line length predicts the rest of a regular file. */
@@ -830,6 +914,9 @@ static void maybe_reserve(struct reader *r, size_t rows)
 	double rest = (double)(r->file_size - (r->consumed < r->file_size ? r->consumed :
 	                                       r->file_size));
 	double want = (double)rows + rest / per * 1.05 + 1024;
+	double most = rows_bound(r, rows);
+	if (most > 0 && want > most)
+		want = most;
 	/* imufreq_series_reserve also asks for huge pages on the arrays (src/mem.h). */
 	if (want < 1e12)
 		(void)imufreq_series_reserve(r->s, (size_t)want, NULL);
@@ -1109,6 +1196,10 @@ static int read_all(struct reader *r)
 	char *line;
 	size_t len;
 	int complete, got, rc;
+	if (r->len < 16 && !r->eof && (rc = fill(r)))
+		return rc;
+	if ((rc = wide_text_error(r)))
+		return rc;
 	/* Comments and blank lines, up to the first content line. */
 	for (;;) {
 		got = next_line(r, &line, &len, &complete);
@@ -1121,6 +1212,8 @@ static int read_all(struct reader *r)
 				                         r->name);
 			return imufreq_error_set(r->err, IMUFREQ_EFORMAT, "%s: empty file", r->name);
 		}
+		if (cr_inside(line, len))
+			return cr_only_error(r, r->line);
 		const char *t = skip_blanks(line);
 		if (!*t)
 			continue;
@@ -1247,6 +1340,8 @@ data:
 	if ((rc = guess_logger(r)))
 		return rc;
 	r->line_minus_row = 0;
+	if ((rc = reserve_from_size(r)))
+		return rc;
 	if (first_is_data && (rc = process_fields(r, first_line)))
 		return rc;
 	/* Data rows. */

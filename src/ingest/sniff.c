@@ -60,6 +60,22 @@ static int looks_utf16(const unsigned char *p, size_t n)
 	return 0;
 }
 
+const char *sniff_wide_text(const unsigned char *b, size_t n)
+{
+	if (n >= 4 && b[0] == 0xFF && b[1] == 0xFE && b[2] == 0 && b[3] == 0)
+		return "text encoded in UTF-32 (little-endian byte order mark)";
+	if (n >= 4 && b[0] == 0 && b[1] == 0 && b[2] == 0xFE && b[3] == 0xFF)
+		return "text encoded in UTF-32 (big-endian byte order mark)";
+	if (n >= 2 && b[0] == 0xFF && b[1] == 0xFE)
+		return "text encoded in UTF-16 (little-endian byte order mark)";
+	if (n >= 2 && b[0] == 0xFE && b[1] == 0xFF)
+		return "text encoded in UTF-16 (big-endian byte order mark)";
+	if (looks_utf16(b, n))
+		return b[0] ? "text encoded in UTF-16 little-endian (NUL bytes between the characters)"
+		            : "text encoded in UTF-16 big-endian (NUL bytes between the characters)";
+	return NULL;
+}
+
 static int looks_binary(const unsigned char *p, size_t n)
 {
 	size_t ctl = 0;
@@ -161,9 +177,10 @@ const char *log_sniff_not_log(const unsigned char *p, size_t n, const char **hin
 		*hint = "unpack it and give the log inside";
 		return "a tar archive, not a log";
 	}
-	if (starts(p, n, "\xff\xfe", 2) || starts(p, n, "\xfe\xff", 2) || looks_utf16(p, n)) {
-		*hint = "save it as UTF-8 (or ASCII) text";
-		return "UTF-16 text, which imufreq does not read";
+	const char *wide = sniff_wide_text(p, n);
+	if (wide) {
+		*hint = "imufreq reads ASCII or UTF-8; convert it first, e.g. iconv -t UTF-8";
+		return wide;
 	}
 	const char *m = markup_kind(p, n, hint);
 	if (m)

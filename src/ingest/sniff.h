@@ -36,4 +36,11 @@ int log_text_read(int fd, const char *name, const unsigned char *head, size_t he
                   const struct imufreq_log_options *o, struct imufreq_series **out,
                   struct imufreq_error *err);
 
+/*
+ * The encoding of a text in UTF-16 or UTF-32 (a byte order mark, or NUL bytes between
+ * ASCII characters), as "text encoded in ...", or NULL: read as bytes such a file looks
+ * like one field full of NULs. Used by the sniffer and by the CSV reader's first chunk.
+ */
+const char *sniff_wide_text(const unsigned char *b, size_t n);
+
 #endif

@@ -9,6 +9,7 @@
 
 #include <gsl/gsl_math.h>
 
+#include "imufreq/error.h"
 #include "imufreq/events.h"
 #include "imufreq/log.h"
 #include "imufreq/logstats.h"
@@ -278,11 +279,11 @@ static void text_time(FILE *fp, const struct imufreq_series *s,
                       const struct imufreq_time_stats *st)
 {
 	const char *logger = meta(s, "logger");
-	fprintf(fp, "file:         %s (%s%s%s)\n", imufreq_series_source(s),
+	imufreq_fprintf_escaped(fp, "file:         %s (%s%s%s)\n", imufreq_series_source(s),
 	       meta(s, "format") ? meta(s, "format") : "?", logger ? ", " : "",
 	       logger ? logger : "");
 	fprintf(fp, "rows:         %zu\n", st->rows);
-	fprintf(fp, "time:         column \"%s\" in %s; %.6g .. %.6g s, duration %.6g s\n",
+	imufreq_fprintf_escaped(fp, "time:         column \"%s\" in %s; %.6g .. %.6g s, duration %.6g s\n",
 	       meta(s, "time.column") ? meta(s, "time.column") : "?",
 	       meta(s, "time.unit") ? meta(s, "time.unit") : "s", st->t_first_s, st->t_last_s,
 	       st->duration_s);
@@ -312,17 +313,17 @@ static void text_channels(FILE *fp, const struct imufreq_series *s)
 			continue;
 		double mn, mx;
 		channel_range(s, ch, &mn, &mx);
-		fprintf(fp, "  %-10s %-34s %-14s %-7s %13.6g %13.6g %8zu %9zu\n", imufreq_channel_name(ch),
+		imufreq_fprintf_escaped(fp, "  %-10s %-34s %-14s %-7s %13.6g %13.6g %8zu %9zu\n", imufreq_channel_name(ch),
 		       inf->column, inf->unit[0] ? inf->unit : "-", imufreq_channel_unit(ch), mn, mx,
 		       inf->n_missing, inf->n_saturated);
 	}
 	if (meta(s, "state.codes"))
-		fprintf(fp, "state codes:  %s\n", meta(s, "state.codes"));
+		imufreq_fprintf_escaped(fp, "state codes:  %s\n", meta(s, "state.codes"));
 	if (meta(s, "sensor_to_body"))
-		fprintf(fp, "sensor to body matrix: %s\n", meta(s, "sensor_to_body"));
+		imufreq_fprintf_escaped(fp, "sensor to body matrix: %s\n", meta(s, "sensor_to_body"));
 	for (size_t i = 0; i < imufreq_series_meta_count(s); i++)
 		if (strncmp(imufreq_series_meta_key(s, i), "event.", 6) == 0)
-			fprintf(fp, "logged event: %s at t = %s s\n", imufreq_series_meta_key(s, i) + 6,
+			imufreq_fprintf_escaped(fp, "logged event: %s at t = %s s\n", imufreq_series_meta_key(s, i) + 6,
 			       imufreq_series_meta_value(s, i));
 }
 
@@ -368,7 +369,7 @@ int imufreq_report_inspect_text(FILE *fp, const struct imufreq_inspect_run_optio
 	size_t nw = imufreq_series_warning_count(s);
 	fprintf(fp, "warnings:     %zu\n", nw);
 	for (size_t i = 0; i < imufreq_series_warnings_kept(s); i++)
-		fprintf(fp, "  %s\n", imufreq_series_warning(s, i));
+		imufreq_fprintf_escaped(fp, "  %s\n", imufreq_series_warning(s, i));
 	if (nw > imufreq_series_warnings_kept(s))
 		fprintf(fp, "  ... %zu more\n", nw - imufreq_series_warnings_kept(s));
 	return ferror(fp) ? IMUFREQ_EIO : IMUFREQ_OK;

@@ -16,6 +16,7 @@
 #include "imufreq/atmosphere.h"
 #include "imufreq/trajectory.h"
 #include "readall.h"
+#include "trajectory_check.h"
 
 /* Read cap: /dev/zero or a runaway FIFO ends with an error, and memory stays bounded
  * (the parse needs about 16 bytes per input byte at worst: line table plus columns).
@@ -871,7 +872,7 @@ static int read_row(struct tparse *P, const struct line *l, size_t r)
 	P->temp[r] = get(&k->temp, row);
 	P->sos[r] = get(&k->sos, row);
 	store_optional(P, r);
-	return IMUFREQ_OK;
+	return trajectory_check_row(t, r, P->c.name, l->no, P->c.err);
 }
 
 static int read_rows(struct tparse *P)
