@@ -370,40 +370,6 @@ double imufreq_compare_theory_value(const struct imufreq_sp_result *r,
 	return NAN;
 }
 
-/* ---- output ---- */
-
-static int put_num(FILE *f, double v)
-{
-	if (!isfinite(v))
-		return fputc(',', f) == EOF ? -1 : 0;
-	return fprintf(f, ",%.9g", v) < 0 ? -1 : 0;
-}
-
-int imufreq_compare_write_csv(FILE *f, const struct imufreq_compare_result *r,
-                              size_t n_extra, const char *const *extra_names,
-                              const double *const *extra, struct imufreq_error *err)
-{
-	int bad = fputs("time_s,phase,measured_hz,sigma_hz,theory_hz,diff_hz,rel_diff,"
-	                "diff_sigmas,counted", f) == EOF;
-	for (size_t k = 0; k < n_extra && !bad; k++)
-		bad = fprintf(f, ",%s", extra_names[k]) < 0;
-	bad = bad || fputc('\n', f) == EOF;
-	for (size_t i = 0; i < r->n && !bad; i++) {
-		const struct imufreq_compare_frame *fr = &r->frames[i];
-		bad = fprintf(f, "%.9g,%s", fr->t, imufreq_compare_phase_name(fr->phase)) < 0;
-		bad = bad || put_num(f, fr->measured) || put_num(f, fr->sigma) ||
-		      put_num(f, fr->theory) || put_num(f, fr->diff) || put_num(f, fr->rel) ||
-		      put_num(f, fr->sigmas) || fprintf(f, ",%d", fr->counted) < 0;
-		for (size_t k = 0; k < n_extra && !bad; k++)
-			bad = put_num(f, extra[k][i]);
-		bad = bad || fputc('\n', f) == EOF;
-	}
-	if (bad || ferror(f))
-		return imufreq_error_set(err, IMUFREQ_EIO, "compare: writing the CSV failed: %s",
-		                         strerror(errno ? errno : EIO));
-	return IMUFREQ_OK;
-}
-
 /* ---- JSON report ---- */
 
 /*
@@ -644,19 +610,4 @@ int imufreq_compare_json(const struct imufreq_compare_report *r, char **text,
 	rc = json_text(root, text, err);
 	cJSON_Delete(root);
 	return rc;
-}
-
-int imufreq_compare_write_json(FILE *f, const struct imufreq_compare_report *r,
-                               struct imufreq_error *err)
-{
-	char *text;
-	int rc = imufreq_compare_json(r, &text, err);
-	if (rc)
-		return rc;
-	int bad = fputs(text, f) == EOF;
-	free(text);
-	if (bad)
-		return imufreq_error_set(err, IMUFREQ_EIO, "compare: writing the report failed: %s",
-		                         strerror(errno ? errno : EIO));
-	return IMUFREQ_OK;
 }

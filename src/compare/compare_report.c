@@ -92,25 +92,6 @@ int imufreq_compare_fill_report(const struct imufreq_compare_options *o,
 	return IMUFREQ_OK;
 }
 
-int imufreq_compare_write_overlay_csv(FILE *f, const struct imufreq_comparison *c,
-                                      struct imufreq_error *err)
-{
-	size_t nf = c->freq.n;
-	double *buf = malloc((nf ? 2 * nf : 1) * sizeof *buf);
-	if (!buf)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
-	double *p_hz = buf, *pc_hz = buf + nf;
-	for (size_t i = 0; i < nf; i++) {
-		p_hz[i] = fabs(c->analysis.p_frame[i]) / (2 * M_PI);
-		pc_hz[i] = c->p_crit_rad_s[i] / (2 * M_PI);
-	}
-	const char *names[5] = {"snr_db", "mach", "roll_hz", "p_crit_hz", "sim_measured_hz"};
-	const double *cols[5] = {c->snr_db, c->mach, p_hz, pc_hz, c->sim_freq_hz};
-	int rc = imufreq_compare_write_csv(f, &c->freq, c->sim_freq_hz ? 5 : 4, names, cols, err);
-	free(buf);
-	return rc;
-}
-
 static const char *base_name(const char *path)
 {
 	const char *b = strrchr(path, '/');
