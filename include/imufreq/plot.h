@@ -1,5 +1,5 @@
 /*
- * imufreq/plot.h: figures for flight reports, drawn with cairo to PNG or SVG.
+ * imufreq/plot.h: figures for flight reports, drawn with cairo to PNG, SVG or PDF.
  *
  * A figure is one or more panels stacked top to bottom, each with its own axes. A panel
  * holds line series (optionally with an uncertainty band), scatter series, vertical event
@@ -27,7 +27,10 @@
 
 enum imufreq_plot_format {
 	IMUFREQ_PLOT_PNG = 0, /* raster, width x height pixels */
-	IMUFREQ_PLOT_SVG      /* vector, width x height points */
+	IMUFREQ_PLOT_SVG,     /* vector, width x height points; every text of the figure is
+	                         also listed in a <desc> element (cairo draws text as glyph
+	                         outlines, so this keeps the figure searchable) */
+	IMUFREQ_PLOT_PDF      /* vector, one page of width x height points */
 };
 
 /* Limits on what a figure accepts (EINVAL / ELIMIT beyond them). */
@@ -39,7 +42,7 @@ enum imufreq_plot_format {
 
 struct imufreq_plot;
 
-/* Format from the file name's extension (.png or .svg, any case); EINVAL otherwise. */
+/* Format from the file name's extension (.png, .svg or .pdf, any case); EINVAL otherwise. */
 IMUFREQ_API int imufreq_plot_format_from_path(const char *path, enum imufreq_plot_format *fmt,
                                   struct imufreq_error *err);
 
@@ -58,6 +61,9 @@ struct imufreq_plot_axes {
 	double x_min, x_max, y_min, y_max;
 	double weight;      /* relative height among the panels (> 0; default 1) */
 	int legend;         /* draw a legend of the labelled series (default 1) */
+	int y_log;          /* 1: logarithmic y axis (limits and data <= 0 are dropped);
+	                       -1: logarithmic when the data span at least a decade and are
+	                       all > 0; 0 (default): linear */
 };
 /* All limits NaN, no labels, weight 1, legend on. */
 IMUFREQ_API void imufreq_plot_axes_init(struct imufreq_plot_axes *a);
@@ -103,6 +109,23 @@ IMUFREQ_API int imufreq_plot_series(struct imufreq_plot *p, size_t panel, const 
  */
 IMUFREQ_API int imufreq_plot_event(struct imufreq_plot *p, size_t panel, double x, const char *label,
                        uint32_t rgb, struct imufreq_error *err);
+
+/*
+ * A shaded interval x0..x1 (x0 < x1) across the whole height of panel, in rgb at opacity
+ * alpha (0..1), drawn under the series, with label (NULL = none) written from its left
+ * edge at mid-height.
+ */
+IMUFREQ_API int imufreq_plot_span(struct imufreq_plot *p, size_t panel, double x0, double x1,
+                                  uint32_t rgb, double alpha, const char *label,
+                                  struct imufreq_error *err);
+
+/*
+ * A line of text boxed in white: corner 0 in the middle of panel (e.g. "no track"), 1 in
+ * its bottom left corner (e.g. a verdict), 2 in its bottom right one. The legend keeps
+ * clear of notes. Copied.
+ */
+IMUFREQ_API int imufreq_plot_note(struct imufreq_plot *p, size_t panel, const char *text,
+                                  int corner, struct imufreq_error *err);
 
 /*
  * A spectrogram image: db[i * bins + j] is the level (dB) of frame i (centred at
@@ -166,7 +189,11 @@ enum imufreq_plot_flight_panels {
 /*
  * Everything a flight figure shows, as plain arrays (any pointer may be NULL: that
  * element is not drawn). Times are seconds since lift-off on one time base. Frequencies
- * are Hz; roll rate and p_crit are rad/s and drawn as |p|/(2 pi) and p_crit/(2 pi) Hz.
+ * are Hz; roll rate and p_crit are rad/s, drawn as p/(2 pi) (signed) on a two-sided
+ * spectrogram, |p|/(2 pi) elsewhere, and p_crit/(2 pi) Hz. Without f_max_hz the
+ * frequency axes end a little above the 99th percentile of the measured line, the
+ * ridges and theory; the frequency panels turn logarithmic when those span a decade.
+ * A panel whose measured line has no finite point says "no track".
  */
 struct imufreq_plot_flight {
 	const char *title;
@@ -181,9 +208,16 @@ struct imufreq_plot_flight {
 	/* signed ridges drawn on the spectrogram instead of freq_hz (two-sided spectrogram
 	 * of a complex signal: [0] the positive mode, [1] the negative one); NULL = freq_hz */
 	const double *spec_ridge_hz[2];
+	/* what each ridge is, for the legend (e.g. "nutation (turns with the spin)");
+	 * NULL = "tracked ridge" */
+	const char *ridge_name[2];
+	const char *freq_name;             /* the measured line's legend; NULL = "measured" */
 	const double *mach;                /* Mach at each frame */
 	const double *theory_hz;           /* theory at each frame */
 	const char *theory_label;          /* e.g. "theory omega/2pi"; NULL = "theory" */
+	/* theory's two modes at their signed frequencies (Hz per frame: [0] omega_1/2pi,
+	 * [1] omega_2/2pi), drawn on a two-sided spectrogram instead of theory_hz */
+	const double *theory_signed_hz[2];
 	const double *sim_freq_hz;         /* the simulation's own measured frequency */
 	/* roll rate and p_crit on their own time grid */
 	size_t n_roll;
@@ -191,10 +225,15 @@ struct imufreq_plot_flight {
 	/* angle of attack and sideslip */
 	size_t n_aoa;
 	const double *aoa_t_s, *alpha_deg, *beta_deg;
-	/* flight events: marked on every time panel */
+	/* flight events: marked on every time panel, labelled on the top one; those outside
+	 * the time axis are listed in a note */
 	size_t n_events;
 	const double *event_t_s;
 	const char *const *event_names;
+	/* roll resonance: intervals shaded on every time panel, verdict written on the top */
+	size_t n_res;
+	const double *res_t0_s, *res_t1_s;
+	const char *verdict;               /* NULL: none written */
 };
 /* Zero everything, NaN f_max, an empty spectrogram (imufreq_plot_image_init). */
 IMUFREQ_API void imufreq_plot_flight_init(struct imufreq_plot_flight *f);
@@ -216,15 +255,20 @@ IMUFREQ_API int imufreq_plot_flight_write(const struct imufreq_plot_flight *f, c
  * The figure inputs of an `imufreq analyze` result, on the time base "seconds since
  * lift-off": the spectrogram of the analysed signal (recomputed with the analysis'
  * settings: same signal, window, hop, FFT length, band), the tracked ridge(s) with
- * their CRLB sigma (frames that are not valid or have low SNR are NaN), the mean roll
- * rate per frame, alpha and beta, and the flight events. The arrays live in *store
+ * their CRLB sigma (frames that are not valid or have low SNR are NaN) and mode names
+ * (the most frequent label of each ridge), the mean roll rate per frame (signed), alpha
+ * and beta (unwrapped; NaN where the estimate masked them for low airspeed), the flight
+ * events and disturbances (rail exit, impulses), and the roll-resonance intervals. The arrays live in *store
  * until imufreq_plot_store_release(); f keeps pointers into it. title may be NULL.
  */
+#define IMUFREQ_PLOT_MAX_EVENTS 48 /* events a figure marks (the rest are left out) */
 struct imufreq_plot_store {
 	double *buf[24];
 	size_t n_buf;
-	const char *names[IMUFREQ_PLOT_MAX_PANELS];
+	const char *names[IMUFREQ_PLOT_MAX_EVENTS];
 	char signal[64];
+	char ridge_name[2][64];
+	char verdict[160];
 };
 struct imufreq_analysis;
 struct imufreq_analyze_options;

@@ -11,6 +11,7 @@
 
 #include "compare_internal.h"
 #include "imufreq/plot.h"
+#include "imufreq/theory.h"
 #include "imufreq/trajectory.h"
 
 static char *copy_string(const char *s)
@@ -117,6 +118,29 @@ static const char *base_name(const char *path)
 	return b ? b + 1 : path;
 }
 
+/* Theory's omega_1 and omega_2 (signed, Hz) on the frames, into w1 and w2. */
+static int signed_modes(const struct imufreq_comparison *c, double *w1, double *w2,
+                        struct imufreq_error *err)
+{
+	const struct imufreq_trajectory *tr = c->trajectory;
+	size_t nt = tr->n, nf = c->freq.n;
+	double *buf = malloc((2 * nt + nf + 1) * sizeof *buf);
+	if (!buf)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	double *o1 = buf, *o2 = buf + nt, *tq = buf + 2 * nt;
+	for (size_t k = 0; k < nt; k++) {
+		o1[k] = c->theory[k].sp.omega_1 / (2 * M_PI);
+		o2[k] = c->theory[k].sp.omega_2 / (2 * M_PI);
+	}
+	for (size_t i = 0; i < nf; i++)
+		tq[i] = imufreq_compare_to_traj(&c->report.align, c->t_s[i]);
+	int rc = imufreq_compare_resample(tr->time_s, o1, nt, tq, w1, nf, err);
+	if (!rc)
+		rc = imufreq_compare_resample(tr->time_s, o2, nt, tq, w2, nf, err);
+	free(buf);
+	return rc;
+}
+
 int imufreq_compare_plot(struct imufreq_plot **fig, const struct imufreq_comparison *c,
                          struct imufreq_error *err)
 {
@@ -131,7 +155,8 @@ int imufreq_compare_plot(struct imufreq_plot **fig, const struct imufreq_compari
 	if (rc)
 		return rc;
 	size_t nf = c->freq.n;
-	double *buf = malloc((nf ? 3 * nf : 1) * sizeof *buf);
+	size_t nr = c->res_pcrit.n_intervals;
+	double *buf = malloc((5 * nf + 2 * nr + 1) * sizeof *buf);
 	if (!buf) {
 		imufreq_plot_store_release(&st);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
@@ -153,7 +178,27 @@ int imufreq_compare_plot(struct imufreq_plot **fig, const struct imufreq_compari
 	f.mach = c->mach;
 	f.pcrit_rad_s = c->p_crit_rad_s;
 	f.sim_freq_hz = c->sim_freq_hz;
-	rc = imufreq_plot_flight(fig, &f, err);
+	/* Theory's modes at their signed frequencies where the spectrogram is two-sided. */
+	if (c->analysis.complex_signal && c->trajectory && c->theory && nf == c->n_frames) {
+		f.theory_signed_hz[0] = buf + 3 * nf;
+		f.theory_signed_hz[1] = buf + 4 * nf;
+		rc = signed_modes(c, buf + 3 * nf, buf + 4 * nf, err);
+	}
+	/* The verdict the report gives: |p| against theory's p_crit. */
+	double *r0 = buf + 5 * nf, *r1 = r0 + nr;
+	for (size_t k = 0; k < nr; k++) {
+		r0[k] = c->res_pcrit.intervals[k].t_start;
+		r1[k] = c->res_pcrit.intervals[k].t_end;
+	}
+	char verdict[192];
+	snprintf(verdict, sizeof verdict, "roll rate vs p_crit (shaded within %g %%): %s",
+	         100 * rep->res_params.band, c->res_pcrit.verdict_text);
+	f.n_res = nr;
+	f.res_t0_s = r0;
+	f.res_t1_s = r1;
+	f.verdict = verdict;
+	if (!rc)
+		rc = imufreq_plot_flight(fig, &f, err);
 	imufreq_plot_store_release(&st);
 	free(buf);
 	return rc;

@@ -25,6 +25,7 @@
 
 #if IMUFREQ_HAVE_CAIRO
 #include <cairo.h>
+#include <cairo-pdf.h>
 #include <cairo-svg.h>
 #endif
 #if IMUFREQ_HAVE_FONTCONFIG
@@ -44,6 +45,17 @@ struct event {
 	uint32_t rgb;
 };
 
+struct span {
+	double x0, x1, alpha;
+	uint32_t rgb;
+	char *label; /* NULL = none */
+};
+
+struct note {
+	char *text;
+	int corner;
+};
+
 struct image {
 	double *db;         /* cols x rows, column c = time cell, row 0 = lowest frequency */
 	size_t cols, rows;
@@ -60,6 +72,10 @@ struct panel {
 	size_t n_series;
 	struct event *events;
 	size_t n_events;
+	struct span *spans;
+	size_t n_spans;
+	struct note *notes;
+	size_t n_notes;
 	struct image *img;
 };
 
@@ -76,6 +92,7 @@ struct rect {
 
 struct limits {
 	double x0, x1, y0, y1;
+	int ylog; /* y mapped by log10 (y0 > 0) */
 };
 
 /* Geometry of the whole figure: a scale for fonts and margins, and one rect per panel. */
@@ -121,8 +138,12 @@ int imufreq_plot_format_from_path(const char *path, enum imufreq_plot_format *fm
 		*fmt = IMUFREQ_PLOT_SVG;
 		return IMUFREQ_OK;
 	}
+	if (dot && strcasecmp(dot, ".pdf") == 0) {
+		*fmt = IMUFREQ_PLOT_PDF;
+		return IMUFREQ_OK;
+	}
 	return imufreq_error_set(err, IMUFREQ_EINVAL,
-	                         "%s: plot file name must end in .png or .svg",
+	                         "%s: plot file name must end in .png, .svg or .pdf",
 	                         path ? path : "(null)");
 }
 
@@ -177,6 +198,12 @@ void imufreq_plot_free(struct imufreq_plot *p)
 		for (size_t k = 0; k < pn->n_events; k++)
 			free(pn->events[k].label);
 		free(pn->events);
+		for (size_t k = 0; k < pn->n_spans; k++)
+			free(pn->spans[k].label);
+		free(pn->spans);
+		for (size_t k = 0; k < pn->n_notes; k++)
+			free(pn->notes[k].text);
+		free(pn->notes);
 		image_free(pn->img);
 		free(pn->xlabel);
 		free(pn->ylabel);
@@ -332,6 +359,52 @@ int imufreq_plot_event(struct imufreq_plot *p, size_t panel, double x, const cha
 	return IMUFREQ_OK;
 }
 
+int imufreq_plot_span(struct imufreq_plot *p, size_t panel, double x0, double x1,
+                      uint32_t rgb, double alpha, const char *label,
+                      struct imufreq_error *err)
+{
+	int rc = check_panel(p, panel, err);
+	if (rc)
+		return rc;
+	if (!isfinite(x0) || !isfinite(x1) || !(x1 > x0) || !(alpha >= 0 && alpha <= 1))
+		return imufreq_error_set(err, IMUFREQ_EINVAL,
+		                         "plot: span %g..%g (opacity %g) is not an interval", x0, x1,
+		                         alpha);
+	struct panel *pn = &p->panels[panel];
+	struct span *grown = realloc(pn->spans, (pn->n_spans + 1) * sizeof *grown);
+	if (!grown)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	pn->spans = grown;
+	int oom = 0;
+	struct span *sp = &pn->spans[pn->n_spans];
+	*sp = (struct span){x0, x1, alpha, rgb & 0xFFFFFFu, dup_or_null(label, &oom)};
+	if (oom)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	pn->n_spans++;
+	return IMUFREQ_OK;
+}
+
+int imufreq_plot_note(struct imufreq_plot *p, size_t panel, const char *text, int corner,
+                      struct imufreq_error *err)
+{
+	int rc = check_panel(p, panel, err);
+	if (rc)
+		return rc;
+	if (!text)
+		return imufreq_error_set(err, IMUFREQ_EINVAL, "plot: note without text");
+	struct panel *pn = &p->panels[panel];
+	struct note *grown = realloc(pn->notes, (pn->n_notes + 1) * sizeof *grown);
+	if (!grown)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	pn->notes = grown;
+	int oom = 0;
+	pn->notes[pn->n_notes] = (struct note){dup_or_null(text, &oom), corner};
+	if (oom)
+		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
+	pn->n_notes++;
+	return IMUFREQ_OK;
+}
+
 void imufreq_plot_image_init(struct imufreq_plot_image *img)
 {
 	memset(img, 0, sizeof *img);
@@ -475,8 +548,48 @@ static void span(const double *v, size_t n, double *lo, double *hi)
 		}
 }
 
+/* A log axis pads its data span by this factor at either end. */
+#define LOG_PAD 1.25
+/* An automatic log axis needs data spanning at least this ratio (a decade). */
+#define LOG_AUTO_RATIO 10.0
+
+/* The y limits of a logarithmic axis from the positive data (0 when it stays linear). */
+static int log_limits(const struct panel *pn, struct limits *l)
+{
+	const struct imufreq_plot_axes *a = &pn->axes;
+	if (a->y_log == 0 || pn->img)
+		return 0;
+	double y0 = INFINITY, y1 = -INFINITY;
+	int nonpos = 0;
+	for (size_t k = 0; k < pn->n_series; k++) {
+		const struct series *s = &pn->series[k];
+		for (size_t i = 0; i < s->n; i++) {
+			double v = s->y[i];
+			if (!isfinite(v))
+				continue;
+			if (v <= 0) {
+				nonpos = 1;
+				continue;
+			}
+			y0 = v < y0 ? v : y0;
+			y1 = v > y1 ? v : y1;
+		}
+	}
+	if (!(y1 >= y0 && y0 > 0))
+		return 0;
+	if (a->y_log < 0 && (nonpos || y1 < LOG_AUTO_RATIO * y0))
+		return 0;
+	l->y0 = a->y_min > 0 ? a->y_min : y0 / LOG_PAD;
+	l->y1 = a->y_max > l->y0 ? a->y_max : y1 * LOG_PAD;
+	if (!(l->y1 > l->y0))
+		l->y1 = l->y0 * LOG_AUTO_RATIO;
+	l->ylog = 1;
+	return 1;
+}
+
 static void resolve_limits(const struct panel *pn, struct limits *l)
 {
+	l->ylog = 0;
 	double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
 	if (pn->img) {
 		x0 = pn->img->t_lo;
@@ -514,6 +627,7 @@ static void resolve_limits(const struct panel *pn, struct limits *l)
 	l->x1 = x1;
 	l->y0 = y0;
 	l->y1 = y1;
+	log_limits(pn, l);
 }
 
 static int compute_layout(const struct imufreq_plot *p, struct layout *L,
@@ -565,6 +679,11 @@ static double map_x(const struct rect *r, const struct limits *l, double x)
 
 static double map_y(const struct rect *r, const struct limits *l, double y)
 {
+	if (l->ylog) {
+		if (!(y > 0))
+			return isnan(y) ? y : r->y + r->h + 1e5; /* far below the panel */
+		return r->y + r->h - log10(y / l->y0) / log10(l->y1 / l->y0) * r->h;
+	}
 	return r->y + r->h - (y - l->y0) / (l->y1 - l->y0) * r->h;
 }
 
@@ -835,13 +954,46 @@ static void draw_colorbar(cairo_t *cr, const struct image *img, const struct rec
 	cairo_restore(cr);
 }
 
+/* Most y ticks of one panel. */
+#define MAX_YTICKS 64
+
+/*
+ * The y tick values of a panel into v (at most MAX_YTICKS) and the step their labels are
+ * written for: integer multiples of a nice step, or 1, 2, 5 times each power of ten on a
+ * log axis (the powers of ten only when it spans more than three decades).
+ */
+static size_t y_ticks(const struct limits *l, const struct rect *r, double s, double *v,
+                      double *label_step)
+{
+	size_t n = 0;
+	if (!l->ylog) {
+		double ystep = nice_step(l->y1 - l->y0, r->h / (40 * s));
+		*label_step = ystep;
+		for (double k = ceil(l->y0 / ystep - 1e-9);
+		     k * ystep <= l->y1 + ystep * 1e-9 && n < MAX_YTICKS; k += 1)
+			v[n++] = k * ystep;
+		return n;
+	}
+	static const double mult[3] = {1, 2, 5};
+	int few = log10(l->y1 / l->y0) > 3;
+	*label_step = l->y0;
+	for (double d = floor(log10(l->y0)); d <= ceil(log10(l->y1)) && n < MAX_YTICKS; d += 1)
+		for (int m = 0; m < (few ? 1 : 3) && n < MAX_YTICKS; m++) {
+			double t = mult[m] * pow(10.0, d);
+			if (t >= l->y0 * (1 - 1e-9) && t <= l->y1 * (1 + 1e-9))
+				v[n++] = t;
+		}
+	return n;
+}
+
 static void draw_axes(cairo_t *cr, const struct panel *pn, const struct rect *r,
                       const struct limits *l, const struct layout *L, int grid)
 {
 	double s = L->s;
 	double xstep = nice_step(l->x1 - l->x0, r->w / (90 * s));
-	double ystep = nice_step(l->y1 - l->y0, r->h / (40 * s));
-	double xs = ceil(l->x0 / xstep - 1e-9), ys = ceil(l->y0 / ystep - 1e-9);
+	double xs = ceil(l->x0 / xstep - 1e-9);
+	double yv[MAX_YTICKS], ystep;
+	size_t nyt = y_ticks(l, r, s, yv, &ystep);
 	font(cr, L->font, 0);
 	cairo_set_line_width(cr, 1);
 	/* Grid and ticks, by integer multiples of the step so the values are exact. */
@@ -862,8 +1014,8 @@ static void draw_axes(cairo_t *cr, const struct panel *pn, const struct rect *r,
 		text(cr, X, r->y + r->h + 6 * s, buf, 0.5, 0);
 	}
 	double maxw = 0;
-	for (double k = ys; k * ystep <= l->y1 + ystep * 1e-9; k += 1) {
-		double v = k * ystep, Y = floor(map_y(r, l, v)) + 0.5;
+	for (size_t k = 0; k < nyt; k++) {
+		double v = yv[k], Y = floor(map_y(r, l, v)) + 0.5;
 		if (grid) {
 			set_rgb(cr, 0xDDDDDD, 1);
 			cairo_move_to(cr, r->x, Y);
@@ -875,7 +1027,7 @@ static void draw_axes(cairo_t *cr, const struct panel *pn, const struct rect *r,
 		cairo_line_to(cr, r->x, Y);
 		cairo_stroke(cr);
 		char buf[32];
-		tick_label(v, ystep, buf, sizeof buf);
+		tick_label(v, l->ylog ? v : ystep, buf, sizeof buf);
 		text(cr, r->x - 6 * s, Y, buf, 1, 0.5);
 		double tw = text_width(cr, buf);
 		if (tw > maxw)
@@ -930,6 +1082,58 @@ static void draw_events(cairo_t *cr, const struct panel *pn, const struct rect *
 	}
 }
 
+static void draw_spans(cairo_t *cr, const struct panel *pn, const struct rect *r,
+                       const struct limits *l, const struct layout *L)
+{
+	for (size_t k = 0; k < pn->n_spans; k++) {
+		const struct span *sp = &pn->spans[k];
+		double a = sp->x0 > l->x0 ? sp->x0 : l->x0, b = sp->x1 < l->x1 ? sp->x1 : l->x1;
+		if (!(b > a))
+			continue;
+		double X0 = map_x(r, l, a), X1 = map_x(r, l, b);
+		set_rgb(cr, sp->rgb, sp->alpha);
+		cairo_rectangle(cr, X0, r->y, X1 - X0, r->h);
+		cairo_fill(cr);
+		if (sp->label) {
+			font(cr, L->font * 0.9, 0);
+			set_rgb(cr, sp->rgb, 1);
+			text(cr, X0 + 2 * L->s, r->y + 0.5 * r->h, sp->label, 0, 0.5);
+		}
+	}
+}
+
+/*
+ * The box of a note (selecting its font): centred in the panel, or in its bottom left
+ * (corner 1) or bottom right (2) corner; (x, y) is the text's centre.
+ */
+static struct rect note_box(cairo_t *cr, const struct note *nt, const struct rect *r,
+                            const struct layout *L, double *x, double *y)
+{
+	font(cr, L->font * (nt->corner ? 1.0 : 1.3), nt->corner ? 0 : 1);
+	double tw = text_width(cr, nt->text), h = L->font * (nt->corner ? 1.5 : 1.9);
+	double pad = 6 * L->s;
+	*x = nt->corner == 1   ? r->x + 2 * pad + 0.5 * tw
+	     : nt->corner == 2 ? r->x + r->w - 2 * pad - 0.5 * tw
+	                       : r->x + 0.5 * r->w;
+	*y = nt->corner ? r->y + r->h - pad - 0.5 * h : r->y + 0.5 * r->h;
+	return (struct rect){*x - 0.5 * tw - pad, *y - 0.5 * h, tw + 2 * pad, h};
+}
+
+static void draw_notes(cairo_t *cr, const struct panel *pn, const struct rect *r,
+                       const struct layout *L)
+{
+	for (size_t k = 0; k < pn->n_notes; k++) {
+		const struct note *nt = &pn->notes[k];
+		double x, y;
+		struct rect b = note_box(cr, nt, r, L, &x, &y);
+		set_rgb(cr, 0xFFFFFF, 0.85);
+		cairo_rectangle(cr, b.x, b.y, b.w, b.h);
+		cairo_fill(cr);
+		set_rgb(cr, nt->corner ? 0x222222 : 0x666666, 1);
+		text(cr, x, y, nt->text, 0.5, 0.5);
+	}
+}
+
 static void draw_legend(cairo_t *cr, const struct panel *pn, const struct rect *r,
                         const struct limits *l, const struct layout *L)
 {
@@ -965,6 +1169,14 @@ static void draw_legend(cairo_t *cr, const struct panel *pn, const struct rect *
 					hidden++;
 			}
 		}
+		/* A note's box counts as hiding more than any data could. */
+		for (size_t k = 0; k < pn->n_notes; k++) {
+			double nx, ny;
+			struct rect b = note_box(cr, &pn->notes[k], r, L, &nx, &ny);
+			if (b.x < cx + bw && b.x + b.w > cx && b.y < cy + bh && b.y + b.h > cy)
+				hidden += IMUFREQ_PLOT_MAX_POINTS;
+		}
+		font(cr, L->font, 0);
 		if (hidden < fewest) {
 			fewest = hidden;
 			bx = cx;
@@ -1034,6 +1246,7 @@ static int draw(cairo_t *cr, const struct imufreq_plot *p, const struct layout *
 				return rc;
 			}
 		}
+		draw_spans(cr, pn, r, l, L);
 		for (size_t k = 0; k < pn->n_series; k++)
 			draw_line_series(cr, &pn->series[k], r, l);
 		draw_events(cr, pn, r, l, L);
@@ -1043,15 +1256,20 @@ static int draw(cairo_t *cr, const struct imufreq_plot *p, const struct layout *
 		cairo_rectangle(cr, floor(r->x) + 0.5, floor(r->y) + 0.5, floor(r->w), floor(r->h));
 		cairo_stroke(cr);
 		draw_legend(cr, pn, r, l, L);
+		draw_notes(cr, pn, r, L);
 		if (pn->img)
 			draw_colorbar(cr, pn->img, r, L);
 	}
 	return cairo_status(cr) == CAIRO_STATUS_SUCCESS ? IMUFREQ_OK : IMUFREQ_ENOMEM;
 }
 
+/* Where cairo's output goes: the stream, or (mem) a growing buffer first. */
 struct sink {
 	FILE *f;
 	int failed, errnum;
+	int mem;
+	unsigned char *buf;
+	size_t len, cap;
 };
 
 static cairo_status_t sink_write(void *closure, const unsigned char *data, unsigned int len)
@@ -1059,12 +1277,99 @@ static cairo_status_t sink_write(void *closure, const unsigned char *data, unsig
 	struct sink *k = closure;
 	if (k->failed)
 		return CAIRO_STATUS_WRITE_ERROR;
+	if (k->mem) {
+		if (k->len + len > k->cap) {
+			size_t cap = k->cap ? 2 * k->cap : 65536;
+			while (cap < k->len + len)
+				cap *= 2;
+			unsigned char *g = realloc(k->buf, cap);
+			if (!g) {
+				k->failed = 1;
+				k->errnum = ENOMEM;
+				return CAIRO_STATUS_NO_MEMORY;
+			}
+			k->buf = g;
+			k->cap = cap;
+		}
+		memcpy(k->buf + k->len, data, len);
+		k->len += len;
+		return CAIRO_STATUS_SUCCESS;
+	}
 	if (len && fwrite(data, 1, len, k->f) != len) {
 		k->failed = 1;
 		k->errnum = errno;
 		return CAIRO_STATUS_WRITE_ERROR;
 	}
 	return CAIRO_STATUS_SUCCESS;
+}
+
+static void put_escaped(FILE *f, const char *s)
+{
+	for (; *s; s++) {
+		if (*s == '&')
+			fputs("&amp;", f);
+		else if (*s == '<')
+			fputs("&lt;", f);
+		else if (*s == '>')
+			fputs("&gt;", f);
+		else
+			fputc(*s, f);
+	}
+}
+
+static void put_line(FILE *f, const char *kind, const char *s)
+{
+	if (!s)
+		return;
+	fprintf(f, "%s: ", kind);
+	put_escaped(f, s);
+	fputc('\n', f);
+}
+
+/* Every text of the figure, one "kind: text" line each, for search and screen readers. */
+static void write_desc(FILE *f, const struct imufreq_plot *p)
+{
+	fputs("<desc>\n", f);
+	put_line(f, "title", p->title);
+	for (size_t i = 0; i < p->n_panels; i++) {
+		const struct panel *pn = &p->panels[i];
+		fprintf(f, "panel: %zu\n", i + 1);
+		put_line(f, "x axis", pn->xlabel);
+		put_line(f, "y axis", pn->ylabel);
+		if (pn->img)
+			put_line(f, "colour bar", pn->img->cbar_label);
+		for (size_t k = 0; k < pn->n_series; k++)
+			put_line(f, "legend", pn->series[k].label);
+		for (size_t k = 0; k < pn->n_events; k++)
+			put_line(f, "event", pn->events[k].label);
+		for (size_t k = 0; k < pn->n_spans; k++)
+			put_line(f, "shaded", pn->spans[k].label);
+		for (size_t k = 0; k < pn->n_notes; k++)
+			put_line(f, "note", pn->notes[k].text);
+	}
+	fputs("</desc>\n", f);
+}
+
+/* The buffered SVG to k->f with the figure's <desc> just before the closing tag. */
+static void flush_svg(struct sink *k, const struct imufreq_plot *p)
+{
+	static const char close_tag[] = "</svg>";
+	size_t at = k->len;
+	for (size_t i = k->len; i >= sizeof close_tag - 1; i--)
+		if (memcmp(k->buf + i - (sizeof close_tag - 1), close_tag, sizeof close_tag - 1) == 0) {
+			at = i - (sizeof close_tag - 1);
+			break;
+		}
+	errno = 0;
+	if (fwrite(k->buf, 1, at, k->f) != at)
+		goto fail;
+	write_desc(k->f, p);
+	if (fwrite(k->buf + at, 1, k->len - at, k->f) != k->len - at || ferror(k->f))
+		goto fail;
+	return;
+fail:
+	k->failed = 1;
+	k->errnum = errno ? errno : EIO;
 }
 
 int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
@@ -1074,14 +1379,17 @@ int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
 	int rc = compute_layout(p, &L, err);
 	if (rc)
 		return rc;
-	struct sink k = {f, 0, 0};
+	struct sink k = {f, 0, 0, fmt == IMUFREQ_PLOT_SVG, NULL, 0, 0};
 	cairo_surface_t *sf;
 	if (fmt == IMUFREQ_PLOT_SVG)
 		sf = cairo_svg_surface_create_for_stream(sink_write, &k, p->width, p->height);
+	else if (fmt == IMUFREQ_PLOT_PDF)
+		sf = cairo_pdf_surface_create_for_stream(sink_write, &k, p->width, p->height);
 	else
 		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, p->width, p->height);
 	if (cairo_surface_status(sf) != CAIRO_STATUS_SUCCESS) {
 		cairo_surface_destroy(sf);
+		free(k.buf);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "plot: cannot create a %dx%d surface",
 		                         p->width, p->height);
 	}
@@ -1090,7 +1398,7 @@ int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
 	cairo_status_t cst = cairo_status(cr);
 	cairo_destroy(cr);
 	if (rc == IMUFREQ_OK && cst == CAIRO_STATUS_SUCCESS) {
-		if (fmt == IMUFREQ_PLOT_SVG) {
+		if (fmt != IMUFREQ_PLOT_PNG) {
 			cairo_surface_finish(sf);
 			cst = cairo_surface_status(sf);
 		} else {
@@ -1098,6 +1406,9 @@ int imufreq_plot_write_stream(const struct imufreq_plot *p, FILE *f,
 		}
 	}
 	cairo_surface_destroy(sf);
+	if (k.mem && !k.failed && rc == IMUFREQ_OK && cst == CAIRO_STATUS_SUCCESS)
+		flush_svg(&k, p);
+	free(k.buf);
 	if (k.failed)
 		return imufreq_error_set(err, IMUFREQ_EIO, "plot: write failed: %s",
 		                         strerror(k.errnum ? k.errnum : EIO));

@@ -175,6 +175,121 @@ out:
 	return rc;
 }
 
+/* Legend names of the mode labels (enum imufreq_mode_label). */
+static const char *const mode_text[IMUFREQ_MODE_LABEL_COUNT] = {
+	"tracked ridge", "short-period mode (no roll)", "nutation (turns with the spin)",
+	"precession (turns against the spin)", "trim / roll line (at the roll rate)",
+	"body-axis line (nutation or precession, shifted by p)",
+};
+
+/* The name of ridge m: its most frequent label over the valid frames. */
+static void ridge_name(const struct imufreq_analysis *a, size_t m, char *out, size_t len)
+{
+	size_t count[IMUFREQ_MODE_LABEL_COUNT] = {0};
+	for (size_t i = 0; i < a->n_frames; i++) {
+		int l = a->track[m][i].valid ? a->track[m][i].label : IMUFREQ_MODE_NONE;
+		if (l > IMUFREQ_MODE_NONE && l < IMUFREQ_MODE_LABEL_COUNT)
+			count[l]++;
+	}
+	size_t best = IMUFREQ_MODE_NONE;
+	for (size_t l = 1; l < IMUFREQ_MODE_LABEL_COUNT; l++)
+		if (count[l] > count[best])
+			best = l;
+	if (best == IMUFREQ_MODE_NONE)
+		snprintf(out, len, "tracked ridge%s", m ? " (other mode)" : "");
+	else if (best == IMUFREQ_MODE_SHORT_PERIOD && a->n_modes > 1)
+		snprintf(out, len, "%s, f %s 0", mode_text[best], m ? "<" : ">");
+	else
+		snprintf(out, len, "%s", mode_text[best]);
+}
+
+/*
+ * Unwrap an angle series in degrees in place: a jump of more than half a turn between two
+ * finite neighbours is taken as a wrap of atan2 at +-180 deg, not as motion.
+ */
+static void unwrap_deg(double *v, size_t n)
+{
+	double prev = NAN, shift = 0;
+	for (size_t i = 0; i < n; i++) {
+		if (!isfinite(v[i]))
+			continue;
+		double x = v[i] + shift;
+		if (isfinite(prev)) {
+			while (x - prev > 180.0) {
+				x -= 360.0;
+				shift -= 360.0;
+			}
+			while (x - prev < -180.0) {
+				x += 360.0;
+				shift += 360.0;
+			}
+		}
+		v[i] = x;
+		prev = x;
+	}
+}
+
+/* Flight events, then the disturbances the analysis found that are not already events. */
+static int flight_events(struct imufreq_plot_flight *f, struct imufreq_plot_store *st,
+                         const struct imufreq_analysis *a, double tl)
+{
+	double *ev = take(st, IMUFREQ_PLOT_MAX_EVENTS);
+	if (!ev)
+		return IMUFREQ_ENOMEM;
+	size_t ne = 0;
+	for (int k = IMUFREQ_EV_LIFTOFF; k < IMUFREQ_EV_COUNT; k++)
+		if (isfinite(a->prep.events[k].t_s)) {
+			ev[ne] = a->prep.events[k].t_s - tl;
+			st->names[ne] = imufreq_event_name((enum imufreq_event_kind)k);
+			ne++;
+		}
+	int have_burnout = isfinite(a->prep.events[IMUFREQ_EV_BURNOUT].t_s);
+	for (size_t k = 0; k < a->n_dist && ne < IMUFREQ_PLOT_MAX_EVENTS; k++) {
+		const struct imufreq_disturbance *d = &a->dist[k];
+		if (!isfinite(d->t_s) || (d->kind == IMUFREQ_DIST_BURNOUT && have_burnout))
+			continue;
+		ev[ne] = d->t_s - tl;
+		st->names[ne] = imufreq_disturbance_name(d->kind);
+		ne++;
+	}
+	f->n_events = ne;
+	f->event_t_s = ev;
+	f->event_names = st->names;
+	return IMUFREQ_OK;
+}
+
+/* The roll-resonance intervals and a one-line verdict of them. */
+static int resonance(struct imufreq_plot_flight *f, struct imufreq_plot_store *st,
+                     const struct imufreq_analysis *a, const struct imufreq_analyze_options *o,
+                     double tl)
+{
+	double longest = 0;
+	if (a->n_res) {
+		double *t0 = take(st, a->n_res), *t1 = take(st, a->n_res);
+		if (!t0 || !t1)
+			return IMUFREQ_ENOMEM;
+		for (size_t k = 0; k < a->n_res; k++) {
+			t0[k] = a->res[k].t0_s - tl;
+			t1[k] = a->res[k].t1_s - tl;
+			if (a->res[k].duration_s > longest)
+				longest = a->res[k].duration_s;
+		}
+		f->n_res = a->n_res;
+		f->res_t0_s = t0;
+		f->res_t1_s = t1;
+		snprintf(st->verdict, sizeof st->verdict,
+		         "roll resonance (|p| within %g %% of the pitch frequency): %zu interval%s, "
+		         "longest %.2f s (shaded)", 100 * o->resonance_tol, a->n_res,
+		         a->n_res == 1 ? "" : "s", longest);
+	} else {
+		snprintf(st->verdict, sizeof st->verdict,
+		         "no roll resonance: |p| never within %g %% of the pitch frequency",
+		         100 * o->resonance_tol);
+	}
+	f->verdict = st->verdict;
+	return IMUFREQ_OK;
+}
+
 int imufreq_plot_from_analysis(struct imufreq_plot_flight *f, struct imufreq_plot_store *st,
                                const struct imufreq_analysis *a,
                                const struct imufreq_analyze_options *o, const char *title,
@@ -219,6 +334,12 @@ int imufreq_plot_from_analysis(struct imufreq_plot_flight *f, struct imufreq_plo
 		f->sigma_hz = sg;
 		f->spec_ridge_hz[0] = r0;
 		f->spec_ridge_hz[1] = r1;
+		ridge_name(a, 0, st->ridge_name[0], sizeof st->ridge_name[0]);
+		f->ridge_name[0] = st->ridge_name[0];
+		if (r1) {
+			ridge_name(a, 1, st->ridge_name[1], sizeof st->ridge_name[1]);
+			f->ridge_name[1] = st->ridge_name[1];
+		}
 		f->n_roll = nf;
 		f->roll_t_s = t;
 		f->roll_rad_s = p;
@@ -239,26 +360,17 @@ int imufreq_plot_from_analysis(struct imufreq_plot_flight *f, struct imufreq_plo
 			al[k] = e->alpha[i] * 180.0 / M_PI;
 			be[k] = e->beta[i] * 180.0 / M_PI;
 		}
+		unwrap_deg(al, na);
+		unwrap_deg(be, na);
 		f->n_aoa = na;
 		f->aoa_t_s = t;
 		f->alpha_deg = al;
 		f->beta_deg = be;
 	}
-	double *ev = take(st, IMUFREQ_EV_COUNT);
-	if (!ev) {
+	if (flight_events(f, st, a, tl) || resonance(f, st, a, o, tl)) {
 		rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 		goto fail;
 	}
-	size_t ne = 0;
-	for (int k = IMUFREQ_EV_LIFTOFF; k < IMUFREQ_EV_COUNT; k++)
-		if (isfinite(a->prep.events[k].t_s)) {
-			ev[ne] = a->prep.events[k].t_s - tl;
-			st->names[ne] = imufreq_event_name((enum imufreq_event_kind)k);
-			ne++;
-		}
-	f->n_events = ne;
-	f->event_t_s = ev;
-	f->event_names = st->names;
 	return IMUFREQ_OK;
 fail:
 	imufreq_plot_store_release(st);
