@@ -289,7 +289,7 @@ imufreq convert --map time=tick,ax=A1,ay=A2,az=A3,gx=G1,gy=G2,gz=G3 \\
 *--plot* _FILE_
 	Also draw the coefficients against Mach, like the paper's Fig. 4: axial force (power
 	off and on), CN_alpha, Cm_alpha about the moment reference, Cl_p, CN_q +
-	CN_alphadot and Cm_q + Cm_alphadot, as PNG or SVG by the extension. With *--plot*
+	CN_alphadot and Cm_q + Cm_alphadot, as PNG, SVG or PDF by the extension. With *--plot*
 	and no *--output* no table is written. Needs a build with cairo.
 
 Conventions: coefficients per radian, S_ref = pi d^2/4 and l_ref = d of the reference
@@ -706,13 +706,32 @@ integrator failure, 2 for a bad option.
 		where masked).
 
 	*--plot* _FILE_
-		Draw the figure of the analysis to _FILE_ (PNG or SVG, from the extension; *-*
-		writes PNG to standard output), whole or not at all: the spectrogram of the
-		analysed signal (same window, hop, FFT length and band) with the tracked ridge(s),
-		the roll rate |p|/2pi and the flight events, above the tracked frequency against
-		time since lift-off with its Cramer-Rao band (frames off the track or with low
-		SNR are left out). No theory is drawn (*compare --plot* does that). A file name
-		without .png or .svg is a usage error, reported before the analysis.
+		Draw the figure of the analysis to _FILE_ (PNG, SVG or PDF, from the extension
+		*.png*, *.svg*, *.pdf*; *-* writes PNG to standard output), whole or not at all:
+		the spectrogram of the analysed signal (same window, hop, FFT length and band)
+		with the tracked ridge(s) named by their mode (nutation, precession,
+		short-period, trim/roll line, body line: the most frequent label of the ridge),
+		the roll rate (signed p/2pi on the two-sided spectrogram of a complex signal,
+		so a negative spin is drawn below zero), every flight event and disturbance
+		(lift-off, rail exit, burnout, impulses, apogee, deployments; events far outside
+		the time axis are listed in a note), the roll-resonance intervals shaded with
+		the verdict written; above the tracked frequency against time since lift-off
+		with its Cramer-Rao band (drawn at least 3 % of the scale wide so that it
+		shows; frames off the track or with low SNR are left out). The frequency axes
+		end a little above the 99th percentile of the drawn lines (not the analysis
+		band); the frequency-time panel is logarithmic when its lines span a decade.
+		An empty panel says "no track". An SVG lists every text of the figure in its
+		*<desc>* element. No theory is drawn (*compare --plot* does that). A file
+		name without .png, .svg or .pdf is a usage error, reported before the analysis.
+
+	*--spectrogram* _FILE_
+		Write the data behind the figure's spectrogram to _FILE_ as CSV, whole or not
+		at all: a header *time_s,freq_hz,power_db*, then one row per cell, frames in
+		time order and bins in frequency order within a frame: time since lift-off of
+		the frame's centre (s), the bin's centre frequency (Hz; negative frequencies
+		first for a complex signal), and 10 log10 of the power (amplitude squared of
+		the signal's unit, dB). Cells in gaps between segments and bins of zero power
+		are left out. Pivot on *time_s* for a matrix.
 
 	*-q*, *--quiet*
 		No summary.
@@ -963,12 +982,18 @@ integrator failure, 2 for a bad option.
 	the roll rate crossed it, else "came within N % of resonance at t=..." when it entered the
 	band, else "no approach".
 
-	*Figure* (*--plot*, PNG or SVG by the extension): the spectrogram of the analysed
-	signal (dB, viridis colour map with its colour bar) with the tracked ridge, the
-	theory curve, |p| and p_crit in Hz and the flight events; frequency against time
-	with the measured value's 1-sigma band, theory and (with *--sim-log*) the
-	simulation's own measured frequency; frequency against Mach; alpha and beta; |p|
-	against p_crit and the measured frequency.
+	*Figure* (*--plot*, PNG, SVG or PDF by the extension): the spectrogram of the
+	analysed signal (dB, viridis colour map with its colour bar) with the tracked
+	ridges named by mode, theory (for a complex signal omega_1/2pi and omega_2/2pi at
+	their signed frequencies, named nutation and precession by the spin's sense), the
+	roll rate and p_crit (signed on a two-sided spectrogram) and every flight event;
+	frequency against time with the measured value's 1-sigma band drawn over theory
+	and (with *--sim-log*) the simulation's own measured frequency; frequency against
+	Mach; alpha and beta (unwrapped, blank where the airspeed is below
+	*--min-airspeed*); |p| against p_crit and the measured frequency. The intervals
+	where |p| is within *--resonance-band* of p_crit are shaded on every time panel
+	and the verdict is written on the top one. Frequency panels turn logarithmic when
+	their lines span a decade; an empty panel says "no track".
 
 	*--rocket* _FILE_
 		The rocket file (*imufreq-rocket*(5)). Required.
@@ -999,7 +1024,7 @@ integrator failure, 2 for a bad option.
 		to standard error).
 
 	*--plot* _FILE_
-		Write the figure; _FILE_ must end in *.png* or *.svg*.
+		Write the figure; _FILE_ must end in *.png*, *.svg* or *.pdf*.
 
 	*--csv* _FILE_
 		Write the overlay table, one row per frame: time_s, phase, measured_hz,

@@ -288,6 +288,19 @@ IMUFREQ_API int imufreq_plot_analysis(const struct imufreq_analysis *a,
                           struct imufreq_error *err);
 
 /*
+ * `imufreq analyze --spectrogram FILE.csv`: the data behind the figure's spectrogram (the
+ * same matrix imufreq_plot_from_analysis draws) to path, whole or not at all, as CSV with
+ * the header "time_s,freq_hz,power_db" and one row per cell: time since lift-off of the
+ * frame's centre, the bin's centre frequency (negative below zero for a complex signal),
+ * and 10 log10 of the power (amplitude^2 of the signal's unit). Frames are in time order,
+ * bins in frequency order within a frame; grid cells without a frame (gaps) and bins of
+ * zero power are left out. ENODATA when the analysis has no spectrogram.
+ */
+IMUFREQ_API int imufreq_plot_spectrogram_csv(const struct imufreq_analysis *a,
+                                             const struct imufreq_analyze_options *o,
+                                             const char *path, struct imufreq_error *err);
+
+/*
  * The viridis colour map at t in [0, 1] (clamped; NaN gives t = 0): rgb[0..2] in [0, 1].
  * Piecewise linear through 17 entries (0, 16, ..., 240, 255) of the published 256-entry
  * table of Smith, van der Walt and Firing (mpl-colormaps, CC0; matplotlib _cm_listed.py).

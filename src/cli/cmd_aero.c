@@ -36,7 +36,7 @@ const char cmd_aero_usage[] =
 	"      --cg X          moment reference for cm_q and cm_alphadot, m from the nose tip\n"
 	"                      (default: the CG after burnout from the mass section)\n"
 	"      --altitude Z    altitude in m for the Reynolds number (default: launch site)\n"
-	"      --plot FILE     also draw the coefficients against Mach (.png or .svg); with\n"
+	"      --plot FILE     also draw the coefficients against Mach (.png/.svg/.pdf); with\n"
 	"                      --plot and no --output, no table is written\n"
 	"  -h, --help          show this help\n";
 

@@ -36,8 +36,8 @@ const char cmd_analyze_usage[] =
 	"  -o, --output FILE       the JSON report (- = stdout, the summary to stderr)\n"
 	"  --csv FILE              write the frequency track as CSV\n"
 	"  --angles FILE           write the estimator's time series (alpha, beta, ...) as CSV\n"
-	"  --plot FILE             draw the spectrogram with the ridge, roll rate and events,\n"
-	"                          and the frequency with its uncertainty (.png or .svg)\n"
+	"  --plot FILE             the figure (.png, .svg or .pdf; see imufreq(1))\n"
+	"  --spectrogram FILE      the spectrogram behind the figure as CSV\n"
 	"  -q, --quiet             no summary\n"
 	"  --timing                print stage CPU times to stderr\n"
 	"spectral tracking:\n"
@@ -81,6 +81,7 @@ enum {
 	OPT_CSV = 0x2000,
 	OPT_ANGLES,
 	OPT_PLOT,
+	OPT_SPECTROGRAM,
 	OPT_TIMING,
 	OPT_WINDOW_FN,
 	OPT_ZERO_PAD,
@@ -105,7 +106,7 @@ enum {
 
 /* What the command line says: the files and the pipeline's options. */
 struct opts {
-	const char *log, *out, *csv, *angles, *plot, *rocket;
+	const char *log, *out, *csv, *angles, *plot, *rocket, *spectrogram;
 	int quiet, timing;
 	struct imufreq_log_options lo;
 	struct imufreq_analyze_options ao;
@@ -184,6 +185,7 @@ static int own_option(struct opts *o, int c, const char *arg)
 	case OPT_CSV: o->csv = arg; return 0;
 	case OPT_ANGLES: o->angles = arg; return 0;
 	case OPT_PLOT: o->plot = arg; return 0;
+	case OPT_SPECTROGRAM: o->spectrogram = arg; return 0;
 	case OPT_TIMING: o->timing = 1; return 0;
 	case OPT_ROCKET: o->rocket = arg; return 0;
 	case OPT_NO_BARO: ao->est.use_baro = 0; return 0;
@@ -250,6 +252,7 @@ static int parse(int argc, char **argv, struct opts *o)
 		{"csv", required_argument, NULL, OPT_CSV},
 		{"angles", required_argument, NULL, OPT_ANGLES},
 		{"plot", required_argument, NULL, OPT_PLOT},
+		{"spectrogram", required_argument, NULL, OPT_SPECTROGRAM},
 		{"timing", no_argument, NULL, OPT_TIMING},
 		{"window-fn", required_argument, NULL, OPT_WINDOW_FN},
 		{"zero-pad", required_argument, NULL, OPT_ZERO_PAD},
@@ -374,6 +377,8 @@ static int write_outputs(const struct opts *o, const struct imufreq_series *log,
 	if (o->csv && write_table(o->csv, imufreq_analyze_write_track_csv, a, &err))
 		return cli_fail(&err);
 	if (o->angles && write_table(o->angles, imufreq_analyze_write_angles_csv, a, &err))
+		return cli_fail(&err);
+	if (o->spectrogram && imufreq_plot_spectrogram_csv(a, &o->ao, o->spectrogram, &err))
 		return cli_fail(&err);
 	if (o->plot) {
 		int status = CLI_EXIT_OK;

@@ -41,7 +41,7 @@ const char cmd_compare_usage[] =
 	"outputs:\n"
 	"  -o, --output FILE       write the JSON report to FILE (- = stdout; summary then\n"
 	"                          goes to stderr)\n"
-	"  --plot FILE             write the figure (.png or .svg)\n"
+	"  --plot FILE             write the figure (.png, .svg or .pdf)\n"
 	"  --csv FILE              write the per-frame overlay table\n"
 	"  -q, --quiet             no summary\n"
 	"comparison:\n"

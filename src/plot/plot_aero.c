@@ -34,13 +34,14 @@ static int panels(struct imufreq_plot *p, const double *x, const double *y, cons
                   size_t n, struct imufreq_error *err)
 {
 	static const char *const ylab[AERO_PANELS] = {
-		"axial force coefficient", "CN_alpha (1/rad)", "Cm_alpha (1/rad)",
-		"Cl_p (per p d/2V)", "CN_q + CN_alphadot", "Cm_q + Cm_alphadot"};
+		"axial force coefficient CA (1)", "CN_alpha (1/rad)", "Cm_alpha (1/rad)",
+		"Cl_p (per rad of p l/2V)", "CN_q + CN_alphadot (per rad of q l/2V)",
+		"Cm_q + Cm_alphadot (per rad of q l/2V)"};
 	int rc;
 	for (size_t k = 0; k < AERO_PANELS; k++) {
 		struct imufreq_plot_axes ax;
 		imufreq_plot_axes_init(&ax);
-		ax.xlabel = k == AERO_PANELS - 1 ? "Mach number" : NULL;
+		ax.xlabel = k == AERO_PANELS - 1 ? "Mach number (1)" : NULL;
 		ax.ylabel = ylab[k];
 		ax.legend = k == 0;
 		size_t idx;

@@ -14,6 +14,7 @@
 #include <gsl/gsl_math.h>
 
 #include "imufreq/analyze.h"
+#include "imufreq/outfile.h"
 #include "imufreq/plot.h"
 #include "imufreq/stft.h"
 #include "imufreq/prepare.h"
@@ -394,4 +395,46 @@ int imufreq_plot_analysis(const struct imufreq_analysis *a,
 	rc = imufreq_plot_flight_write(&f, path, err);
 	imufreq_plot_store_release(&st);
 	return rc;
+}
+
+static int write_cells(FILE *fp, const struct imufreq_plot_image *img)
+{
+	fputs("time_s,freq_hz,power_db\n", fp);
+	for (size_t i = 0; i < img->frames; i++)
+		for (size_t j = 0; j < img->bins; j++) {
+			double v = img->db[i * img->bins + j];
+			if (!isfinite(v))
+				continue;
+			fprintf(fp, "%.9g,%.9g,%.6g\n", img->t0_s + (double)i * img->dt_s,
+			        img->f0_hz + (double)j * img->df_hz, v);
+		}
+	return ferror(fp) ? IMUFREQ_EIO : IMUFREQ_OK;
+}
+
+int imufreq_plot_spectrogram_csv(const struct imufreq_analysis *a,
+                                 const struct imufreq_analyze_options *o, const char *path,
+                                 struct imufreq_error *err)
+{
+	struct imufreq_plot_flight f;
+	struct imufreq_plot_store st;
+	int rc = imufreq_plot_from_analysis(&f, &st, a, o, NULL, err);
+	if (rc)
+		return rc;
+	if (!f.spec.db) {
+		imufreq_plot_store_release(&st);
+		return imufreq_error_set(err, IMUFREQ_ENODATA, "%s: the analysis has no spectrogram",
+		                         path);
+	}
+	struct imufreq_outfile *of;
+	if ((rc = imufreq_outfile_open(&of, path, err))) {
+		imufreq_plot_store_release(&st);
+		return rc;
+	}
+	rc = write_cells(imufreq_outfile_stream(of), &f.spec);
+	imufreq_plot_store_release(&st);
+	if (rc) {
+		imufreq_outfile_abort(of);
+		return imufreq_error_set(err, rc, "%s: write failed", path);
+	}
+	return imufreq_outfile_commit(of, err);
 }
