@@ -121,8 +121,8 @@ IMUFREQ_API int imufreq_plot_span(struct imufreq_plot *p, size_t panel, double x
 
 /*
  * A line of text boxed in white: corner 0 in the middle of panel (e.g. "no track"), 1 in
- * its bottom left corner (e.g. a verdict), 2 in its bottom right one. The legend keeps
- * clear of notes. Copied.
+ * its bottom left corner (e.g. a verdict), 2 in its bottom right one a row higher. The
+ * legend keeps clear of notes. Copied.
  */
 IMUFREQ_API int imufreq_plot_note(struct imufreq_plot *p, size_t panel, const char *text,
                                   int corner, struct imufreq_error *err);

@@ -1067,9 +1067,12 @@ static void draw_events(cairo_t *cr, const struct panel *pn, const struct rect *
 		cairo_stroke(cr);
 		cairo_set_dash(cr, NULL, 0, 0);
 		if (e->label) {
-			/* Written downward along the line, just right of it, from the top. */
+			/* Written downward along the line, just right of it (left of it at the
+			 * panel's right edge), from the top. */
 			cairo_save(cr);
-			cairo_translate(cr, X + 3 * L->s, r->y + 4 * L->s);
+			double right = X + 3 * L->s + L->font * 1.2 > r->x + r->w;
+			cairo_translate(cr, right ? X - 3 * L->s - L->font * 1.05 : X + 3 * L->s,
+			                r->y + 4 * L->s);
 			cairo_rotate(cr, M_PI / 2);
 			set_rgb(cr, 0xFFFFFF, 0.75);
 			double tw = text_width(cr, e->label);
@@ -1104,7 +1107,7 @@ static void draw_spans(cairo_t *cr, const struct panel *pn, const struct rect *r
 
 /*
  * The box of a note (selecting its font): centred in the panel, or in its bottom left
- * (corner 1) or bottom right (2) corner; (x, y) is the text's centre.
+ * (corner 1) or, a row higher, bottom right (2) corner; (x, y) is the text's centre.
  */
 static struct rect note_box(cairo_t *cr, const struct note *nt, const struct rect *r,
                             const struct layout *L, double *x, double *y)
@@ -1115,7 +1118,10 @@ static struct rect note_box(cairo_t *cr, const struct note *nt, const struct rec
 	*x = nt->corner == 1   ? r->x + 2 * pad + 0.5 * tw
 	     : nt->corner == 2 ? r->x + r->w - 2 * pad - 0.5 * tw
 	                       : r->x + 0.5 * r->w;
-	*y = nt->corner ? r->y + r->h - pad - 0.5 * h : r->y + 0.5 * r->h;
+	/* corner 2 sits one row above corner 1, so that two long notes never overlap */
+	*y = nt->corner == 1   ? r->y + r->h - pad - 0.5 * h
+	     : nt->corner == 2 ? r->y + r->h - pad - 1.6 * h
+	                       : r->y + 0.5 * r->h;
 	return (struct rect){*x - 0.5 * tw - pad, *y - 0.5 * h, tw + 2 * pad, h};
 }
 

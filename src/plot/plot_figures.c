@@ -25,7 +25,7 @@ enum {
 	C_SPEC_ROLL = 0x00E5FF,
 	C_SPEC_PCRIT = 0xFF66FF,
 	C_SPEC_RIDGE2 = 0xFFB0B0, /* the second mode's ridge, beside the white first */
-	C_SPEC_EVENT = 0xFFFFFF,  /* event lines over the spectrogram */
+	C_SPEC_EVENT = 0xB0B0B0,  /* event lines over the spectrogram (and the white beyond) */
 	C_PITCH_GREY = 0x7F7F7F,  /* the pitch frequency for reference in the roll panel */
 	C_RESONANCE = 0xE377C2,   /* the shaded roll-resonance intervals */
 	C_SPEC_THEORY2 = 0xFFA040, /* theory's second mode over the spectrogram */
