@@ -126,6 +126,9 @@ cli_tests += ['cli_faults.sh', 'cli_limits.sh', 'cli_truncate.sh']
 # -- docs: the numbers and examples README.md and the man pages quote (issue 14)
 cli_tests += ['docs_numbers.sh', 'readme_examples.sh']
 
+# -- figures: events, mode names, resonance shading, units, no track, PDF (issue 18)
+cli_tests += ['plot_svg.sh']
+
 sh = find_program('sh')
 foreach t : cli_tests
   test(t, sh, args: [files(t)], suite: 'cli', env: test_env, protocol: 'tap',

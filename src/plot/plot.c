@@ -1316,8 +1316,6 @@ static void put_escaped(FILE *f, const char *s)
 			fputs("&amp;", f);
 		else if (*s == '<')
 			fputs("&lt;", f);
-		else if (*s == '>')
-			fputs("&gt;", f);
 		else
 			fputc(*s, f);
 	}
@@ -1348,8 +1346,15 @@ static void write_desc(FILE *f, const struct imufreq_plot *p)
 			put_line(f, "legend", pn->series[k].label);
 		for (size_t k = 0; k < pn->n_events; k++)
 			put_line(f, "event", pn->events[k].label);
-		for (size_t k = 0; k < pn->n_spans; k++)
-			put_line(f, "shaded", pn->spans[k].label);
+		for (size_t k = 0; k < pn->n_spans; k++) {
+			const struct span *sp = &pn->spans[k];
+			fprintf(f, "shaded: %.6g to %.6g", sp->x0, sp->x1);
+			if (sp->label) {
+				fputc(' ', f);
+				put_escaped(f, sp->label);
+			}
+			fputc('\n', f);
+		}
 		for (size_t k = 0; k < pn->n_notes; k++)
 			put_line(f, "note", pn->notes[k].text);
 	}

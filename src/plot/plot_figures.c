@@ -184,7 +184,7 @@ static int resonance_and_notes(struct imufreq_plot *p, size_t panel,
 			b += w;
 		}
 		if ((rc = imufreq_plot_span(p, panel, a, b, C_RESONANCE, RES_ALPHA,
-		                            labelled && k == 0 ? "resonance" : NULL, err)))
+		                            labelled ? "resonance" : NULL, err)))
 			return rc;
 	}
 	if (!labelled)
