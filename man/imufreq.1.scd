@@ -717,9 +717,11 @@ integrator failure, 2 for a bad option.
 		the time axis are listed in a note), the roll-resonance intervals shaded with
 		the verdict written; above the tracked frequency against time since lift-off
 		with its Cramer-Rao band (drawn at least 3 % of the scale wide so that it
-		shows; frames off the track or with low SNR are left out). The frequency axes
-		end a little above the 99th percentile of the drawn lines (not the analysis
-		band); the frequency-time panel is logarithmic when its lines span a decade.
+		shows; frames off the track or with low SNR are left out). The spectrogram's
+		frequency axis ends at twice the 95th percentile of |f| of the measured line
+		(and theory), not at the analysis band, so that a few stray frames do not
+		squash the mode; the frequency-time panel shows every point and is
+		logarithmic when its lines span a decade.
 		An empty panel says "no track". An SVG lists every text of the figure in its
 		*<desc>* element. No theory is drawn (*compare --plot* does that). A file
 		name without .png, .svg or .pdf is a usage error, reported before the analysis.

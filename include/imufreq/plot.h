@@ -191,8 +191,9 @@ enum imufreq_plot_flight_panels {
  * element is not drawn). Times are seconds since lift-off on one time base. Frequencies
  * are Hz; roll rate and p_crit are rad/s, drawn as p/(2 pi) (signed) on a two-sided
  * spectrogram, |p|/(2 pi) elsewhere, and p_crit/(2 pi) Hz. Without f_max_hz the
- * frequency axes end a little above the 99th percentile of the measured line, the
- * ridges and theory; the frequency panels turn logarithmic when those span a decade.
+ * spectrogram ends at twice the 95th percentile of |f| of the measured line, theory and
+ * simulation (the ridges when those are empty); the line panels end 30 % above their
+ * highest point and turn logarithmic when the lines span a decade.
  * A panel whose measured line has no finite point says "no track".
  */
 struct imufreq_plot_flight {

@@ -36,9 +36,9 @@ enum {
 /* The uncertainty band is drawn at least this fraction of the frequency axis wide, so that
  * a CRLB far below a pixel still shows where the line is trusted (the legend says so). */
 #define BAND_MIN_FRAC 0.015
-/* The frequency axes are scaled to this quantile of the plotted lines' |f| (a stray frame
- * must not squash the line), */
-#define FREQ_QUANTILE 0.99
+/* The spectrogram's frequency axis is scaled to this quantile of the plotted lines' |f|
+ * (a few stray frames must not squash the mode); the line panels show every point. */
+#define SPEC_QUANTILE 0.95
 
 #define XLABEL_T "time since lift-off (s)"
 
@@ -82,14 +82,22 @@ struct work {
 	double *roll_hz, *roll_signed_hz, *pcrit_hz, *pcrit_signed_hz, *lo, *hi;
 };
 
-/* +1 or -1 when most frames roll that way, 0 when as many do each (or none). */
+/* A frame rolls when |p| exceeds this (0.05 rev/s: gyro bias and noise stay below it). */
+#define SPIN_MIN_RAD_S (0.05 * 2 * M_PI)
+
+/* +1 or -1 when most frames roll that way, 0 when most do not roll at all. */
 static int spin_sign(const struct imufreq_plot_flight *f)
 {
-	size_t pos = 0, neg = 0;
+	size_t pos = 0, neg = 0, n = 0;
 	for (size_t i = 0; f->roll_rad_s && i < f->n_roll; i++) {
-		pos += f->roll_rad_s[i] > 0;
-		neg += f->roll_rad_s[i] < 0;
+		if (!isfinite(f->roll_rad_s[i]))
+			continue;
+		n++;
+		pos += f->roll_rad_s[i] > SPIN_MIN_RAD_S;
+		neg += f->roll_rad_s[i] < -SPIN_MIN_RAD_S;
 	}
+	if (2 * (pos + neg) < n)
+		return 0;
 	return pos > neg ? 1 : neg > pos ? -1 : 0;
 }
 
@@ -107,13 +115,20 @@ static int cmp_double(const void *a, const void *b)
 	return x < y ? -1 : x > y;
 }
 
-/* The FREQ_QUANTILE of |f| over the plotted frequency lines; NaN when none is finite. */
-static double freq_top(const struct imufreq_plot_flight *f)
+/*
+ * The quantile q of |f| over the measured line, theory and the simulation (the ridges
+ * only when none of those has a value: a ridge may wander onto noise far above the mode);
+ * NaN when nothing is finite.
+ */
+static double freq_top(const struct imufreq_plot_flight *f, double q)
 {
-	const double *v[7] = {f->freq_hz, f->theory_hz, f->sim_freq_hz, f->spec_ridge_hz[0],
-	                      f->spec_ridge_hz[1], f->theory_signed_hz[0],
-	                      f->theory_signed_hz[1]};
-	size_t nf = f->n_frames, n = 0;
+	size_t nf = f->n_frames;
+	int lines = any_finite(f->freq_hz, nf) || any_finite(f->theory_hz, nf) ||
+	            any_finite(f->sim_freq_hz, nf) || any_finite(f->theory_signed_hz[0], nf);
+	const double *v[7] = {f->freq_hz, f->theory_hz, f->sim_freq_hz, f->theory_signed_hz[0],
+	                      f->theory_signed_hz[1], lines ? NULL : f->spec_ridge_hz[0],
+	                      lines ? NULL : f->spec_ridge_hz[1]};
+	size_t n = 0;
 	double *all = malloc((nf ? 7 * nf : 1) * sizeof *all);
 	if (!all) { /* no memory for the quantile: fall back on the largest value */
 		double lo = INFINITY, hi = -INFINITY;
@@ -128,7 +143,7 @@ static double freq_top(const struct imufreq_plot_flight *f)
 	double top = NAN;
 	if (n) {
 		qsort(all, n, sizeof *all, cmp_double);
-		top = all[(size_t)(FREQ_QUANTILE * (double)(n - 1))];
+		top = all[(size_t)(q * (double)(n - 1))];
 	}
 	free(all);
 	return top;
@@ -264,10 +279,10 @@ static void frame_init(struct frame *fr, const struct imufreq_plot_flight *f, un
 	fr->t0 = t0;
 	fr->t1 = t1;
 	/* Frequency axes: from the lines drawn, not from the analysis band. */
-	double f1 = freq_top(f);
-	fr->f1 = f1;
+	fr->f1 = freq_top(f, 1.0);
+	double fs = freq_top(f, SPEC_QUANTILE);
 	fr->fmax = f->f_max_hz > 0 ? f->f_max_hz
-	                           : (isfinite(f1) && f1 > 0 ? SPEC_FMAX_FACTOR * f1 : (double)NAN);
+	                           : (isfinite(fs) && fs > 0 ? SPEC_FMAX_FACTOR * fs : (double)NAN);
 	fr->first_time_panel = !(want & IMUFREQ_FIG_SPECTROGRAM);
 }
 
@@ -522,7 +537,7 @@ int imufreq_plot_flight(struct imufreq_plot **out, const struct imufreq_plot_fli
 			rc = imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 			goto out;
 		}
-		double top = freq_top(f), floor_hz = isfinite(top) ? BAND_MIN_FRAC * top : 0;
+		double top = freq_top(f, 1.0), floor_hz = isfinite(top) ? BAND_MIN_FRAC * top : 0;
 		for (size_t i = 0; i < f->n_frames; i++) {
 			double h = f->sigma_hz[i] > floor_hz ? f->sigma_hz[i] : floor_hz;
 			w.lo[i] = isfinite(f->sigma_hz[i]) ? f->freq_hz[i] - h : (double)NAN;
