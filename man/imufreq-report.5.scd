@@ -55,10 +55,17 @@ number, added keys do not. Top-level keys, in order:
 *events*
 	Objects *pad* (end of the pad segment), *liftoff*, *burnout*, *apogee*, *deploy1*,
 	*deploy2*, each with *t_s*, *t_from_liftoff_s* and *method* (how it was found, or
-	why not: then the times are null with the method as reason).
+	why not: then the times are null with the method as reason). The *apogee* is always
+	there with its method: the barometer's ("maximum of the barometric altitude ..."),
+	the estimator's vertical velocity turning downward on a log without a barometer
+	("estimator: ..."), or null with "not reached in the log: ..." when the log ends
+	climbing (never its last sample). *deploy1* and *deploy2* are looked for only after
+	the apogee.
 
 *pad*
-	*found*, *still* (false: means over a vibrating pre-launch record), *t0_s*, *t1_s*,
+	*found*, *still* (false: means over a vibrating pre-launch record; the same rule as
+	*inspect*'s pad event, whose still segment gives the means when the log starts too
+	close to lift-off for the stricter gyro test), *t0_s*, *t1_s*,
 	*gyro_bias_dps* [x, y, z], *g_local_mps2*, *elevation_deg*, *roll_deg*,
 	*azimuth_deg*, *azimuth_source* ("magnetometer", "given", "assumed"),
 	*ground_pressure_pa*, *ground_baro_alt_m*, *accel_high_offset_mps2* (added to the

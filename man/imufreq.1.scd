@@ -625,11 +625,13 @@ integrator failure, 2 for a bad option.
 	dropped); takes lift-off (traced back to first motion) and burnout (axial specific
 	force below zero: drag exceeds thrust) from the first guess of the flight events
 	(as *inspect* prints them), and finds apogee (maximum of
-	the barometric altitude, else the estimator's vertical velocity turning), and
-	parachute deployments (shocks above 3 g after apogee), each with its method; and
+	the barometric altitude, else the estimator's vertical velocity turning; none, with
+	"not reached in the log", when the log ends climbing), and
+	parachute deployments (shocks above 3 g after apogee, never before it), each with its
+	method; and
 	takes gyro bias and the initial elevation and roll from the still segment on the
 	pad (the means over the pre-launch record when the rocket was never still, which the
-	report says), and the azimuth from the magnetometer when logged, else *--azimuth*,
+	report says; still or not by the rule *inspect* uses), and the azimuth from the magnetometer when logged, else *--azimuth*,
 	else 0 (said). The *estimator* integrates attitude as a quaternion (rotation vector
 	per step with the two-sample coning correction, exact for constant rates), velocity
 	and position in the launch-site NED frame, and bounds the vertical drift with the

@@ -132,6 +132,13 @@ IMUFREQ_API int imufreq_prepare_run(const struct imufreq_series *log,
 /* Free what imufreq_prepare_run allocated and zero *p. Accepts NULL. */
 IMUFREQ_API void imufreq_prepare_release(struct imufreq_prepared *p);
 
+/* Set the apogee found by a later stage (the estimator's vertical velocity when the log
+ * has no barometer) with its method, and search the deployments after it; NaN t_s
+ * records why there is none. */
+IMUFREQ_API void imufreq_prepare_apogee_from(struct imufreq_prepared *p,
+                                             const struct imufreq_prepare_options *o,
+                                             double t_s, const char *method);
+
 /* Altitude (m) from the uniform series at row i: pressure through USSA76 relative to the
  * pad, else baro altitude relative to the pad; NaN when neither is there. */
 IMUFREQ_API double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i);

@@ -207,10 +207,32 @@ static int data_warnings(struct imufreq_analysis *a, const struct imufreq_series
 	    (rc = warn(a, err, "launch azimuth unknown (no magnetometer, none given): assumed "
 	               "north; alpha and beta do not depend on it without wind")))
 		return rc;
-	if (!isfinite(p->events[IMUFREQ_EV_APOGEE].t_s) && !isfinite(a->est.apogee_t_s))
-		return warn(a, err, "no apogee found: the analysis runs to the end of the flight "
-		            "segment");
+	if (!isfinite(p->events[IMUFREQ_EV_APOGEE].t_s))
+		return warn(a, err, "no apogee (%s): the analysis runs to the end of the flight "
+		            "segment", p->events[IMUFREQ_EV_APOGEE].method);
 	return IMUFREQ_OK;
+}
+
+/*
+ * The apogee always has a time or the reason it has none: without a barometric one (no
+ * barometer, or no valid reading) the estimator's vertical velocity turning downward,
+ * and when that never happens, the log ends climbing. A barometer that still rises at
+ * the end of the log outranks the estimator (whose height it aids).
+ */
+static void apogee_from_estimator(struct imufreq_analysis *a,
+                                  const struct imufreq_analyze_options *o)
+{
+	struct imufreq_prep_event *ap = &a->prep.events[IMUFREQ_EV_APOGEE];
+	if (isfinite(ap->t_s) || strncmp(ap->method, "not reached", 11) == 0)
+		return;
+	if (isfinite(a->est.apogee_t_s))
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, a->est.apogee_t_s,
+		                            "estimator: vertical velocity turned downward (no "
+		                            "barometric apogee)");
+	else
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, IMUFREQ_MISSING,
+		                            "not reached in the log: the estimator's vertical "
+		                            "velocity never turned downward");
 }
 
 /*
@@ -1373,6 +1395,7 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	rc = imufreq_estimate_run(&out->prep, &eo, &out->est, err);
 	if (rc)
 		goto fail;
+	apogee_from_estimator(out, o);
 	/* Given back before the spectral stage, whose arrays then take up their pages. */
 	if (!o->keep_angles && o->signal != IMUFREQ_SIG_BETA && o->signal != IMUFREQ_SIG_ALPHA &&
 	    o->signal != IMUFREQ_SIG_COMPLEX) {

@@ -484,14 +484,61 @@ size_t imufreq_prepare_segment_of(const struct imufreq_prepared *p, size_t row)
 }
 
 
+/* The pad means over rows [a, b) (non-finite rows skipped; pad_still as told). 0 when
+ * fewer than 8 rows are usable (nothing set). */
+static int pad_from_rows(struct imufreq_prepared *p, size_t a, size_t b, int still)
+{
+	const struct imufreq_series *u = p->uniform;
+	const double *tu = imufreq_series_time(u);
+	const double *g[3] = {imufreq_series_data(u, IMUFREQ_CH_GX),
+	                      imufreq_series_data(u, IMUFREQ_CH_GY),
+	                      imufreq_series_data(u, IMUFREQ_CH_GZ)};
+	const double *ac[3] = {imufreq_series_data(u, IMUFREQ_CH_AX),
+	                       imufreq_series_data(u, IMUFREQ_CH_AY),
+	                       imufreq_series_data(u, IMUFREQ_CH_AZ)};
+	double sg[3] = {0, 0, 0}, sa[3] = {0, 0, 0}, sf = 0;
+	size_t n2 = 0;
+	for (size_t k = a; k < b; k++) {
+		double f = fnorm(p, k);
+		int ok = isfinite(f);
+		for (int c = 0; c < 3 && ok; c++)
+			ok = isfinite(g[c][k]) && isfinite(ac[c][k]);
+		if (!ok)
+			continue;
+		for (int c = 0; c < 3; c++) {
+			sg[c] += g[c][k];
+			sa[c] += ac[c][k];
+		}
+		sf += f;
+		n2++;
+	}
+	if (n2 < 8)
+		return 0;
+	p->has_pad = 1;
+	p->pad_still = still;
+	p->pad_t0_s = tu[a];
+	p->pad_t1_s = tu[b - 1];
+	for (int c = 0; c < 3; c++) {
+		p->gyro_bias_rad_s[c] = sg[c] / (double)n2;
+		p->pad_specific_force_mps2[c] = sa[c] / (double)n2;
+	}
+	p->g_local_mps2 = sf / (double)n2;
+	return 1;
+}
+
 /*
  * Pad still segment: the longest stretch ending still_gap before lift-off, no longer than
  * still_max, over which every gyro axis stays within still_gyro_tol of its mean and |f|
  * within still_accel_tol of its mean. Grown backwards sample by sample against running
  * means (cheap, and a single knock on the pad ends it).
+ *
+ * Whether the pad was still is decided by one rule, the one `inspect` prints
+ * (imufreq_events_guess's still segment, ev_still 1 or 0; -1 when it has none to say):
+ * its segment [ev_t0, ev_t1] gives the means when the stricter stretch above is too
+ * short (a log that starts less than still_gap + still_min before lift-off).
  */
 static void find_pad(struct imufreq_prepared *p, const struct imufreq_prepare_options *o,
-                     double t_lift)
+                     double t_lift, int ev_still, double ev_t0, double ev_t1)
 {
 	const struct imufreq_series *u = p->uniform;
 	const double *tu = imufreq_series_time(u);
@@ -535,47 +582,25 @@ static void find_pad(struct imufreq_prepared *p, const struct imufreq_prepare_op
 		i = k;
 	}
 	if ((double)n < o->still_min_s * p->rate_hz || n < 8) {
+		/* The events' still segment, inside the flight segment and before lift-off. */
+		if (ev_still == 1 && ev_t1 >= ev_t0) {
+			size_t ea = row_at(p, ev_t0) > s0 ? row_at(p, ev_t0) : s0;
+			size_t eb = row_at(p, fmin(ev_t1, t_lift - p->dt_s));
+			if (eb > ea && pad_from_rows(p, ea, eb, 1))
+				return;
+		}
 		/*
 		 * Not still (engine start-up vibration, a short pre-launch record): the means over
 		 * whatever precedes lift-off still give gravity's direction and the gyro bias to
 		 * first order, far better than assuming a vertical rocket. Said in the method.
 		 */
 		size_t end2 = row_at(p, t_lift - 0.02);
-		size_t n2 = 0;
-		if (end2 <= s0)
-			return;
-		for (int c = 0; c < 3; c++)
-			sg[c] = sa[c] = 0;
-		sf = 0;
-		for (size_t k = s0; k < end2; k++) {
-			double f = fnorm(p, k);
-			int ok = isfinite(f);
-			for (int c = 0; c < 3 && ok; c++)
-				ok = isfinite(g[c][k]) && isfinite(a[c][k]);
-			if (!ok)
-				continue;
-			for (int c = 0; c < 3; c++) {
-				sg[c] += g[c][k];
-				sa[c] += a[c][k];
-			}
-			sf += f;
-			n2++;
-		}
-		if (n2 < 8)
-			return;
-		p->has_pad = 1;
-		p->pad_still = 0;
-		p->pad_t0_s = tu[s0];
-		p->pad_t1_s = tu[end2 - 1];
-		for (int c = 0; c < 3; c++) {
-			p->gyro_bias_rad_s[c] = sg[c] / (double)n2;
-			p->pad_specific_force_mps2[c] = sa[c] / (double)n2;
-		}
-		p->g_local_mps2 = sf / (double)n2;
+		if (end2 > s0)
+			pad_from_rows(p, s0, end2, 0);
 		return;
 	}
 	p->has_pad = 1;
-	p->pad_still = 1;
+	p->pad_still = ev_still != 0;
 	p->pad_t0_s = tu[i];
 	p->pad_t1_s = tu[end - 1];
 	for (int c = 0; c < 3; c++) {
@@ -630,7 +655,36 @@ double imufreq_prepare_altitude(const struct imufreq_prepared *p, size_t i)
 }
 
 
-/* Apogee: the maximum of the barometric altitude (0.5 s moving mean) after burnout. */
+/*
+ * A log that ends at its highest barometric altitude ends at apogee or before it. Within
+ * a second of apogee the climb is below g * 1 s; faster, the apogee was not reached and
+ * the last sample is not one.
+ */
+#define APOGEE_END_CLIMB_MPS 10.0
+
+/* The barometric climb rate at the end of rows [a, n): the means of the last two runs
+ * of m rows, m rows apart; NaN when there are not two runs with readings. */
+static double end_climb_rate(const struct imufreq_prepared *p, size_t a, size_t n, size_t m)
+{
+	if (n < a + 2 * m || m == 0)
+		return IMUFREQ_MISSING;
+	double s[2] = {0, 0};
+	size_t c[2] = {0, 0};
+	for (size_t i = n - 2 * m; i < n; i++) {
+		double h = imufreq_prepare_altitude(p, i);
+		int k = i >= n - m;
+		if (isfinite(h)) {
+			s[k] += h;
+			c[k]++;
+		}
+	}
+	if (!c[0] || !c[1])
+		return IMUFREQ_MISSING;
+	return (s[1] / (double)c[1] - s[0] / (double)c[0]) / ((double)m * p->dt_s);
+}
+
+/* Apogee: the maximum of the barometric altitude (0.5 s moving mean) after burnout, or
+ * none when the log ends climbing. */
 static void detect_apogee(struct imufreq_prepared *p, double t_from)
 {
 	const double *tu = imufreq_series_time(p->uniform);
@@ -680,6 +734,15 @@ static void detect_apogee(struct imufreq_prepared *p, double t_from)
 		}
 	}
 	free(ring);
+	double climb = end_climb_rate(p, a, n, 2 * w + 1);
+	if (isfinite(tbest) && tbest >= tu[n - 1] - (double)w * p->dt_s &&
+	    climb > APOGEE_END_CLIMB_MPS) {
+		set_event(&p->events[IMUFREQ_EV_APOGEE], IMUFREQ_MISSING,
+		          "not reached in the log: the barometric altitude still rises at its "
+		          "end (%.1f m above the pad at %.3f s, climbing %.0f m/s)", best, tu[n - 1],
+		          climb);
+		return;
+	}
 	if (isfinite(tbest))
 		set_event(&p->events[IMUFREQ_EV_APOGEE], tbest,
 		          "maximum of the barometric altitude (0.5 s mean) after burnout, %.1f m "
@@ -689,7 +752,9 @@ static void detect_apogee(struct imufreq_prepared *p, double t_from)
 		          "not found: no valid barometric altitude after burnout");
 }
 
-/* Deployments: shocks where |f| exceeds deploy_accel after apogee, at least 1 s apart. */
+/* Deployments: shocks where |f| exceeds deploy_accel after apogee, at least 1 s apart. A
+ * shock before the apogee found is not taken for one: an event must not contradict
+ * another (a charge fired early, or a late barometric apogee, is left to the reader). */
 static void detect_deploy(struct imufreq_prepared *p, const struct imufreq_prepare_options *o,
                           double t_apo)
 {
@@ -697,7 +762,7 @@ static void detect_deploy(struct imufreq_prepared *p, const struct imufreq_prepa
 	size_t n = imufreq_series_rows(p->uniform);
 	int found = 0;
 	double last = -HUGE_VAL;
-	for (size_t i = row_at(p, t_apo - 2.0); i < n && found < 2; i++) {
+	for (size_t i = row_at(p, t_apo); i < n && found < 2; i++) {
 		double f = fnorm(p, i);
 		if (isfinite(f) && f > o->deploy_accel_mps2 && tu[i] > last + 1.0) {
 			set_event(&p->events[IMUFREQ_EV_DEPLOY1 + found], tu[i],
@@ -796,6 +861,15 @@ static void ground_reference(struct imufreq_prepared *out, double t_lift)
 	                              mean_over(out, IMUFREQ_CH_ACCEL_HIGH, ta, tb);
 }
 
+void imufreq_prepare_apogee_from(struct imufreq_prepared *p,
+                                 const struct imufreq_prepare_options *o, double t_s,
+                                 const char *method)
+{
+	set_event(&p->events[IMUFREQ_EV_APOGEE], t_s, "%.200s", method);
+	if (isfinite(t_s))
+		detect_deploy(p, o, t_s);
+}
+
 int imufreq_prepare_run(const struct imufreq_series *log,
                         const struct imufreq_prepare_options *o,
                         struct imufreq_prepared *out, struct imufreq_error *err)
@@ -863,7 +937,9 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 		                       out->segments[out->flight_segment].count);
 		goto fail;
 	}
-	find_pad(out, o, t_lift);
+	find_pad(out, o, t_lift, have_guess ? ev.pad.found : -1,
+	         have_guess && ev.pad.found ? ev.pad.t_s : IMUFREQ_MISSING,
+	         have_guess && ev.pad.found ? ev.pad_end_s : IMUFREQ_MISSING);
 	pad_event(out, o);
 	ground_reference(out, t_lift);
 	out->ground_pressure_alt_m = ussa76_alt_from_p(out->ground_pressure_pa);
