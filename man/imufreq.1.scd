@@ -833,8 +833,12 @@ integrator failure, 2 for a bad option.
 	*--rail-length* _M_
 		Rail exit where the estimated distance from the pad reaches _M_ metres
 		(default: the *--rocket* file's *launch.rail_length_m* when it has one, else
-		where the transverse rate first exceeds 8 times its pad rms, looked for only
-		until the rocket is 30 m from the pad: a later excursion is no rail exit).
+		the end of the constrained motion: on a tilted rail the lateral specific
+		force, held at its pad value by the rail, steps toward zero at release; when
+		the data shows no clean step (a rail within about 1 deg of vertical, boost
+		vibration), where the transverse rate first exceeds 8 times its pad rms; both
+		looked for only until the rocket is 30 m from the pad: a later excursion is no
+		rail exit). The disturbance's *method* says which.
 
 	*--end* _T_
 		End of the analysed span, log time (default apogee).

@@ -305,6 +305,8 @@ def k_fig9():
     for i, x in enumerate(good):
         V["fig9.boost.good%d.pct" % i] = pct(x["rel_diff"], 1, True)
         V["fig9.boost.good%d.t_s" % i] = f(x["t_s"], 2)
+    if not bad:  # every boost frame within 3 % (the rail exit's response is excluded)
+        return
     x = bad[0]
     V["fig9.boost.bad.t_s"] = f(x["t_s"], 2)
     V["fig9.boost.bad.below_pct"] = pct(-x["rel_diff"])
@@ -319,7 +321,8 @@ def k_fig9_variants():
     m = js("fig9_measured")["phases"]["coast"]
     V["fig9.measured.within_pct"] = pct(m["frac_within"])
     bad = [x for x in compared_frames(js("fig9_measured"), "boost") if abs(x["rel_diff"]) > m["agree_rel"]]
-    V["fig9.measured.boost.bad.below_pct"] = pct(-bad[0]["rel_diff"])
+    if bad:
+        V["fig9.measured.boost.bad.below_pct"] = pct(-bad[0]["rel_diff"])
     V["fig9.w1.coast.frames"] = str(js("fig9_w1")["phases"]["coast"]["n_frames"])
     for name in ("beta", "gz"):
         c = js("fig9_" + name)["phases"]["coast"]
@@ -498,8 +501,6 @@ DOCS = [
     ("README.md", "fig9_variants", "{fig9.w1.coast.frames} frames at the former 1 s"),
     ("README.md", "fig9_variants", "instead of the truth, the same {fig9.measured.within_pct} %"),
     ("README.md", "fig9", "Boost: {fig9.boost.frames} frames, {fig9.boost.within} within 3 % ({fig9.boost.good0.pct} % at {fig9.boost.good0.t_s} s, {fig9.boost.good1.pct} % at {fig9.boost.good1.t_s} s)"),
-    ("README.md", "fig9", "one at {fig9.boost.bad.t_s} s, {fig9.boost.bad.after_rail_s} s after rail exit at {fig9.boost.bad.v_mps} m/s, {fig9.boost.bad.below_pct} % below theory"),
-    ("README.md", "fig9_variants", "({fig9.measured.boost.bad.below_pct} % with the measured trajectory)"),
     ("README.md", "fig9_variants", "with beta (the previous default) {fig9.beta.within_pct} % of {fig9.beta.frames} coast frames are within 3 % (median {fig9.beta.median_pct} %, worst {fig9.beta.worst_pct} %)"),
     ("README.md", "fig9_variants", "`--signal gz` gives {fig9.gz.within_pct} % of {fig9.gz.frames} frames"),
     ("README.md", "fig9", "the complex rate sees both planes ({fig9.coast.within_pct} % of {fig9.coast.frames})"),

@@ -69,11 +69,12 @@ json "$T/r2.json" "without a rail length, no rail exit put at the impulse 1.5 s 
 # moment of its own turns the rocket only through the angle of attack it builds over the
 # 0.2 s pulse, so the angular acceleration ramps and stayed under its threshold (none of
 # the three was found, and the third became a rail exit at 18.2 s); the lateral specific
-# force steps with the force.
+# force steps with the force. The rail exit (0.239 s in the truth) is the lateral
+# specific force's step at release, none at an impulse.
 "$IMUFREQ" simulate "$R" -o "$T/cg.csv" --quiet --sensor mems-16g --rate 500 --seed 7 \
 	--impulse 6,0.2,150,y --impulse 12,0.2,100,z --impulse 18,0.2,60,y
 "$IMUFREQ" analyze "$T/cg.csv" -q -o "$T/cg.json"
 ok $? "analyze a flight with impulses through the CG"
 json "$T/cg.json" "each impulse through the CG found within 0.25 s of its onset, from the lateral specific force" \
-	'all(any(d["kind"] == "impulse" and d["t0_s"] - 0.05 <= t <= d["t1_s"] + 0.05 and d["t0_s"] - t < 0.25 and "lateral" in d["method"] for d in r["disturbances"]) for t in (6, 12, 18)) and not [d for d in r["disturbances"] if d["kind"] == "rail_exit"]'
+	'all(any(d["kind"] == "impulse" and d["t0_s"] - 0.05 <= t <= d["t1_s"] + 0.05 and d["t0_s"] - t < 0.25 and "lateral" in d["method"] for d in r["disturbances"]) for t in (6, 12, 18)) and all(abs(d["t_s"] - 0.239) < 0.1 for d in r["disturbances"] if d["kind"] == "rail_exit")'
 done_testing

@@ -227,9 +227,12 @@ struct imufreq_disturbance {
 /*
  * Disturbances over [t_from, t_to]: rail exit (when rail_length_m > 0, the estimator's
  * distance from the pad reaches it: its pos_ned rows when kept, else its t_rail_exit_s,
- * which the estimator must have been run for with the same rail length; else the first
- * time the transverse rate |q + i r| exceeds 8 times its pad rms and 0.05 rad/s before
- * the rocket is IMUFREQ_PAD_CLEAR_M from the pad, none when it does not), burnout (prep
+ * which the estimator must have been run for with the same rail length; else the end
+ * of the constrained motion, the step of the lateral specific force from its pad value
+ * toward zero when the rail's reaction is released (a rail tilted more than about 1 deg);
+ * else the first time the transverse rate |q + i r| exceeds 8 times its pad rms and
+ * 0.05 rad/s; both before the rocket is IMUFREQ_PAD_CLEAR_M from the pad, none when
+ * neither shows), burnout (prep
  * event), and impulses: peaks
  * of the transverse angular acceleration |d(q + i r)/dt| (0.02 s smoothing) above
  * impulse_sigma robust standard deviations (1.4826 x median absolute deviation) of

@@ -518,14 +518,88 @@ static double rail_exit_from_rates(const struct imufreq_prepared *p,
 	return t_rail;
 }
 
+/*
+ * Rail exit from the end of the constrained motion: on a tilted rail the rail holds the
+ * rocket against gravity's component across it, which the accelerometer reads as a
+ * lateral specific force equal to the pad's; at release that reaction vanishes and the
+ * lateral specific force steps toward zero (only the aerodynamic normal force is left,
+ * small at rail-exit speed). The step is the difference of the means over
+ * RAIL_STEP_WINDOW_S after and before a row, counted against the pad's lateral
+ * direction; rail exit is its largest value in the first run where it exceeds
+ * RAIL_STEP_FRACTION of the pad's lateral force and the means before and after are
+ * within RAIL_STEP_TOL of it and of zero (an ignition transient or boost vibration,
+ * many times the rail's reaction, is no release), while the rocket is within
+ * IMUFREQ_PAD_CLEAR_M of the pad. Until then the lateral force must stay at the pad's
+ * (after the first RAIL_SETTLE_S of ignition transient): when it leaves it without such a
+ * step, the data shows no clean release and the rates decide. A rail within RAIL_LATERAL_MIN_MPS2 / g of vertical
+ * (about 1 deg) shows no such step: NaN, and the rates decide.
+ */
+#define RAIL_STEP_WINDOW_S 0.05
+#define RAIL_STEP_FRACTION 0.5
+#define RAIL_STEP_TOL 0.5
+#define RAIL_SETTLE_S 0.1
+#define RAIL_LATERAL_MIN_MPS2 0.2
+
+static double rail_exit_from_lateral(const struct imufreq_prepared *p,
+                                     const struct imufreq_estimate *e, size_t a, size_t b,
+                                     char *how, size_t how_len)
+{
+	const double *t = imufreq_series_time(p->uniform);
+	const double *ay = imufreq_series_data(p->uniform, IMUFREQ_CH_AY);
+	const double *az = imufreq_series_data(p->uniform, IMUFREQ_CH_AZ);
+	double uy = p->pad_specific_force_mps2[1], uz = p->pad_specific_force_mps2[2];
+	double lat = hypot(uy, uz);
+	size_t w = (size_t)lround(RAIL_STEP_WINDOW_S * p->rate_hz);
+	if (!p->has_pad || !ay || !az || !(lat > RAIL_LATERAL_MIN_MPS2) || w < 2 || b < a + 2 * w)
+		return IMUFREQ_MISSING;
+	uy /= lat;
+	uz /= lat;
+	const double t_clear = isfinite(e->t_pad_clear_s) ? e->t_pad_clear_s : HUGE_VAL;
+	double best = -HUGE_VAL, t_rail = IMUFREQ_MISSING;
+	for (size_t i = a + w; i + w <= b && t[i] <= t_clear; i++) {
+		double sb = 0, sa = 0;
+		size_t nb = 0, na = 0;
+		for (size_t k = i - w; k < i + w; k++) {
+			double l = ay[k] * uy + az[k] * uz;
+			if (!isfinite(l))
+				continue;
+			if (k < i)
+				sb += l, nb++;
+			else
+				sa += l, na++;
+		}
+		if (!nb || !na)
+			continue;
+		double before = sb / (double)nb, after = sa / (double)na, step = before - after;
+		if (fabs(before - lat) < RAIL_STEP_TOL * lat && fabs(after) < RAIL_STEP_TOL * lat &&
+		    step > RAIL_STEP_FRACTION * lat) {
+			if (step > best) {
+				best = step;
+				t_rail = t[i];
+			}
+		} else if (isfinite(t_rail)) {
+			break;
+		} else if (t[i] - t[a] > RAIL_SETTLE_S && fabs(before - lat) >= RAIL_STEP_TOL * lat) {
+			break; /* the constrained motion ended without a clean release */
+		}
+	}
+	if (isfinite(t_rail))
+		snprintf(how, how_len, "rail reaction released: lateral specific force fell "
+		         "%.2g of its pad %.2g m/s^2 (within %g m of the pad)", best, lat,
+		         IMUFREQ_PAD_CLEAR_M);
+	return t_rail;
+}
+
 /* Rail exit over rows [a, b) (imufreq_analyze_disturbances says how); NaN when none. */
 static double rail_exit(const struct imufreq_prepared *p, const struct imufreq_estimate *e,
                         size_t a, size_t b, double rail_length_m, char *how, size_t how_len)
 {
 	const double *t = imufreq_series_time(p->uniform);
 	double t_rail = IMUFREQ_MISSING;
-	if (!(rail_length_m > 0))
-		return rail_exit_from_rates(p, e, a, b, how, how_len);
+	if (!(rail_length_m > 0)) {
+		t_rail = rail_exit_from_lateral(p, e, a, b, how, how_len);
+		return isfinite(t_rail) ? t_rail : rail_exit_from_rates(p, e, a, b, how, how_len);
+	}
 	if (e->pos_ned) {
 		for (size_t i = a; i < b; i++) {
 			const double *x = e->pos_ned + 3 * i;
