@@ -15,6 +15,8 @@ def ev(k): return r["events"][k]["t_s"]
 tl = ev("liftoff")
 def good(m): return sum(1 for x in m["freq_hz"] if x is not None)'
 check() { json "$@"; }
+# json_get FILE PYTHON-EXPRESSION: its value (r = the JSON document).
+json_get() { python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
 
 # Hedy (CATS Vega, 100 Hz, longitudinal axis -Y): ts 0 ~ lift-off; the onboard filter
 # (flightInfo.csv) has its maximum height at 33.3 s and the velocity maximum (burnout) at
@@ -26,6 +28,10 @@ check "$T/hedy.json" "hedy: lift-off within 0.3 s of ts 0" 'abs(tl) < 0.3'
 check "$T/hedy.json" "hedy: burnout within 0.3 s of the velocity maximum (8.05 s)" 'abs(ev("burnout") - 8.05) < 0.3'
 # imu.csv has no barometer: the apogee is the unaided inertial one.
 check "$T/hedy.json" "hedy: unaided inertial apogee within 2 s of the filter's (33.3 s)" 'abs(r["estimator"]["apogee_from_velocity_t_s"] - 33.3) < 2.0'
+check "$T/hedy.json" "hedy: the events' apogee is the estimator's, said so" 'ev("apogee") == r["estimator"]["apogee_from_velocity_t_s"] and r["events"]["apogee"]["method"].startswith("estimator")'
+"$IMUFREQ" inspect --json "$h" --axes x=-y,y=+x,z=+z >"$T/hedy-inspect.json" 2>"$T/err"
+still=$(json_get "$T/hedy-inspect.json" 'r["events"]["pad"]["found"]')
+check "$T/hedy.json" "hedy: the pad as still as inspect finds it ($still)" "r['pad']['still'] == $still"
 check "$T/hedy.json" "hedy: a track with frames above the noise" 'all(good(m) > 50 for m in r["track"])'
 
 # Intrepid III (EasyMega, AltosUI CSV): time since boost; burnout about 5.7 s, apogee at
@@ -36,6 +42,11 @@ ok $? "intrepid: analysis completes"
 check "$T/intrepid.json" "intrepid: lift-off within 0.3 s of boost (0 s)" 'abs(tl) < 0.3'
 check "$T/intrepid.json" "intrepid: burnout within 0.4 s of 5.7 s" 'abs(ev("burnout") - 5.7) < 0.4'
 check "$T/intrepid.json" "intrepid: apogee within 0.6 s of 39.8 s" 'abs(ev("apogee") - 39.8) < 0.6'
+# The shock 0.5 s before the barometric apogee (39.72 s) was deploy1 "after apogee".
+"$IMUFREQ" inspect --json "$i" >"$T/intrepid-inspect.json" 2>"$T/err"
+still=$(json_get "$T/intrepid-inspect.json" 'r["events"]["pad"]["found"]')
+check "$T/intrepid.json" "intrepid: the pad as still as inspect finds it ($still)" "r['pad']['still'] == $still"
+check "$T/intrepid.json" "intrepid: deployments only after apogee" 'all(ev(k) is None or ev(k) >= ev("apogee") for k in ("deploy1", "deploy2"))'
 # The peak angles are taken where they mean something: lift-off to apogee minus 25 % of
 # the climb. Near apogee (airspeed ~50 m/s, drifted velocity) the total angle exceeded
 # 90 deg and alpha read 177 deg; before the cut the rocket flies nose first.
@@ -62,6 +73,10 @@ check "$T/jackpot.json" "jackpot: apogee height within 3 % of 1403.9 m" 'abs(r["
 # 21-25 dB under them, are taken as their leakage and not tracked (14 and 21 frames
 # fewer than when the search began at the band's 0.5 Hz edge and never saw the lines
 # below it): more than 40 frames a mode.
+"$IMUFREQ" inspect --json "$j" --mount z=135 >"$T/jackpot-inspect.json" 2>"$T/err"
+still=$(json_get "$T/jackpot-inspect.json" 'r["events"]["pad"]["found"]')
+check "$T/jackpot.json" "jackpot: the pad as still as inspect finds it ($still)" "r['pad']['still'] == $still"
+check "$T/jackpot.json" "jackpot: deployments only after apogee" 'all(ev(k) is None or ev(k) >= ev("apogee") for k in ("deploy1", "deploy2"))'
 check "$T/jackpot.json" "jackpot: a track" 'all(good(m) > 40 for m in r["track"])'
 # PSAS Launch 12 (ADIS16405 at about 807 Hz through samples/psas-l12.layout.json):
 # lift-off about 4.5 s after the first sample, CTI N2501 burn of about 6 s, pitch/yaw
@@ -71,5 +86,8 @@ p="$F/psas_l12_2015/telemetry.log"
 ok $? "psas: analysis completes"
 check "$T/psas.json" "psas: lift-off 4 to 5 s after the first sample" '4.0 < tl - r["input"]["t_first_s"] < 5.0'
 check "$T/psas.json" "psas: burnout 5 to 7 s after lift-off" '5.0 < ev("burnout") - tl < 7.0'
+# No barometer in the telemetry used: the apogee is the estimator's (34.0 s after
+# lift-off), not null.
+check "$T/psas.json" "psas: the apogee reported, from the estimator" 'ev("apogee") == r["estimator"]["apogee_from_velocity_t_s"] and 30 < ev("apogee") - tl < 38'
 check "$T/psas.json" "psas: a track between 0.5 and 2.5 Hz" 'good(r["track"][0]) > 50 and 0.5 < sorted(x for x in r["track"][0]["freq_hz"] if x is not None)[good(r["track"][0]) // 2] < 2.5'
 done_testing
