@@ -190,7 +190,10 @@ number, added keys do not. Top-level keys, in order:
 
 *warnings*
 	Sentences the user must read: gaps, saturated channels and what replaced them, a
-	vibrating pad, an assumed azimuth, no apogee, a log too short for one window.
+	vibrating pad, an assumed azimuth, no apogee (with its reason), a flight segment
+	that ends at a gap before apogee (where, how long, and the *--gap-factor* that
+	bridges it; *signal.span* then says "lift-off to the gap ..."), a log too short for
+	one window.
 
 The CSV of *--csv* has one row per frame and mode with the columns named in
 *imufreq*(1).

@@ -88,7 +88,9 @@ is named as such; a binary log needs *--layout*.
 
 *--gap-factor* _F_
 	A time step longer than _F_ median intervals is reported as a gap (default 5).
-	Gaps are never bridged: the samples keep their own times.
+	Gaps are never bridged: the samples keep their own times. When the segment
+	holding lift-off ends at a gap before apogee, *analyze* warns with the gap's time
+	and length and the _F_ that would bridge it.
 
 *--time-wrap* _N_
 	The period of a time counter that wraps, in the time column's own unit (for a 32-bit

@@ -165,6 +165,28 @@ static int warn(struct imufreq_analysis *a, struct imufreq_error *err, const cha
 	return IMUFREQ_OK;
 }
 
+/*
+ * No gap ends an analysis silently: when the flight segment ends at a gap before the
+ * apogee (or with none found), the warning says where, how long the gap is and the
+ * --gap-factor that would take it as one segment.
+ */
+static int gap_warning(struct imufreq_analysis *a, struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *t = imufreq_series_time(p->uniform);
+	const struct imufreq_segment *s = &p->segments[p->flight_segment];
+	double end = t[s->start + s->count - 1], next = t[s[1].start];
+	double apo = p->events[IMUFREQ_EV_APOGEE].t_s;
+	if (isfinite(apo) && apo <= end)
+		return IMUFREQ_OK;
+	double step = fmax(p->source_median_dt_s, p->dt_s);
+	return warn(a, err, "the flight segment ends at a gap of %.3g s at %.3f s, %.1f s "
+	            "after lift-off, %s: the flight after it is not analysed (--gap-factor %.0f "
+	            "would bridge it)", next - end, end, end - p->events[IMUFREQ_EV_LIFTOFF].t_s,
+	            isfinite(apo) ? "before apogee" : "with no apogee before it",
+	            ceil((next - end) / step) + 1);
+}
+
 /* Warnings about the data that the user must see in the report. */
 static int data_warnings(struct imufreq_analysis *a, const struct imufreq_series *log,
                          struct imufreq_error *err)
@@ -207,6 +229,8 @@ static int data_warnings(struct imufreq_analysis *a, const struct imufreq_series
 	    (rc = warn(a, err, "launch azimuth unknown (no magnetometer, none given): assumed "
 	               "north; alpha and beta do not depend on it without wind")))
 		return rc;
+	if (p->flight_segment + 1 < p->n_segments && (rc = gap_warning(a, err)))
+		return rc;
 	if (!isfinite(p->events[IMUFREQ_EV_APOGEE].t_s))
 		return warn(a, err, "no apogee (%s): the analysis runs to the end of the flight "
 		            "segment", p->events[IMUFREQ_EV_APOGEE].method);
@@ -229,6 +253,11 @@ static void apogee_from_estimator(struct imufreq_analysis *a,
 		imufreq_prepare_apogee_from(&a->prep, &o->prep, a->est.apogee_t_s,
 		                            "estimator: vertical velocity turned downward (no "
 		                            "barometric apogee)");
+	else if (a->prep.flight_segment + 1 < a->prep.n_segments)
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, IMUFREQ_MISSING,
+		                            "not found: the estimator's vertical velocity never "
+		                            "turned downward before the gap ending the flight "
+		                            "segment");
 	else
 		imufreq_prepare_apogee_from(&a->prep, &o->prep, IMUFREQ_MISSING,
 		                            "not reached in the log: the estimator's vertical "
@@ -251,8 +280,12 @@ static void choose_span(struct imufreq_analysis *a, const struct imufreq_analyze
 	if (isfinite(o->t_end_s)) {
 		a->t_to_s = fmin(o->t_end_s, seg_end);
 		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to the given end");
+	} else if (isfinite(apo) && apo > seg_end) {
+		a->t_to_s = seg_end;
+		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to the gap ending the "
+		         "flight segment (apogee at %.3f s lies after it)", apo);
 	} else if (isfinite(apo)) {
-		a->t_to_s = fmin(apo, seg_end);
+		a->t_to_s = apo;
 		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to apogee");
 	} else {
 		a->t_to_s = seg_end;

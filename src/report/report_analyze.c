@@ -98,6 +98,7 @@ static int settings(cJSON *root, const struct imufreq_analyze_options *o,
 	TRY(imufreq_report_add_number(s, "rail_length_m",
 	                              a->rail_length_m > 0 ? a->rail_length_m : (double)NAN,
 	                              "not given (nor in a rocket file): rail exit from the "
+	                              "lateral specific force's step at release, else the "
 	                              "transverse rates"));
 	TRY(imufreq_report_add_string(s, "rail_length_source", a->rail_length_source,
 	                              "no rail length"));
