@@ -181,8 +181,10 @@ number, added keys do not. Top-level keys, in order:
 	fit failed, the sigmas also when the nonlinear refinement did not converge). A fit that fails
 	its validity tests has null values whose reason starts with "rejected:"
 	(non-positive damping, too few cycles, the model explains less than half the
-	variance, zeta or the frequency undetermined, disagreement with the track, or
-	parameters that change over the window).
+	variance, zeta or the frequency undetermined, disagreement with the track,
+	parameters that change over the window, or a frequency implausible for a rocket:
+	fewer than 10 m flown per cycle at the window's mean airspeed, a structural or
+	motor vibration, not the short-period mode).
 
 *summary*
 	*median_freq_pitch_hz* (real signal) or *median_freq_positive_hz* and

@@ -32,6 +32,9 @@ check "$T/hedy.json" "hedy: the events' apogee is the estimator's, said so" 'ev(
 "$IMUFREQ" inspect --json "$h" --axes x=-y,y=+x,z=+z >"$T/hedy-inspect.json" 2>"$T/err"
 still=$(json_get "$T/hedy-inspect.json" 'r["events"]["pad"]["found"]')
 check "$T/hedy.json" "hedy: the pad as still as inspect finds it ($still)" "r['pad']['still'] == $still"
+# The fit after the impulse at 0.45 s locked onto a vibration (-23.4 Hz at about 90 m/s:
+# 3.8 m flown per cycle) and was reported as a result.
+check "$T/hedy.json" "hedy: the 23.4 Hz vibration fit flagged implausible, not reported" 'any("implausible" in (d.get("freq_hz_reason") or "") for d in r["damped_fits"]) and all(d["freq_hz"] is None or abs(d["freq_hz"]) < 20 for d in r["damped_fits"])'
 check "$T/hedy.json" "hedy: a track with frames above the noise" 'all(good(m) > 50 for m in r["track"])'
 
 # Intrepid III (EasyMega, AltosUI CSV): time since boost; burnout about 5.7 s, apogee at

@@ -84,10 +84,10 @@ static void test_beta(void)
 		return;
 	tap_ok(a.signal == IMUFREQ_SIG_RATES && a.complex_signal && a.n_modes == 2,
 	       "auto picks the complex rate without roll (%s)", a.signal_reason);
-	tap_ok(!a.est.alpha && !a.est.beta && !a.est.airspeed && a.est.q && a.est.phi &&
+	tap_ok(!a.est.alpha && !a.est.beta && a.est.airspeed && a.est.q && a.est.phi &&
 	       isfinite(a.est.peak_alpha_rad) && isfinite(a.est.max_airspeed_mps),
-	       "keep_angles 0 and a signal not made from them: alpha, beta and airspeed per row "
-	       "freed, the peak angles and airspeed kept");
+	       "keep_angles 0 and a signal not made from them: alpha and beta per row freed, "
+	       "the airspeed kept (the fits' plausibility reads it), the peak angles kept");
 	size_t np = 0, nn = 0, nlab = 0, nbad = 0;
 	for (size_t k = 0; k < a.n_frames; k++) {
 		/* The stronger of the two lines above the noise, as compare takes it. */

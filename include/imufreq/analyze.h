@@ -301,11 +301,12 @@ struct imufreq_analyze_options {
 	double fit_window_s;            /* damped fit span after a disturbance (default 2 s) */
 	double t_end_s;                 /* analysis end (log time); NaN (default) = apogee, or
 	                                   the end of the flight segment without one */
-	int keep_angles;                /* 1: the estimator's per-row alpha, beta and airspeed
-	                                   stay in the analysis (est); 0 (default): they are
-	                                   freed (NULL) after the estimator unless the signal
-	                                   is made from them (beta, alpha, complex): 24 bytes
-	                                   a row that nothing after it reads; the peak angles
+	int keep_angles;                /* 1: the estimator's per-row alpha and beta stay in
+	                                   the analysis (est); 0 (default): they are freed
+	                                   (NULL) after the estimator unless the signal is
+	                                   made from them (beta, alpha, complex): 16 bytes a
+	                                   row that nothing after it reads (the airspeed
+	                                   stays: the damped fits' plausibility); the peak angles
 	                                   and the rest of the summary are the same */
 };
 

@@ -60,6 +60,15 @@
 #define FIT_SAME_LINE_REL 0.15
 
 /*
+ * A rocket's short-period mode takes a distance to fly per cycle, V / f = 2 pi / sqrt(rho
+ * S d C_N,alpha SM / (2 I)), that its geometry sets: 50 to 500 m for model to sounding
+ * rockets (the paper rocket's about 110 m). A fit with fewer metres per cycle at the mean
+ * airspeed of its window than this fifth of the shortest is a structural or motor
+ * vibration (Hedy: -23.4 Hz at about 60 m/s, 3 m per cycle), implausible for the rocket.
+ */
+#define FIT_MIN_METRES_PER_CYCLE 10.0
+
+/*
  * The second half of a fit window disagrees definitely (not a free response of one
  * mode) when omega_n is off by more than this share (the drift of a coasting rocket over
  * a 2 s window is a few percent) or zeta by more than its share, each plus
@@ -1158,6 +1167,35 @@ static int fit_samples(const struct imufreq_analysis *a, struct imufreq_fit *f, 
 	return 1;
 }
 
+/* Whether |f| = af Hz over the fit window is a rocket's short period (see
+ * FIT_MIN_METRES_PER_CYCLE); 0 with "rejected: ..." in why. Without an airspeed (the
+ * estimator's, kept for this) it cannot tell and says yes. */
+static int fit_plausible(const struct imufreq_analysis *a, const struct imufreq_fit *f,
+                         double af, char *why, size_t whylen)
+{
+	const double *v = a->est.airspeed;
+	if (!v)
+		return 1;
+	size_t i0 = imufreq_prepare_row_at(&a->prep, f->t0_s);
+	size_t i1 = imufreq_prepare_row_at(&a->prep, f->t1_s);
+	double s = 0;
+	size_t n = 0;
+	for (size_t i = i0; i <= i1 && i < a->est.rows; i++)
+		if (isfinite(v[i])) {
+			s += v[i];
+			n++;
+		}
+	if (!n || !(af > 0))
+		return 1;
+	double vm = s / (double)n;
+	if (vm / af >= FIT_MIN_METRES_PER_CYCLE)
+		return 1;
+	snprintf(why, whylen, "rejected: %.3g Hz at %.3g m/s is a cycle per %.2g m flown (a "
+	         "short period takes over %g m): implausible, a vibration", af, vm, vm / af,
+	         FIT_MIN_METRES_PER_CYCLE);
+	return 0;
+}
+
 /*
  * The strongest mode of r inside the analysis band that passes the validity tests (a
  * forced transient may be stronger than the free oscillation that follows it); the reason
@@ -1183,7 +1221,8 @@ static size_t fit_pick_mode(const struct imufreq_analysis *a,
 		/* below the STFT's resolution floor the track cannot confirm the fit */
 		if (af < a->band_lo_hz)
 			ftr_s = IMUFREQ_MISSING;
-		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why))
+		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why) &&
+		    fit_plausible(a, f, af, why, sizeof why))
 			best = m;
 		else if (!n_in)
 			memcpy(f->reason, why, sizeof why);
@@ -1432,10 +1471,9 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	/* Given back before the spectral stage, whose arrays then take up their pages. */
 	if (!o->keep_angles && o->signal != IMUFREQ_SIG_BETA && o->signal != IMUFREQ_SIG_ALPHA &&
 	    o->signal != IMUFREQ_SIG_COMPLEX) {
-		free(out->est.alpha);
+		free(out->est.alpha); /* the airspeed stays: fit_plausible reads it */
 		free(out->est.beta);
-		free(out->est.airspeed);
-		out->est.alpha = out->est.beta = out->est.airspeed = NULL;
+		out->est.alpha = out->est.beta = NULL;
 	}
 	out->stage_s[1] = now_s() - t0;
 	choose_span(out, o);
