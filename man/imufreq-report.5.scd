@@ -55,10 +55,17 @@ number, added keys do not. Top-level keys, in order:
 *events*
 	Objects *pad* (end of the pad segment), *liftoff*, *burnout*, *apogee*, *deploy1*,
 	*deploy2*, each with *t_s*, *t_from_liftoff_s* and *method* (how it was found, or
-	why not: then the times are null with the method as reason).
+	why not: then the times are null with the method as reason). The *apogee* is always
+	there with its method: the barometer's ("maximum of the barometric altitude ..."),
+	the estimator's vertical velocity turning downward on a log without a barometer
+	("estimator: ..."), or null with "not reached in the log: ..." when the log ends
+	climbing (never its last sample). *deploy1* and *deploy2* are looked for only after
+	the apogee.
 
 *pad*
-	*found*, *still* (false: means over a vibrating pre-launch record), *t0_s*, *t1_s*,
+	*found*, *still* (false: means over a vibrating pre-launch record; the same rule as
+	*inspect*'s pad event, whose still segment gives the means when the log starts too
+	close to lift-off for the stricter gyro test), *t0_s*, *t1_s*,
 	*gyro_bias_dps* [x, y, z], *g_local_mps2*, *elevation_deg*, *roll_deg*,
 	*azimuth_deg*, *azimuth_source* ("magnetometer", "given", "assumed"),
 	*ground_pressure_pa*, *ground_baro_alt_m*, *accel_high_offset_mps2* (added to the
@@ -174,8 +181,10 @@ number, added keys do not. Top-level keys, in order:
 	fit failed, the sigmas also when the nonlinear refinement did not converge). A fit that fails
 	its validity tests has null values whose reason starts with "rejected:"
 	(non-positive damping, too few cycles, the model explains less than half the
-	variance, zeta or the frequency undetermined, disagreement with the track, or
-	parameters that change over the window).
+	variance, zeta or the frequency undetermined, disagreement with the track,
+	parameters that change over the window, or a frequency implausible for a rocket:
+	fewer than 10 m flown per cycle at the window's mean airspeed, a structural or
+	motor vibration, not the short-period mode).
 
 *summary*
 	*median_freq_pitch_hz* (real signal) or *median_freq_positive_hz* and
@@ -183,7 +192,10 @@ number, added keys do not. Top-level keys, in order:
 
 *warnings*
 	Sentences the user must read: gaps, saturated channels and what replaced them, a
-	vibrating pad, an assumed azimuth, no apogee, a log too short for one window.
+	vibrating pad, an assumed azimuth, no apogee (with its reason), a flight segment
+	that ends at a gap before apogee (where, how long, and the *--gap-factor* that
+	bridges it; *signal.span* then says "lift-off to the gap ..."), a log too short for
+	one window.
 
 The CSV of *--csv* has one row per frame and mode with the columns named in
 *imufreq*(1).

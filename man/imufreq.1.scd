@@ -88,7 +88,9 @@ is named as such; a binary log needs *--layout*.
 
 *--gap-factor* _F_
 	A time step longer than _F_ median intervals is reported as a gap (default 5).
-	Gaps are never bridged: the samples keep their own times.
+	Gaps are never bridged: the samples keep their own times. When the segment
+	holding lift-off ends at a gap before apogee, *analyze* warns with the gap's time
+	and length and the _F_ that would bridge it.
 
 *--time-wrap* _N_
 	The period of a time counter that wraps, in the time column's own unit (for a 32-bit
@@ -625,11 +627,13 @@ integrator failure, 2 for a bad option.
 	dropped); takes lift-off (traced back to first motion) and burnout (axial specific
 	force below zero: drag exceeds thrust) from the first guess of the flight events
 	(as *inspect* prints them), and finds apogee (maximum of
-	the barometric altitude, else the estimator's vertical velocity turning), and
-	parachute deployments (shocks above 3 g after apogee), each with its method; and
+	the barometric altitude, else the estimator's vertical velocity turning; none, with
+	"not reached in the log", when the log ends climbing), and
+	parachute deployments (shocks above 3 g after apogee, never before it), each with its
+	method; and
 	takes gyro bias and the initial elevation and roll from the still segment on the
 	pad (the means over the pre-launch record when the rocket was never still, which the
-	report says), and the azimuth from the magnetometer when logged, else *--azimuth*,
+	report says; still or not by the rule *inspect* uses), and the azimuth from the magnetometer when logged, else *--azimuth*,
 	else 0 (said). The *estimator* integrates attitude as a quaternion (rotation vector
 	per step with the two-sample coning correction, exact for constant rates), velocity
 	and position in the launch-site NED frame, and bounds the vertical drift with the
@@ -852,8 +856,12 @@ integrator failure, 2 for a bad option.
 	*--rail-length* _M_
 		Rail exit where the estimated distance from the pad reaches _M_ metres
 		(default: the *--rocket* file's *launch.rail_length_m* when it has one, else
-		where the transverse rate first exceeds 8 times its pad rms, looked for only
-		until the rocket is 30 m from the pad: a later excursion is no rail exit).
+		the end of the constrained motion: on a tilted rail the lateral specific
+		force, held at its pad value by the rail, steps toward zero at release; when
+		the data shows no clean step (a rail within about 1 deg of vertical, boost
+		vibration), where the transverse rate first exceeds 8 times its pad rms; both
+		looked for only until the rocket is 30 m from the pad: a later excursion is no
+		rail exit). The disturbance's *method* says which.
 
 	*--end* _T_
 		End of the analysed span, log time (default apogee).

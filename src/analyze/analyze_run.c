@@ -60,6 +60,15 @@
 #define FIT_SAME_LINE_REL 0.15
 
 /*
+ * A rocket's short-period mode takes a distance to fly per cycle, V / f = 2 pi / sqrt(rho
+ * S d C_N,alpha SM / (2 I)), that its geometry sets: 50 to 500 m for model to sounding
+ * rockets (the paper rocket's about 110 m). A fit with fewer metres per cycle at the mean
+ * airspeed of its window than this fifth of the shortest is a structural or motor
+ * vibration (Hedy: -23.4 Hz at about 60 m/s, 3 m per cycle), implausible for the rocket.
+ */
+#define FIT_MIN_METRES_PER_CYCLE 10.0
+
+/*
  * The second half of a fit window disagrees definitely (not a free response of one
  * mode) when omega_n is off by more than this share (the drift of a coasting rocket over
  * a 2 s window is a few percent) or zeta by more than its share, each plus
@@ -165,6 +174,28 @@ static int warn(struct imufreq_analysis *a, struct imufreq_error *err, const cha
 	return IMUFREQ_OK;
 }
 
+/*
+ * No gap ends an analysis silently: when the flight segment ends at a gap before the
+ * apogee (or with none found), the warning says where, how long the gap is and the
+ * --gap-factor that would take it as one segment.
+ */
+static int gap_warning(struct imufreq_analysis *a, struct imufreq_error *err)
+{
+	const struct imufreq_prepared *p = &a->prep;
+	const double *t = imufreq_series_time(p->uniform);
+	const struct imufreq_segment *s = &p->segments[p->flight_segment];
+	double end = t[s->start + s->count - 1], next = t[s[1].start];
+	double apo = p->events[IMUFREQ_EV_APOGEE].t_s;
+	if (isfinite(apo) && apo <= end)
+		return IMUFREQ_OK;
+	double step = fmax(p->source_median_dt_s, p->dt_s);
+	return warn(a, err, "the flight segment ends at a gap of %.3g s at %.3f s, %.1f s "
+	            "after lift-off, %s: the flight after it is not analysed (--gap-factor %.0f "
+	            "would bridge it)", next - end, end, end - p->events[IMUFREQ_EV_LIFTOFF].t_s,
+	            isfinite(apo) ? "before apogee" : "with no apogee before it",
+	            ceil((next - end) / step) + 1);
+}
+
 /* Warnings about the data that the user must see in the report. */
 static int data_warnings(struct imufreq_analysis *a, const struct imufreq_series *log,
                          struct imufreq_error *err)
@@ -207,10 +238,39 @@ static int data_warnings(struct imufreq_analysis *a, const struct imufreq_series
 	    (rc = warn(a, err, "launch azimuth unknown (no magnetometer, none given): assumed "
 	               "north; alpha and beta do not depend on it without wind")))
 		return rc;
-	if (!isfinite(p->events[IMUFREQ_EV_APOGEE].t_s) && !isfinite(a->est.apogee_t_s))
-		return warn(a, err, "no apogee found: the analysis runs to the end of the flight "
-		            "segment");
+	if (p->flight_segment + 1 < p->n_segments && (rc = gap_warning(a, err)))
+		return rc;
+	if (!isfinite(p->events[IMUFREQ_EV_APOGEE].t_s))
+		return warn(a, err, "no apogee (%s): the analysis runs to the end of the flight "
+		            "segment", p->events[IMUFREQ_EV_APOGEE].method);
 	return IMUFREQ_OK;
+}
+
+/*
+ * The apogee always has a time or the reason it has none: without a barometric one (no
+ * barometer, or no valid reading) the estimator's vertical velocity turning downward,
+ * and when that never happens, the log ends climbing. A barometer that still rises at
+ * the end of the log outranks the estimator (whose height it aids).
+ */
+static void apogee_from_estimator(struct imufreq_analysis *a,
+                                  const struct imufreq_analyze_options *o)
+{
+	struct imufreq_prep_event *ap = &a->prep.events[IMUFREQ_EV_APOGEE];
+	if (isfinite(ap->t_s) || strncmp(ap->method, "not reached", 11) == 0)
+		return;
+	if (isfinite(a->est.apogee_t_s))
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, a->est.apogee_t_s,
+		                            "estimator: vertical velocity turned downward (no "
+		                            "barometric apogee)");
+	else if (a->prep.flight_segment + 1 < a->prep.n_segments)
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, IMUFREQ_MISSING,
+		                            "not found: the estimator's vertical velocity never "
+		                            "turned downward before the gap ending the flight "
+		                            "segment");
+	else
+		imufreq_prepare_apogee_from(&a->prep, &o->prep, IMUFREQ_MISSING,
+		                            "not reached in the log: the estimator's vertical "
+		                            "velocity never turned downward");
 }
 
 /*
@@ -229,8 +289,12 @@ static void choose_span(struct imufreq_analysis *a, const struct imufreq_analyze
 	if (isfinite(o->t_end_s)) {
 		a->t_to_s = fmin(o->t_end_s, seg_end);
 		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to the given end");
+	} else if (isfinite(apo) && apo > seg_end) {
+		a->t_to_s = seg_end;
+		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to the gap ending the "
+		         "flight segment (apogee at %.3f s lies after it)", apo);
 	} else if (isfinite(apo)) {
-		a->t_to_s = fmin(apo, seg_end);
+		a->t_to_s = apo;
 		snprintf(a->span_reason, sizeof a->span_reason, "lift-off to apogee");
 	} else {
 		a->t_to_s = seg_end;
@@ -1110,6 +1174,35 @@ static int fit_samples(const struct imufreq_analysis *a, struct imufreq_fit *f, 
 	return 1;
 }
 
+/* Whether |f| = af Hz over the fit window is a rocket's short period (see
+ * FIT_MIN_METRES_PER_CYCLE); 0 with "rejected: ..." in why. Without an airspeed (the
+ * estimator's, kept for this) it cannot tell and says yes. */
+static int fit_plausible(const struct imufreq_analysis *a, const struct imufreq_fit *f,
+                         double af, char *why, size_t whylen)
+{
+	const double *v = a->est.airspeed;
+	if (!v)
+		return 1;
+	size_t i0 = imufreq_prepare_row_at(&a->prep, f->t0_s);
+	size_t i1 = imufreq_prepare_row_at(&a->prep, f->t1_s);
+	double s = 0;
+	size_t n = 0;
+	for (size_t i = i0; i <= i1 && i < a->est.rows; i++)
+		if (isfinite(v[i])) {
+			s += v[i];
+			n++;
+		}
+	if (!n || !(af > 0))
+		return 1;
+	double vm = s / (double)n;
+	if (vm / af >= FIT_MIN_METRES_PER_CYCLE)
+		return 1;
+	snprintf(why, whylen, "rejected: %.3g Hz at %.3g m/s is a cycle per %.2g m flown (a "
+	         "short period takes over %g m): implausible, a vibration", af, vm, vm / af,
+	         FIT_MIN_METRES_PER_CYCLE);
+	return 0;
+}
+
 /*
  * The strongest mode of r inside the analysis band that passes the validity tests (a
  * forced transient may be stronger than the free oscillation that follows it); the reason
@@ -1135,7 +1228,8 @@ static size_t fit_pick_mode(const struct imufreq_analysis *a,
 		/* below the STFT's resolution floor the track cannot confirm the fit */
 		if (af < a->band_lo_hz)
 			ftr_s = IMUFREQ_MISSING;
-		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why))
+		if (imufreq_analyze_fit_valid(dm, r, span, fs->data_rms, ftr_s, why, sizeof why) &&
+		    fit_plausible(a, f, af, why, sizeof why))
 			best = m;
 		else if (!n_in)
 			memcpy(f->reason, why, sizeof why);
@@ -1380,13 +1474,13 @@ int imufreq_analyze_run(const struct imufreq_series *log,
 	rc = imufreq_estimate_run(&out->prep, &eo, &out->est, err);
 	if (rc)
 		goto fail;
+	apogee_from_estimator(out, o);
 	/* Given back before the spectral stage, whose arrays then take up their pages. */
 	if (!o->keep_angles && o->signal != IMUFREQ_SIG_BETA && o->signal != IMUFREQ_SIG_ALPHA &&
 	    o->signal != IMUFREQ_SIG_COMPLEX) {
-		free(out->est.alpha);
+		free(out->est.alpha); /* the airspeed stays: fit_plausible reads it */
 		free(out->est.beta);
-		free(out->est.airspeed);
-		out->est.alpha = out->est.beta = out->est.airspeed = NULL;
+		out->est.alpha = out->est.beta = NULL;
 	}
 	out->stage_s[1] = now_s() - t0;
 	choose_span(out, o);
