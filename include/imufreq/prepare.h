@@ -36,6 +36,7 @@
 #include "imufreq/visibility.h"
 
 #include <stddef.h>
+#include "imufreq/axes.h"
 #include "imufreq/error.h"
 #include "imufreq/series.h"
 
@@ -116,6 +117,8 @@ struct imufreq_prepared {
 	double ground_pressure_pa;      /* NaN without pressure */
 	double ground_pressure_alt_m;   /* USSA76 altitude of ground_pressure_pa (NaN without) */
 	int has_pad;                    /* pad means exist (bias, attitude) */
+	struct imufreq_axes axes;       /* the sensor-to-body rotation the data gave; when
+	                                   axes.applied, uniform is turned by axes.r */
 	int pad_still;                  /* ... from a segment that passed the still test; 0 when
 	                                   they are means over a vibrating pre-launch record */
 };

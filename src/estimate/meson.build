@@ -3,6 +3,7 @@
 stage_estimate = static_library('stage_estimate',
   files(
     'estimate.c',
+    'axes.c',
     'events.c',
     'inspect_run.c',
     'prepare.c',

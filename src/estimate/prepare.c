@@ -16,6 +16,7 @@
 #include <gsl/gsl_statistics_double.h>
 
 #include "imufreq/atmosphere.h"
+#include "imufreq/axes.h"
 #include "imufreq/events.h"
 #include "imufreq/prepare.h"
 #include "median.h"
@@ -352,7 +353,7 @@ static int uniform_fill(const struct imufreq_series *log, struct imufreq_series 
 }
 
 /* Build the uniform series segment by segment. */
-static int resample(const struct imufreq_series *log, double dt, double gap,
+static int resample(const struct imufreq_series *log, double dt, double gap, int copy,
                     struct imufreq_prepared *p, struct imufreq_error *err)
 {
 	const double *t = imufreq_series_time(log);
@@ -372,7 +373,7 @@ static int resample(const struct imufreq_series *log, double dt, double gap,
 		free(sp);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
-	if (log_on_grid(t, n, sp, nsp, dt)) {
+	if (!copy && log_on_grid(t, n, sp, nsp, dt)) {
 		for (size_t s = 0; s < nsp; s++) {
 			p->segments[s].start = sp[s].a;
 			p->segments[s].count = sp[s].b - sp[s].a;
@@ -828,9 +829,15 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	out->rate_hz = o->rate_hz > 0 ? o->rate_hz : 1.0 / out->source_median_dt_s;
 	out->dt_s = 1.0 / out->rate_hz;
 	double gap = o->gap_factor * fmax(out->source_median_dt_s, out->dt_s);
-	rc = resample(log, out->dt_s, gap, out, err);
+	/* Axes from the data (imufreq/axes.h): turned on a copy, the log stays as read. */
+	rc = imufreq_axes_find(log, &out->axes, err);
 	if (rc)
 		goto fail;
+	rc = resample(log, out->dt_s, gap, out->axes.applied, out, err);
+	if (rc)
+		goto fail;
+	if (out->axes.applied)
+		imufreq_axes_apply(out->uniform_owned, &out->axes);
 
 	out->ax_clip_mps2 = clip_level(out, imufreq_series_data(out->uniform, IMUFREQ_CH_AX), 0,
 	                               imufreq_series_rows(out->uniform), o->sat_margin);

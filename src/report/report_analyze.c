@@ -63,6 +63,35 @@ static double median_finite(const double *x, size_t n, double *scratch)
 	return gsl_stats_median_from_sorted_data(scratch, 1, k);
 }
 
+/* settings.axes: only when the data's axes were applied (a log whose axes are right keeps
+ * its report as it was). */
+static int settings_axes(cJSON *s, const struct imufreq_axes *x)
+{
+	cJSON *o = imufreq_report_add_object(s, "axes");
+	TRYP(o);
+	TRY(imufreq_report_add_string(o, "source", x->source, NULL));
+	TRY(imufreq_report_add_string(o, "permutation", x->perm, NULL));
+	TRY(imufreq_report_add_string(o, "option", x->option, NULL));
+	cJSON *r = imufreq_report_add_array(o, "rotation");
+	TRYP(r);
+	for (int i = 0; i < 3; i++) {
+		cJSON *row = cJSON_CreateDoubleArray(x->r[i], 3);
+		TRYP(row);
+		cJSON_AddItemToArray(r, row);
+	}
+	TRY(imufreq_report_add_number(o, "tilt_deg", x->tilt_deg, NULL));
+	TRY(imufreq_report_add_number(o, "angle_deg", x->angle_deg, NULL));
+	TRY(imufreq_report_add_number(o, "pad_boost_deg", x->pad_boost_deg, "no still pad"));
+	TRY(imufreq_report_add_string(o, "sentence", x->sentence, NULL));
+	TRY(imufreq_report_add_string(o, "roll", "the board's roll about body x is not in the "
+	                              "data: it only splits alpha from beta in the fins' frame "
+	                              "(--mount x=DEG); the total angle of attack and the "
+	                              "frequencies do not depend on it", NULL));
+	return IMUFREQ_OK;
+nomem:
+	return IMUFREQ_ENOMEM;
+}
+
 static int settings(cJSON *root, const struct imufreq_analyze_options *o,
                     const struct imufreq_analysis *a)
 {
@@ -124,6 +153,8 @@ static int settings(cJSON *root, const struct imufreq_analyze_options *o,
 	TRY(imufreq_report_add_bool(s, "aero_zero", e->aero_zero));
 	TRY(imufreq_report_add_number(s, "aero_zero_bin_s", e->aero_zero_bin_s, NULL));
 	(void)a;
+	if (a->prep.axes.applied)
+		TRY(settings_axes(s, &a->prep.axes));
 	return IMUFREQ_OK;
 nomem:
 	return IMUFREQ_ENOMEM;
@@ -407,6 +438,8 @@ int imufreq_report_analyze_summary(FILE *fp, const struct imufreq_analysis *a)
 			fprintf(fp, " %s %+.2f", imufreq_event_name((enum imufreq_event_kind)k),
 			        p->events[k].t_s - tl);
 	fputc('\n', fp);
+	if (p->axes.applied)
+		fprintf(fp, "%s\n", p->axes.sentence);
 	fprintf(fp, "attitude on the pad: elevation %.1f deg, roll %.1f deg, azimuth %.1f deg (%s)\n",
 	        p->elevation_rad * RAD2DEG, p->roll_rad * RAD2DEG, p->azimuth_rad * RAD2DEG,
 	        p->azimuth_source);

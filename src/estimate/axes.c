@@ -1,0 +1,249 @@
+/*
+ * axes.c: the sensor-to-body rotation from the pad's and the boost's specific force.
+ * The contract is in include/imufreq/axes.h.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_math.h>
+
+#include "imufreq/axes.h"
+#include "imufreq/events.h"
+
+#define G0 9.80665
+#define DEG (180.0 / M_PI)
+
+static double norm3(const double v[3])
+{
+	return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+static double angle_deg(const double a[3], const double b[3])
+{
+	double c = (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) / (norm3(a) * norm3(b));
+	return acos(fmax(-1.0, fmin(1.0, c))) * DEG;
+}
+
+/* Mean specific force in boost (|f| above BOOST_MIN_G, lift-off to burnout or at most
+ * BOOST_MAX_S); returns the number of samples used. */
+static size_t boost_direction(const struct imufreq_series *log, const struct imufreq_flight_events *ev,
+                              double u[3])
+{
+	u[0] = u[1] = u[2] = 0;
+	if (!ev->liftoff.found)
+		return 0;
+	double t0 = ev->liftoff.t_s, t1 = t0 + IMUFREQ_AXES_BOOST_MAX_S;
+	if (ev->burnout.found && ev->burnout.t_s > t0 && ev->burnout.t_s < t1)
+		t1 = ev->burnout.t_s;
+	const double *t = imufreq_series_time(log);
+	const double *a[3] = {imufreq_series_data(log, IMUFREQ_CH_AX),
+	                      imufreq_series_data(log, IMUFREQ_CH_AY),
+	                      imufreq_series_data(log, IMUFREQ_CH_AZ)};
+	size_t n = imufreq_series_rows(log), used = 0;
+	double fmin2 = gsl_pow_2(IMUFREQ_AXES_BOOST_MIN_G * G0);
+	for (size_t i = 0; i < n; i++) {
+		if (!(t[i] >= t0 && t[i] <= t1))
+			continue;
+		double f[3] = {a[0][i], a[1][i], a[2][i]};
+		double f2 = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+		if (!(f2 > fmin2)) /* NaN too */
+			continue;
+		for (int k = 0; k < 3; k++)
+			u[k] += f[k];
+		used++;
+	}
+	return used;
+}
+
+/* Rotation by `ang` rad about unit axis k (Rodrigues). */
+static void axis_angle(const double k[3], double ang, double r[3][3])
+{
+	double c = cos(ang), s = sin(ang), v = 1 - c;
+	r[0][0] = c + k[0] * k[0] * v;
+	r[0][1] = k[0] * k[1] * v - k[2] * s;
+	r[0][2] = k[0] * k[2] * v + k[1] * s;
+	r[1][0] = k[1] * k[0] * v + k[2] * s;
+	r[1][1] = c + k[1] * k[1] * v;
+	r[1][2] = k[1] * k[2] * v - k[0] * s;
+	r[2][0] = k[2] * k[0] * v - k[1] * s;
+	r[2][1] = k[2] * k[1] * v + k[0] * s;
+	r[2][2] = c + k[2] * k[2] * v;
+}
+
+/*
+ * The least turn taking unit b to +x. A nose in the back half (b_x < -1/2, an upside-down
+ * board) is first turned half a turn about z, where the least turn is undefined or
+ * arbitrary: the board's z is kept (which way it is rolled no data shows).
+ */
+static void least_turn(const double b_in[3], double r[3][3])
+{
+	double b[3] = {b_in[0], b_in[1], b_in[2]}, flip = 1;
+	if (b[0] < -0.5) {
+		b[0] = -b[0];
+		b[1] = -b[1];
+		flip = -1;
+	}
+	/* k = b x e_x = (0, b_z, -b_y) */
+	double k[3] = {0, b[2], -b[1]}, s = norm3(k);
+	double q[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+	if (s > 1e-12) {
+		k[1] /= s;
+		k[2] /= s;
+		axis_angle(k, atan2(s, b[0]), q);
+	}
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			r[i][j] = q[i][j] * (j < 2 ? flip : 1);
+}
+
+/* The nearest signed permutation of r as "x=-y,y=+x,z=+z" (body = sign * sensor). */
+static void perm_text(double r[3][3], char *buf, size_t size, int col[3])
+{
+	size_t len = 0;
+	for (int i = 0; i < 3; i++) {
+		int best = 0;
+		for (int j = 1; j < 3; j++)
+			if (fabs(r[i][j]) > fabs(r[i][best]))
+				best = j;
+		col[i] = best;
+		int w = snprintf(buf + len, size - len, "%s%c=%c%c", i ? "," : "", "xyz"[i],
+		                 r[i][best] < 0 ? '-' : '+', "xyz"[best]);
+		if (w > 0 && (size_t)w < size - len)
+			len += (size_t)w;
+	}
+}
+
+/* out->option from out->r (perm and tilt_deg set). --mount AXIS=DEG means
+ * body = R_axis(DEG)^T sensor (imufreq_log_options_parse_mount), so DEG is minus r's angle. */
+static void option_text(struct imufreq_axes *out)
+{
+	double (*r)[3] = out->r;
+	if (out->tilt_deg <= IMUFREQ_AXES_DISAGREE_DEG) {
+		snprintf(out->option, sizeof out->option, "--axes %s", out->perm);
+		return;
+	}
+	double c = (r[0][0] + r[1][1] + r[2][2] - 1) / 2;
+	double ang = acos(fmax(-1.0, fmin(1.0, c)));
+	double k[3] = {r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]};
+	double nk = norm3(k);
+	for (int a = 0; a < 3 && nk > 1e-9; a++)
+		if (fabs(k[a]) / nk > cos(1.0 / DEG)) {
+			snprintf(out->option, sizeof out->option, "--mount %c=%.1f", "xyz"[a],
+			         -copysign(ang, k[a]) * DEG);
+			return;
+		}
+	snprintf(out->option, sizeof out->option, "--mount %.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,"
+	         "%.4f,%.4f", r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0],
+	         r[2][1], r[2][2]);
+}
+
+static void keep(struct imufreq_axes *out, const char *why)
+{
+	snprintf(out->sentence, sizeof out->sentence, "axes from the %s%s", out->source, why);
+}
+
+int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out,
+                      struct imufreq_error *err)
+{
+	memset(out, 0, sizeof *out);
+	for (int i = 0; i < 3; i++)
+		out->r[i][i] = 1;
+	out->angle_deg = out->pad_boost_deg = out->tilt_deg = IMUFREQ_MISSING;
+	int given = 0;
+	for (size_t i = 0; i < imufreq_series_meta_count(log); i++)
+		if (strcmp(imufreq_series_meta_key(log, i), "sensor_to_body") == 0)
+			given = 1;
+	out->source = given ? "options" : "header";
+	snprintf(out->perm, sizeof out->perm, "x=+x,y=+y,z=+z");
+	const char *src = imufreq_series_source(log);
+	struct imufreq_flight_events ev;
+	struct imufreq_error e2 = {0};
+	if (imufreq_events_guess(log, NULL, &ev, &e2)) {
+		keep(out, ": no events to check them with");
+		return IMUFREQ_OK;
+	}
+	double ub[3], r[3][3];
+	int col[3];
+	size_t nb = boost_direction(log, &ev, ub);
+	const double *up = ev.pad_accel_mps2;
+	int have_pad = ev.pad.found && isfinite(up[0]) && isfinite(up[1]) && isfinite(up[2]) &&
+	               norm3(up) > 0;
+	static const double ex[3] = {1, 0, 0};
+	if (nb < IMUFREQ_AXES_BOOST_MIN_SAMPLES) {
+		if (!have_pad || angle_deg(up, ex) <= IMUFREQ_AXES_PAD_ONLY_MAX_DEG) {
+			keep(out, ": no boost to check them with");
+			return IMUFREQ_OK;
+		}
+		double n = norm3(up), u[3] = {up[0] / n, up[1] / n, up[2] / n};
+		least_turn(u, out->r);
+		perm_text(out->r, out->perm, sizeof out->perm, col);
+		out->tilt_deg = 0; /* the rail's tilt is in the pad's direction: name the axis */
+		option_text(out);
+		return imufreq_error_set(err, IMUFREQ_ENODATA,
+		                         "%s: on the pad the specific force points %.0f deg from body "
+		                         "+x and the log has no boost to confirm which axis is the "
+		                         "nose; if it is the pad's, give %s", src,
+		                         angle_deg(up, ex), out->option);
+	}
+	out->checked = 1;
+	double n = norm3(ub);
+	for (int k = 0; k < 3; k++)
+		ub[k] /= n;
+	out->angle_deg = angle_deg(ub, ex);
+	least_turn(ub, r);
+	perm_text(r, out->perm, sizeof out->perm, col);
+	out->tilt_deg = acos(fmin(1.0, fabs(ub[col[0]]))) * DEG;
+	memcpy(out->r, r, sizeof r);
+	option_text(out);
+	if (have_pad) {
+		out->pad_boost_deg = angle_deg(up, ub);
+		if (out->pad_boost_deg > IMUFREQ_AXES_PAD_BOOST_MAX_DEG)
+			return imufreq_error_set(err, IMUFREQ_ENODATA,
+			                         "%s: the data cannot decide the axes: the pad's specific "
+			                         "force and the boost's are %.0f deg apart (more than "
+			                         "%.0f); if the nose is the boost's axis give %s",
+			                         src, out->pad_boost_deg, IMUFREQ_AXES_PAD_BOOST_MAX_DEG,
+			                         out->option);
+	}
+	if (out->angle_deg <= IMUFREQ_AXES_KEEP_DEG) {
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++)
+				out->r[i][j] = i == j;
+		keep(out, ": the boost is within 0.5 deg of body +x");
+		return IMUFREQ_OK;
+	}
+	out->applied = 1;
+	const char *was = out->source;
+	out->source = "data";
+	if (out->tilt_deg <= IMUFREQ_AXES_DISAGREE_DEG)
+		snprintf(out->sentence, sizeof out->sentence,
+		         "axes from the data: %s, tilt %.1f deg (the %s's axes are %.1f deg off)",
+		         out->perm, out->tilt_deg, was, out->angle_deg);
+	else
+		snprintf(out->sentence, sizeof out->sentence,
+		         "axes from the data: %s (nearest %s, tilt %.1f deg; the %s's axes are %.1f "
+		         "deg off)", out->option, out->perm, out->tilt_deg, was, out->angle_deg);
+	return IMUFREQ_OK;
+}
+
+void imufreq_axes_apply(struct imufreq_series *s, const struct imufreq_axes *ax)
+{
+	const double (*r)[3] = ax->r;
+	static const enum imufreq_channel firsts[3] = {IMUFREQ_CH_AX, IMUFREQ_CH_GX, IMUFREQ_CH_MX};
+	size_t rows = imufreq_series_rows(s);
+	for (int k = 0; k < 3; k++) {
+		enum imufreq_channel f = firsts[k];
+		if (!imufreq_series_has(s, f) || !imufreq_series_has(s, f + 1) ||
+		    !imufreq_series_has(s, f + 2))
+			continue;
+		double *x = imufreq_series_data_mut(s, f), *y = imufreq_series_data_mut(s, f + 1),
+		       *z = imufreq_series_data_mut(s, f + 2);
+		for (size_t i = 0; i < rows; i++) {
+			double a = x[i], b = y[i], c = z[i];
+			x[i] = r[0][0] * a + r[0][1] * b + r[0][2] * c;
+			y[i] = r[1][0] * a + r[1][1] * b + r[1][2] * c;
+			z[i] = r[2][0] * a + r[2][1] * b + r[2][2] * c;
+		}
+	}
+}
