@@ -59,7 +59,7 @@ unit_tests += ['test_stft', 'test_peak', 'test_track', 'test_dampfit']
 
 # -- analyze
 unit_tests += ['test_estimate', 'test_analyze']
-unit_tests += ['test_fitcheck', 'test_analyze_track', 'test_median']
+unit_tests += ['test_fitcheck', 'test_analyze_track', 'test_median', 'test_axes']
 
 # -- plot, compare
 unit_tests += [
@@ -111,7 +111,7 @@ cli_tests += ['cli_aero.sh']
 cli_tests += ['cli_simulate.sh']
 
 # -- analyze
-cli_tests += ['analyze_cli.sh', 'analyze_flights.sh', 'analyze_aero_zero.sh',
+cli_tests += ['analyze_cli.sh', 'analyze_flights.sh', 'analyze_aero_zero.sh', 'analyze_axes.sh',
   'analyze_centroid.sh', 'analyze_window.sh', 'analyze_forcing.sh', 'analyze_fits.sh']
 
 # -- compare

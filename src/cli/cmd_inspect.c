@@ -10,6 +10,7 @@
 #include "cli/cli.h"
 #include "cli/commands.h"
 #include "cli/logopts.h"
+#include "imufreq/axes.h"
 #include "imufreq/events.h"
 #include "imufreq/log.h"
 #include "imufreq/logstats.h"
@@ -24,6 +25,19 @@ const char cmd_inspect_usage[] =
 	"  --json                  print one JSON object (imufreq-report(5), inspect)\n"
 	"  -h, --help              show this help\n"
 	CLI_LOGOPTS_USAGE;
+
+/* What analyze will do with the axes (imufreq/axes.h), and the option that says it:
+ * nothing when the log's axes agree with the boost. */
+static void print_axes(const struct imufreq_series *s)
+{
+	struct imufreq_axes ax;
+	struct imufreq_error e;
+	imufreq_error_clear(&e);
+	if (imufreq_axes_find(s, &ax, &e))
+		printf("axes: analyze refuses: %s\n", e.msg);
+	else if (ax.applied)
+		printf("axes: analyze applies them: %s; the option: %s\n", ax.sentence, ax.option);
+}
 
 int cmd_inspect(int argc, char **argv)
 {
@@ -72,8 +86,10 @@ int cmd_inspect(int argc, char **argv)
 		rc = cli_fail(&err);
 	else if (json)
 		fputs(text, stdout);
-	else
+	else {
 		imufreq_report_inspect_text(stdout, &o, r);
+		print_axes(s);
+	}
 	free(text);
 	imufreq_inspect_run_result_free(r);
 	imufreq_series_free(s);

@@ -214,15 +214,15 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 		return IMUFREQ_OK;
 	}
 	out->applied = 1;
-	const char *was = out->source;
+	const char *was = given ? "given" : "header's";
 	out->source = "data";
 	if (out->tilt_deg <= IMUFREQ_AXES_DISAGREE_DEG)
 		snprintf(out->sentence, sizeof out->sentence,
-		         "axes from the data: %s, tilt %.1f deg (the %s's axes are %.1f deg off)",
+		         "axes from the data: %s, tilt %.1f deg (the %s axes are %.1f deg off)",
 		         out->perm, out->tilt_deg, was, out->angle_deg);
 	else
 		snprintf(out->sentence, sizeof out->sentence,
-		         "axes from the data: %s (nearest %s, tilt %.1f deg; the %s's axes are %.1f "
+		         "axes from the data: %s (nearest %s, tilt %.1f deg; the %s axes are %.1f "
 		         "deg off)", out->option, out->perm, out->tilt_deg, was, out->angle_deg);
 	return IMUFREQ_OK;
 }
