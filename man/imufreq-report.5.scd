@@ -47,6 +47,13 @@ number, added keys do not. Top-level keys, in order:
 	*wind_from_deg*, *launch_alt_m*, *use_baro*, *baro_omega_rad_s*, *baro_mach_lo*,
 	*baro_mach_hi*, *aero_zero* (the aerodynamic-zero calibration is on; it assumes
 	a rocket without trim), *aero_zero_bin_s*); a setting left to its automatic value is null with the reason.
+	*axes*, only when the data's axes were applied (see *imufreq*(1) "Axes from the
+	data"): *source* ("data"), *permutation* (the nearest signed permutation,
+	"x=-y,y=+x,z=+z"), *option* (the *--axes* or *--mount* that gives the rotation),
+	*rotation* (3 rows, v_body = R v_log), *tilt_deg* (the boost axis from that
+	permutation's x), *angle_deg* (from the log's +x), *pad_boost_deg* (pad vs boost
+	directions; null without a still pad), *sentence* (the summary's line) and *roll*
+	(why the board's roll about x is not in the data).
 
 *time_base*
 	*rate_hz* used, *source_median_dt_s*, *interpolation*, *segments*, *gaps*,

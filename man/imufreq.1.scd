@@ -85,6 +85,25 @@ is named as such; a binary log needs *--layout*.
 	numbers: the matrix M, row by row, with v_body = M v_sensor; it must be orthonormal
 	within 1e-3 with determinant +1. When both *--axes* and *--mount* are given, the
 	permutation is applied first: v_body = M P v_sensor.
+	Worked example, to get the sign right: the board's -x axis points along the rocket
+	and its +y axis 45 deg from a fin, so the board is turned 135 deg about its own z
+	from the body: *--mount z=135*. Check it with *inspect* or *analyze*: with the right
+	option neither prints an "axes from the data" line.
+
+	*Axes from the data.* *analyze* (and *compare*) check the axes the log gives (header,
+	vendor preset, *--axes*, *--mount*) against the data: in boost the specific force
+	points along body +x, on the pad it points up (within the rail's tilt of +x). When the
+	mean boost direction is more than 0.5 deg (IMUFREQ_AXES_KEEP_DEG) from +x, the
+	rotation the data shows is applied (the least turn that takes it to +x, keeping the
+	given y and z as close as possible) and the summary says so, for example "axes from
+	the data: x=-y,y=+x,z=+z, tilt 0.2 deg (the header's axes are 90.2 deg off)", with
+	the option that gives it (*--axes* within 3 deg, IMUFREQ_AXES_DISAGREE_DEG, of a
+	permutation, else *--mount*). When the data cannot decide (pad and boost more than
+	45 deg apart, or no boost and a pad more than 30 deg from +x) *analyze* refuses and
+	names the option to give. The board's roll about body x is in no data: it only
+	splits alpha from beta in the fins' frame; the total angle of attack and the
+	frequencies do not depend on it. Give it with *--mount x=DEG*. *inspect* prints the
+	option that would be right.
 
 *--gap-factor* _F_
 	A time step longer than _F_ median intervals is reported as a gap (default 5).
