@@ -85,9 +85,14 @@ is named as such; a binary log needs *--layout*.
 	numbers: the matrix M, row by row, with v_body = M v_sensor; it must be orthonormal
 	within 1e-3 with determinant +1. When both *--axes* and *--mount* are given, the
 	permutation is applied first: v_body = M P v_sensor.
-	Worked example, to get the sign right: the board's -x axis points along the rocket
-	and its +y axis 45 deg from a fin, so the board is turned 135 deg about its own z
-	from the body: *--mount z=135*. Check it with *inspect* or *analyze*: with the right
+	*roll=*_DEG_ is the form read off the board: the board turned _DEG_ degrees from the
+	fins about the nose, right-handed looking forward from the tail (a board whose +y axis
+	sits 45 deg clockwise of the fin the body y axis is drawn through: *--mount roll=45*);
+	it is *x=-*_DEG_, the sign people get backwards with *x=*.
+	Worked example: the board's nose axis is halfway between its -x and -y axes (the
+	data's answer for the Jackpot FIRM board); the body is the board turned 135 deg about
+	its z: *--mount z=135*; if its +y axis then sits 45 deg from the fins, add that roll:
+	*--mount z=135,roll=45*. Check it with *inspect* or *analyze*: with the right
 	option neither prints an "axes from the data" line.
 
 	*Axes from the data.* *analyze* (and *compare*) check the axes the log gives (header,
@@ -95,10 +100,11 @@ is named as such; a binary log needs *--layout*.
 	points along body +x, on the pad it points up (within the rail's tilt of +x). When the
 	mean boost direction is more than 0.5 deg (IMUFREQ_AXES_KEEP_DEG) from +x, the
 	rotation the data shows is applied (the least turn that takes it to +x, keeping the
-	given y and z as close as possible) and the summary says so, for example "axes from
+	given y and z as close as possible; the exact signed permutation when the boost is
+	within 0.5 deg of one) and the summary says so, for example "axes from
 	the data: x=-y,y=+x,z=+z, tilt 0.2 deg (the header's axes are 90.2 deg off)", with
-	the option that gives it (*--axes* within 3 deg, IMUFREQ_AXES_DISAGREE_DEG, of a
-	permutation, else *--mount*). When the data cannot decide (pad and boost more than
+	the option that gives it (*--axes* for a permutation, else *--mount*). Beyond 3 deg
+	(IMUFREQ_AXES_DISAGREE_DEG) the summary names the *--mount* first. When the data cannot decide (pad and boost more than
 	45 deg apart, or no boost and a pad more than 30 deg from +x) *analyze* refuses and
 	names the option to give. The board's roll about body x is in no data: it only
 	splits alpha from beta in the fins' frame; the total angle of attack and the
@@ -785,8 +791,8 @@ integrator failure, 2 for a bad option.
 		window 10 % longer where the resolution bound decides): there is no count to
 		cross. On the samples and on the flights of *../shared* it gives 1.24 s (paper
 		flight), 0.705 s (spinning sample, resolution bound), 2.40 s
-		(Hedy, chirp bound; three periods would be 2.95 s), 1.03 s (Intrepid III),
-		2.12 s (NCSU Jackpot), 2.41 s (PSAS Launch 12).
+		(Hedy, chirp bound; three periods would be 2.95 s), 1.00 s (Intrepid III),
+		2.10 s (NCSU Jackpot), 2.41 s (PSAS Launch 12).
 
 	*--window-fn* _NAME_
 		Window: *hann* (default), *hamming*, *blackman*, *blackman-harris*, *rect*,

@@ -42,6 +42,10 @@ import json, sys
 sys.exit("axes" in json.load(open(sys.argv[1]))["settings"])
 PY
 ok $? "axes that are right: no settings.axes (the report is today's)"
+"$IMUFREQ" analyze "$T/log.csv" --mount roll=30 -q -o "$T/roll.json" &&
+	"$IMUFREQ" analyze "$T/log.csv" --mount x=-30 -q -o "$T/xm30.json" &&
+	cmp -s "$T/roll.json" "$T/xm30.json"
+ok $? "--mount roll=30 (the board turned 30 deg from the fins) is x=-30"
 for c in cats upside tilt2 tilt30; do
 	"$IMUFREQ" analyze "$T/$c.csv" -o "$T/$c.json" --angles "$T/$c.a.csv" >"$T/$c.out" 2>&1
 	ok $? "analyze $c"
@@ -103,6 +107,14 @@ for name in ("plain", "cats", "upside", "tilt2", "tilt30"):
         if ax["source"] != "data":
             print("# NOT OK: %s settings.axes.source %s" % (name, ax["source"]))
             fails += 1
+# A permutation is applied exactly, as --axes would: the report is the plain one's.
+plain = json.load(open(d + "/plain.json"))
+for name in ("cats", "upside"):
+    r = json.load(open(d + "/" + name + ".json"))
+    del r["settings"]["axes"]
+    same = all(r[k] == plain[k] for k in plain if k != "input")
+    print("# %s: %s report as the log's own axes give" % ("ok" if same else "NOT OK", name))
+    fails += not same
 sys.exit(1 if fails else 0)
 PY
 ok $? "alpha and beta within 0.5 deg RMS of the truth (lines above)"

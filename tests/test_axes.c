@@ -93,5 +93,16 @@ int main(void)
 	tap_ok(rc == IMUFREQ_ENODATA && strstr(e.msg, "cannot decide") && strstr(e.msg, "--axes"),
 	       "pad and boost disagree: refused (%s)", rc ? e.msg : "accepted");
 	imufreq_series_free(s);
+	/* 1.5 g is no lift-off (events.h: 20 m/s^2 above the pad): nothing to decide from,
+	 * the axes are kept (and prepare refuses the log for its missing lift-off) */
+	s = flight(cats, G0, 1.5);
+	rc = imufreq_axes_find(s, &ax, &e);
+	tap_ok(rc == 0 && !ax.applied, "no lift-off, pad along -y: kept (%s)",
+	       rc ? e.msg : ax.sentence);
+	imufreq_series_free(s);
+	s = flight(id, G0, 1.5);
+	rc = imufreq_axes_find(s, &ax, &e);
+	tap_ok(rc == 0 && !ax.applied, "no boost, pad along +x: kept (%s)", ax.sentence);
+	imufreq_series_free(s);
 	return tap_done();
 }

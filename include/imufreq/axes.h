@@ -39,14 +39,15 @@ struct imufreq_axes {
 	int checked;        /* a boost was there to check the axes with */
 	int applied;        /* r turns the log's accelerometer, gyro and magnetometer */
 	const char *source; /* "data", "header" or "options" (static text) */
-	double r[3][3];     /* body = r * (log as read); the identity when not applied */
+	double r[3][3];     /* body = r * (log as read); the identity when not applied, the
+	                       exact permutation when the boost is within KEEP of one */
 	char perm[24];      /* r's nearest signed permutation, "x=-y,y=+x,z=+z" */
 	double tilt_deg;    /* boost axis vs that permutation's body x */
 	double angle_deg;   /* boost axis vs the log's +x (NaN without a boost) */
 	double pad_boost_deg; /* pad vs boost directions (NaN without either) */
-	char option[128];   /* the option that gives r: "--axes x=-y,y=+x,z=+z" within
-	                       IMUFREQ_AXES_DISAGREE_DEG of a permutation, else "--mount z=135.2"
-	                       (a turn about one sensor axis) or "--mount" and r's nine numbers */
+	char option[128];   /* the option that gives r: "--axes x=-y,y=+x,z=+z" when r is a
+	                       permutation, else "--mount z=135.2" (a turn about one sensor
+	                       axis) or "--mount" and r's nine numbers */
 	char sentence[320]; /* "axes from the data: x=-y,y=+x,z=+z, tilt 1.9 deg", or why kept */
 };
 

@@ -97,7 +97,9 @@ IMUFREQ_API int imufreq_log_options_parse_axes(struct imufreq_log_options *o, co
 /*
  * --mount: either successive rotations of the sensor frame about its own (moving) axes,
  * in degrees, right-handed, "z=135" or "z=135,y=-2.5"; or nine numbers, the matrix M with
- * v_body = M * v_sensor, row by row ("0,1,0,-1,0,0,0,0,1").
+ * v_body = M * v_sensor, row by row ("0,1,0,-1,0,0,0,0,1"). "roll=DEG" is the form read
+ * off a board: the board turned DEG from the fins about the nose, right-handed looking
+ * forward, the same as "x=-DEG".
  */
 IMUFREQ_API int imufreq_log_options_parse_mount(struct imufreq_log_options *o, const char *spec,
                                     struct imufreq_error *err);

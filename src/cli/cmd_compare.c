@@ -241,6 +241,8 @@ static void print_summary(FILE *fp, const struct opts *o, const struct imufreq_c
 	fprintf(fp, "  lift-off: log %.3f s, trajectory %.3f s, offset %.3f s (%s)\n",
 	        rep->align.log_liftoff_s, rep->align.traj_liftoff_s, rep->align.offset_s,
 	        rep->align.explicit_offset ? "--offset" : "none given");
+	if (c->analysis.prep.axes.applied)
+		fprintf(fp, "  %s\n", c->analysis.prep.axes.sentence);
 	if (rep->n_excluded)
 		fprintf(fp, "  not in the statistics: %s\n", rep->excluded_reason);
 	print_stats(fp, "boost", &c->freq.phase[IMUFREQ_COMPARE_PHASE_BOOST]);

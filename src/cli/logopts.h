@@ -41,7 +41,7 @@ enum {
 	"  --map CH=COLUMN,...     name the column of a channel (time, ax..az, gx..gz, ...)\n" \
 	"  --unit GROUP=UNIT,...   source units (time=ms, accel=g, gyro=rad/s, pressure=hPa)\n" \
 	"  --axes x=+y,y=-x,z=+z   sensor to body axes as a signed permutation\n"           \
-	"  --mount z=135[,y=2]     mounting rotation in degrees, or 9 numbers (row-major)\n" \
+	"  --mount z=135,roll=45   rotation in degrees (roll: board from fins), or 9 numbers\n" \
 	"  --gap-factor F          a step over F median intervals is a gap (default 5)\n"  \
 	"  --time-wrap N           period of a wrapping time counter (0 auto, -1 never)\n"  \
 	"  --saturation-run N      samples stuck at the extreme that flag saturation (5)\n" \

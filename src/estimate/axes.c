@@ -114,12 +114,23 @@ static void perm_text(double r[3][3], char *buf, size_t size, int col[3])
 	}
 }
 
-/* out->option from out->r (perm and tilt_deg set). --mount AXIS=DEG means
+/* r replaced by its nearest signed permutation (col from perm_text). */
+static void exact_permutation(double r[3][3], const int col[3])
+{
+	for (int i = 0; i < 3; i++) {
+		double sign = r[i][col[i]] < 0 ? -1 : 1;
+		for (int j = 0; j < 3; j++)
+			r[i][j] = j == col[i] ? sign : 0;
+	}
+}
+
+/* out->option from out->r (perm and tilt_deg set): the permutation when r is one, else
+ * the turn about one sensor axis, else r's nine numbers. --mount AXIS=DEG means
  * body = R_axis(DEG)^T sensor (imufreq_log_options_parse_mount), so DEG is minus r's angle. */
 static void option_text(struct imufreq_axes *out)
 {
 	double (*r)[3] = out->r;
-	if (out->tilt_deg <= IMUFREQ_AXES_DISAGREE_DEG) {
+	if (out->tilt_deg <= IMUFREQ_AXES_KEEP_DEG) {
 		snprintf(out->option, sizeof out->option, "--axes %s", out->perm);
 		return;
 	}
@@ -194,6 +205,8 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 	least_turn(ub, r);
 	perm_text(r, out->perm, sizeof out->perm, col);
 	out->tilt_deg = acos(fmin(1.0, fabs(ub[col[0]]))) * DEG;
+	if (out->tilt_deg <= IMUFREQ_AXES_KEEP_DEG)
+		exact_permutation(r, col); /* as --axes would: clipped samples stay clipped */
 	memcpy(out->r, r, sizeof r);
 	option_text(out);
 	if (have_pad) {

@@ -405,7 +405,10 @@ static double axial_force(struct ev_ctx *c)
 			sf[i] = (ax[i] * u[0] + ay[i] * u[1] + az[i] * u[2]) / nu;
 		ev->pad_axis_angle_deg = acos(u[0] / nu) * 180 / M_PI;
 		if (ev->pad_axis_angle_deg > pp->axis_tol_deg) {
-			int big = fabs(u[1]) > fabs(u[2]) ? 1 : 2;
+			int big = 0; /* an upside-down board's nose is -x */
+			for (int k = 1; k < 3; k++)
+				if (fabs(u[k]) > fabs(u[big]))
+					big = k;
 			note(ev, "On the pad the specific force (%.3g, %.3g, %.3g) m/s^2 points %.0f deg "
 			     "from body +x, mostly along %c%c: body x is probably not the rocket axis; "
 			     "check --axes/--mount.", u[0], u[1], u[2], ev->pad_axis_angle_deg,

@@ -373,7 +373,8 @@ static int resample(const struct imufreq_series *log, double dt, double gap, int
 		free(sp);
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory");
 	}
-	if (!copy && log_on_grid(t, n, sp, nsp, dt)) {
+	int on_grid = log_on_grid(t, n, sp, nsp, dt);
+	if (!copy && on_grid) {
 		for (size_t s = 0; s < nsp; s++) {
 			p->segments[s].start = sp[s].a;
 			p->segments[s].count = sp[s].b - sp[s].a;
@@ -395,6 +396,10 @@ static int resample(const struct imufreq_series *log, double dt, double gap, int
 	if (!(rc = uniform_channels(log, uo, present, err)) &&
 	    !(rc = uniform_rows(t, sp, nsp, dt, uo, p, &longest_src, err)))
 		rc = uniform_fill(log, uo, p, sp, nsp, dt, gap, longest_src, present, err);
+	/* A copy of a log on the grid (to turn its axes) keeps the log's own times, as the
+	 * log itself would have been used. */
+	if (!rc && on_grid && imufreq_series_rows(uo) == n)
+		memcpy(imufreq_series_time_mut(uo), t, n * sizeof *t);
 	free(sp);
 	return rc;
 }

@@ -222,9 +222,17 @@ int imufreq_log_options_parse_mount(struct imufreq_log_options *o, const char *s
 		const char *s = spec;
 		while ((r = next_item(&s, key, sizeof key, val, sizeof val)) != 0) {
 			int ax = strlen(key) == 1 ? tolower((unsigned char)key[0]) - 'x' : -1;
+			/* roll=DEG: what a user reads off the board, the board turned DEG from the
+			 * fins about the nose (right-handed looking forward): the body frame is
+			 * then the sensor frame turned back, x=-DEG. */
+			int board_roll = strcasecmp(key, "roll") == 0;
+			if (board_roll)
+				ax = 0;
 			char *end;
 			errno = 0;
 			double deg = strtod(val, &end);
+			if (board_roll)
+				deg = -deg;
 			if (r < 0 || ax < 0 || ax > 2 || end == val || *end || errno || !isfinite(deg))
 				return imufreq_error_set(err, IMUFREQ_EINVAL,
 				                         "--mount %s: \"%s=%s\" is not AXIS=DEGREES", spec,
