@@ -96,9 +96,11 @@ is named as such; a binary log needs *--layout*.
 	option neither prints an "axes from the data" line.
 
 	*Axes from the data.* *analyze* (and *compare*) check the axes the log gives (header,
-	vendor preset, *--axes*, *--mount*) against the data: in boost the specific force
-	points along body +x, on the pad it points up (within the rail's tilt of +x). When the
-	mean boost direction is more than 0.5 deg (IMUFREQ_AXES_KEEP_DEG) from +x, the
+	vendor preset, *--axes*, *--mount*) against the data: on the rail (0.2 s from lift-off,
+	the rocket not turning) the specific force less the pad's is the acceleration along
+	body +x; on the pad it points up (within the rail's tilt of +x). When that direction
+	is more than 0.5 deg (IMUFREQ_AXES_KEEP_DEG) from +x (3 deg when there are no rail
+	samples and the mean over the boost, which lift and lever arms tilt, is used), the
 	rotation the data shows is applied (the least turn that takes it to +x, keeping the
 	given y and z as close as possible; the exact signed permutation when the boost is
 	within 0.5 deg of one) and the summary says so, for example "axes from
@@ -791,8 +793,8 @@ integrator failure, 2 for a bad option.
 		window 10 % longer where the resolution bound decides): there is no count to
 		cross. On the samples and on the flights of *../shared* it gives 1.24 s (paper
 		flight), 0.705 s (spinning sample, resolution bound), 2.40 s
-		(Hedy, chirp bound; three periods would be 2.95 s), 1.00 s (Intrepid III),
-		2.10 s (NCSU Jackpot), 2.41 s (PSAS Launch 12).
+		(Hedy, chirp bound; three periods would be 2.95 s), 1.03 s (Intrepid III),
+		2.07 s (NCSU Jackpot), 2.33 s (PSAS Launch 12).
 
 	*--window-fn* _NAME_
 		Window: *hann* (default), *hamming*, *blackman*, *blackman-harris*, *rect*,

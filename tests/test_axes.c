@@ -30,7 +30,7 @@ static struct imufreq_series *flight(double rows[3][3], double pad_f, double boo
 		if (t < 2)
 			b[0] = pad_f;
 		else if (t < 3.5)
-			b[0] = boost_g * G0;
+			b[0] = boost_g * G0 + (t - 2); /* varying: a constant reads as clipped */
 		else
 			b[0] = -0.5;
 		double v[6] = {0, 0, 0, 0, 0, 0};
@@ -90,7 +90,7 @@ int main(void)
 		axv[i] = 0;
 	}
 	int rc = imufreq_axes_find(s, &ax, &e);
-	tap_ok(rc == IMUFREQ_ENODATA && strstr(e.msg, "cannot decide") && strstr(e.msg, "--axes"),
+	tap_ok(rc == IMUFREQ_ENODATA && strstr(e.msg, "cannot decide") && strstr(e.msg, "give --"),
 	       "pad and boost disagree: refused (%s)", rc ? e.msg : "accepted");
 	imufreq_series_free(s);
 	/* 1.5 g is no lift-off (events.h: 20 m/s^2 above the pad): nothing to decide from,

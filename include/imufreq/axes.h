@@ -34,6 +34,12 @@
 #define IMUFREQ_AXES_BOOST_MIN_G 2.0
 #define IMUFREQ_AXES_BOOST_MAX_S 1.0
 #define IMUFREQ_AXES_BOOST_MIN_SAMPLES 10
+/* On the rail (this long from lift-off) f minus the pad's f is along the rocket axis. */
+#define IMUFREQ_AXES_RAIL_S 0.2
+/* The pad's mean specific force is gravity's reaction when within this fraction of g. */
+#define IMUFREQ_AXES_PAD_G_TOL 0.1
+/* A rail sample turns less than this (rad/s, the pad's gyro bias removed). */
+#define IMUFREQ_AXES_RAIL_MAX_RATE 0.1
 
 struct imufreq_axes {
 	int checked;        /* a boost was there to check the axes with */

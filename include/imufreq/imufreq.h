@@ -5,6 +5,7 @@
 #include "imufreq/aero.h"
 #include "imufreq/analyze.h"
 #include "imufreq/atmosphere.h"
+#include "imufreq/axes.h"
 #include "imufreq/compare.h"
 #include "imufreq/convert.h"
 #include "imufreq/dampfit.h"

@@ -25,32 +25,75 @@ static double angle_deg(const double a[3], const double b[3])
 	return acos(fmax(-1.0, fmin(1.0, c))) * DEG;
 }
 
-/* Mean specific force in boost (|f| above BOOST_MIN_G, lift-off to burnout or at most
- * BOOST_MAX_S); returns the number of samples used. */
+/* The axes' largest |f| in rows [i0, i1) when at least 3 samples sit at it (a clipped
+ * accelerometer repeats its extreme; a free-running one does not), else +inf. */
+static void clip_levels(const double *const a[3], size_t i0, size_t i1, double clip[3])
+{
+	for (int k = 0; k < 3; k++) {
+		double m = 0;
+		size_t at = 0;
+		for (size_t i = i0; i < i1; i++) {
+			double v = fabs(a[k][i]);
+			if (v > m) {
+				m = v;
+				at = 1;
+			} else if (v == m) {
+				at++;
+			}
+		}
+		clip[k] = at >= 3 && m > 0 ? m : (double)GSL_POSINF;
+	}
+}
+
+/*
+ * The rocket axis in boost, summed into u; returns the number of samples used. On the
+ * rail (IMUFREQ_AXES_RAIL_S from lift-off) the attitude is the pad's and the rail takes
+ * gravity's component across it, so f - f_pad is the acceleration along the rail
+ * exactly: that is used when the pad's specific force is known. Without it, the mean of
+ * f over the boost (lift-off to burnout, at most BOOST_MAX_S), whose lift and rail
+ * reaction tilt it by a few tenths of a degree (and which sees a lever arm's
+ * accelerations): it is only good for the axis, not a tilt. Samples under BOOST_MIN_G,
+ * with an axis at its clip level or (on the rail) turning are left out.
+ */
 static size_t boost_direction(const struct imufreq_series *log, const struct imufreq_flight_events *ev,
-                              double u[3])
+                              const double *f_pad, double u[3])
 {
 	u[0] = u[1] = u[2] = 0;
 	if (!ev->liftoff.found)
 		return 0;
-	double t0 = ev->liftoff.t_s, t1 = t0 + IMUFREQ_AXES_BOOST_MAX_S;
+	double t0 = ev->liftoff.t_s, t1 = t0 + (f_pad ? IMUFREQ_AXES_RAIL_S : IMUFREQ_AXES_BOOST_MAX_S);
 	if (ev->burnout.found && ev->burnout.t_s > t0 && ev->burnout.t_s < t1)
 		t1 = ev->burnout.t_s;
 	const double *t = imufreq_series_time(log);
-	const double *a[3] = {imufreq_series_data(log, IMUFREQ_CH_AX),
-	                      imufreq_series_data(log, IMUFREQ_CH_AY),
-	                      imufreq_series_data(log, IMUFREQ_CH_AZ)};
-	size_t n = imufreq_series_rows(log), used = 0;
-	double fmin2 = gsl_pow_2(IMUFREQ_AXES_BOOST_MIN_G * G0);
-	for (size_t i = 0; i < n; i++) {
-		if (!(t[i] >= t0 && t[i] <= t1))
-			continue;
+	const double *const a[3] = {imufreq_series_data(log, IMUFREQ_CH_AX),
+	                            imufreq_series_data(log, IMUFREQ_CH_AY),
+	                            imufreq_series_data(log, IMUFREQ_CH_AZ)};
+	const double *const w[3] = {imufreq_series_data(log, IMUFREQ_CH_GX),
+	                            imufreq_series_data(log, IMUFREQ_CH_GY),
+	                            imufreq_series_data(log, IMUFREQ_CH_GZ)};
+	size_t n = imufreq_series_rows(log), used = 0, i0 = 0, i1;
+	while (i0 < n && !(t[i0] >= t0))
+		i0++;
+	for (i1 = i0; i1 < n && t[i1] <= t1; i1++)
+		;
+	double clip[3], fmin2 = gsl_pow_2(IMUFREQ_AXES_BOOST_MIN_G * G0);
+	clip_levels(a, i0, i1, clip);
+	for (size_t i = i0; i < i1; i++) {
 		double f[3] = {a[0][i], a[1][i], a[2][i]};
 		double f2 = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
-		if (!(f2 > fmin2)) /* NaN too */
+		if (!(f2 > fmin2) || fabs(f[0]) >= clip[0] || fabs(f[1]) >= clip[1] ||
+		    fabs(f[2]) >= clip[2]) /* NaN too */
 			continue;
+		if (f_pad && w[0] && w[1] && w[2]) { /* turning: not on the rail, or a lever arm */
+			double r2 = 0;
+			for (int k = 0; k < 3; k++)
+				r2 += gsl_pow_2(w[k][i] - (isfinite(ev->pad_gyro_rad_s[k]) ?
+				                           ev->pad_gyro_rad_s[k] : 0));
+			if (!(r2 <= gsl_pow_2(IMUFREQ_AXES_RAIL_MAX_RATE)))
+				continue;
+		}
 		for (int k = 0; k < 3; k++)
-			u[k] += f[k];
+			u[k] += f[k] - (f_pad ? f_pad[k] : 0);
 		used++;
 	}
 	return used;
@@ -170,16 +213,24 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 	const char *src = imufreq_series_source(log);
 	struct imufreq_flight_events ev;
 	struct imufreq_error e2 = {0};
-	if (imufreq_events_guess(log, NULL, &ev, &e2)) {
+	int rc = imufreq_events_guess(log, NULL, &ev, &e2);
+	if (rc == IMUFREQ_ENOMEM)
+		return imufreq_error_set(err, rc, "%s", e2.msg);
+	if (rc) {
 		keep(out, ": no events to check them with");
 		return IMUFREQ_OK;
 	}
 	double ub[3], r[3][3];
 	int col[3];
-	size_t nb = boost_direction(log, &ev, ub);
 	const double *up = ev.pad_accel_mps2;
 	int have_pad = ev.pad.found && isfinite(up[0]) && isfinite(up[1]) && isfinite(up[2]) &&
 	               norm3(up) > 0;
+	/* The pad's means, still or not, are gravity's reaction when their size is g. */
+	int pad_g = isfinite(norm3(up)) && fabs(norm3(up) - G0) < IMUFREQ_AXES_PAD_G_TOL * G0;
+	size_t nb = boost_direction(log, &ev, pad_g ? up : NULL, ub);
+	int rough = !pad_g || nb < IMUFREQ_AXES_BOOST_MIN_SAMPLES;
+	if (pad_g && rough) /* no rail samples: the boost */
+		nb = boost_direction(log, &ev, NULL, ub);
 	static const double ex[3] = {1, 0, 0};
 	if (nb < IMUFREQ_AXES_BOOST_MIN_SAMPLES) {
 		if (!have_pad || angle_deg(up, ex) <= IMUFREQ_AXES_PAD_ONLY_MAX_DEG) {
@@ -205,8 +256,10 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 	least_turn(ub, r);
 	perm_text(r, out->perm, sizeof out->perm, col);
 	out->tilt_deg = acos(fmin(1.0, fabs(ub[col[0]]))) * DEG;
-	if (out->tilt_deg <= IMUFREQ_AXES_KEEP_DEG)
-		exact_permutation(r, col); /* as --axes would: clipped samples stay clipped */
+	/* As --axes would (clipped samples stay clipped); the boost's mean cannot tell a
+	 * tilt of a few degrees from lift and lever arms. */
+	if (out->tilt_deg <= (rough ? IMUFREQ_AXES_DISAGREE_DEG : IMUFREQ_AXES_KEEP_DEG))
+		exact_permutation(r, col);
 	memcpy(out->r, r, sizeof r);
 	option_text(out);
 	if (have_pad) {
@@ -219,11 +272,12 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 			                         src, out->pad_boost_deg, IMUFREQ_AXES_PAD_BOOST_MAX_DEG,
 			                         out->option);
 	}
-	if (out->angle_deg <= IMUFREQ_AXES_KEEP_DEG) {
+	if (out->angle_deg <= (rough ? IMUFREQ_AXES_DISAGREE_DEG : IMUFREQ_AXES_KEEP_DEG)) {
 		for (int i = 0; i < 3; i++)
 			for (int j = 0; j < 3; j++)
 				out->r[i][j] = i == j;
-		keep(out, ": the boost is within 0.5 deg of body +x");
+		keep(out, rough ? ": the boost is within 3 deg of body +x (no rail samples to "
+		     "measure a smaller tilt)" : ": the boost is within 0.5 deg of body +x");
 		return IMUFREQ_OK;
 	}
 	out->applied = 1;
