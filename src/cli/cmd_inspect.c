@@ -28,15 +28,18 @@ const char cmd_inspect_usage[] =
 
 /* What analyze will do with the axes (imufreq/axes.h), and the option that says it:
  * nothing when the log's axes agree with the boost. */
-static void print_axes(const struct imufreq_series *s)
+static int print_axes(const struct imufreq_series *s, struct imufreq_error *err)
 {
 	struct imufreq_axes ax;
-	struct imufreq_error e;
-	imufreq_error_clear(&e);
-	if (imufreq_axes_find(s, &ax, &e))
-		printf("axes: analyze refuses: %s\n", e.msg);
+	int rc = imufreq_axes_find(s, &ax, err);
+	if (rc == IMUFREQ_ENOMEM)
+		return rc;
+	if (rc)
+		printf("axes: analyze refuses: %s\n", err->msg);
 	else if (ax.applied)
 		printf("axes: analyze applies them: %s; the option: %s\n", ax.sentence, ax.option);
+	imufreq_error_clear(err);
+	return IMUFREQ_OK;
 }
 
 int cmd_inspect(int argc, char **argv)
@@ -88,7 +91,8 @@ int cmd_inspect(int argc, char **argv)
 		fputs(text, stdout);
 	else {
 		imufreq_report_inspect_text(stdout, &o, r);
-		print_axes(s);
+		if (print_axes(s, &err))
+			rc = cli_fail(&err);
 	}
 	free(text);
 	imufreq_inspect_run_result_free(r);
