@@ -43,6 +43,12 @@
 #define MAX_STATES 64
 #define MAX_LINE_BREAKS 1000
 #define NUM_TEXT_MAX 256
+/* The header's names quoted in an error message; a longer list ends in "...". */
+#define COLUMNS_LIST_MAX 700
+/* The groups and units of the warning about assumed units ("accel m/s^2, ..."). */
+#define ASSUMED_UNITS_MAX 256
+/* A line number as text, for the metadata. */
+#define LINE_TEXT_MAX 32
 /* The series' first growth step (core/series.c grow_to): 1024 rows. */
 #define SERIES_FIRST_ROWS 1024.0
 
@@ -558,13 +564,14 @@ static void bracket_unit(const char *name, char *unit, size_t size)
 	unit[l] = '\0';
 }
 
-static int setup_columns(struct reader *r)
+/*
+ * The --map entries first: a mapped column takes its channel whatever its name says, and
+ * keeps a unit from its name only when that unit fits the channel.
+ */
+static int map_columns(struct reader *r)
 {
 	const struct imufreq_log_options *o = r->o;
-	for (int k = 0; k < LOG_ROLE_COUNT; k++)
-		r->role_col[k] = -1;
-	/* Explicit --map entries first. */
-	char list[700];
+	char list[COLUMNS_LIST_MAX];
 	for (int ch = 0; ch <= IMUFREQ_LOG_TIME; ch++) {
 		if (!o->column[ch][0])
 			continue;
@@ -597,7 +604,16 @@ static int setup_columns(struct reader *r)
 		}
 		r->role_col[ch] = i;
 	}
-	/* Recognition for the rest: per role, the lowest priority, then the first column. */
+	return IMUFREQ_OK;
+}
+
+/*
+ * The columns --map left, by their names: per role, the lowest priority wins, then the
+ * first column; a channel the user mapped is not taken by name.
+ */
+static void recognise_columns(struct reader *r)
+{
+	const struct imufreq_log_options *o = r->o;
 	for (int i = 0; i < r->ncols; i++) {
 		struct col *c = &r->cols[i];
 		if (c->role != LOG_ROLE_NONE)
@@ -621,11 +637,35 @@ static int setup_columns(struct reader *r)
 		snprintf(c->unit, sizeof c->unit, "%s", unit);
 		r->role_col[role] = i;
 	}
-	int rc0 = choose_time_group(r);
-	if (rc0)
-		return rc0;
-	/* Units: override, else from the name, else the group default. */
-	char assumed[256] = "";
+}
+
+/*
+ * A column whose name gives no unit gets its group's default, and the group is noted once
+ * in assumed ("accel m/s^2, gyro deg/s") for the warning of declare_channels().
+ */
+static void assume_default_unit(struct col *c, char *assumed, size_t size)
+{
+	static const char *const defaults[][2] = {
+		{"time", "s"}, {"accel", "m/s^2"}, {"gyro", "deg/s"}, {"mag", "G"},
+		{"pressure", "Pa"}, {"alt", "m"}, {"temp", "degC"}, {"vel", "m/s"},
+		{"force", "N"}, {"mass", "kg"}};
+	const char *g = log_role_group(c->role);
+	for (size_t k = 0; k < sizeof defaults / sizeof defaults[0]; k++)
+		if (strcmp(defaults[k][0], g) == 0) {
+			snprintf(c->unit, sizeof c->unit, "%s", defaults[k][1]);
+			c->unit_assumed = 1;
+			if (!strstr(assumed, g)) {
+				size_t al = strlen(assumed);
+				snprintf(assumed + al, size - al, "%s%s %s", al ? ", " : "", g,
+				         defaults[k][1]);
+			}
+		}
+}
+
+/* Units: --unit, else from the name, else the group default (noted in assumed). */
+static int set_units(struct reader *r, char *assumed, size_t size)
+{
+	const struct imufreq_log_options *o = r->o;
 	for (int i = 0; i < r->ncols; i++) {
 		struct col *c = &r->cols[i];
 		if (c->role == LOG_ROLE_NONE)
@@ -636,24 +676,20 @@ static int setup_columns(struct reader *r)
 			return imufreq_error_set(r->err, IMUFREQ_EINVAL,
 			                         "%s: column \"%s\": unknown %s unit \"%s\"", r->name,
 			                         c->name, log_role_group(c->role), c->unit);
-		if (!c->unit[0] && c->role != IMUFREQ_CH_STATE) {
-			static const char *const defaults[][2] = {
-				{"time", "s"}, {"accel", "m/s^2"}, {"gyro", "deg/s"}, {"mag", "G"},
-				{"pressure", "Pa"}, {"alt", "m"}, {"temp", "degC"}, {"vel", "m/s"},
-				{"force", "N"}, {"mass", "kg"}};
-			const char *g = log_role_group(c->role);
-			for (size_t k = 0; k < sizeof defaults / sizeof defaults[0]; k++)
-				if (strcmp(defaults[k][0], g) == 0) {
-					snprintf(c->unit, sizeof c->unit, "%s", defaults[k][1]);
-					c->unit_assumed = 1;
-					if (!strstr(assumed, g)) {
-						size_t al = strlen(assumed);
-						snprintf(assumed + al, sizeof assumed - al, "%s%s %s",
-						         al ? ", " : "", g, defaults[k][1]);
-					}
-				}
-		}
+		if (!c->unit[0] && c->role != IMUFREQ_CH_STATE)
+			assume_default_unit(c, assumed, size);
 	}
+	return IMUFREQ_OK;
+}
+
+/*
+ * A log needs a time column and an accelerometer or gyro (or an OpenRocket export's
+ * thrust, drag and mass, from which ax is derived); the errors list the header's names
+ * so that --map can be written from them.
+ */
+static int check_columns(struct reader *r)
+{
+	char list[COLUMNS_LIST_MAX];
 	if (r->role_col[LOG_ROLE_TIME] < 0) {
 		columns_list(r, list, sizeof list);
 		return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
@@ -675,11 +711,13 @@ static int setup_columns(struct reader *r)
 		                         "with --map ax=COLUMN,gx=COLUMN,...); the header (line %ld) "
 		                         "has %s", r->name, r->header_line, list);
 	}
-	/* Declare the channels. */
-	int rc;
-	struct col *tc = &r->cols[r->role_col[LOG_ROLE_TIME]];
-	r->tscale = tc->scale;
-	/* The row keeps raw time (for unwrapping); the sign goes into scale and offset. */
+	return IMUFREQ_OK;
+}
+
+/* The row keeps raw time (for unwrapping); the sign goes into scale and offset. */
+static void fold_signs(struct reader *r)
+{
+	r->tscale = r->cols[r->role_col[LOG_ROLE_TIME]].scale;
 	for (int i = 0; i < r->ncols; i++) {
 		struct col *c = &r->cols[i];
 		if (c->role == LOG_ROLE_TIME) {
@@ -696,6 +734,12 @@ static int setup_columns(struct reader *r)
 		if (c->offset == 0)
 			c->offset = -0.0;
 	}
+}
+
+/* The series' channels, with the warnings about derived ax and assumed units. */
+static int declare_channels(struct reader *r, const char *assumed)
+{
+	int rc;
 	for (int ch = 0; ch < IMUFREQ_CH_COUNT; ch++) {
 		int i = r->role_col[ch];
 		if (i >= 0) {
@@ -725,7 +769,15 @@ static int setup_columns(struct reader *r)
 		if (rc)
 			return rc;
 	}
-	char hl[32];
+	return IMUFREQ_OK;
+}
+
+/* How the file was read, for inspect and the reports: separator, header, time column. */
+static int set_csv_meta(struct reader *r)
+{
+	int rc;
+	const struct col *tc = &r->cols[r->role_col[LOG_ROLE_TIME]];
+	char hl[LINE_TEXT_MAX];
 	snprintf(hl, sizeof hl, "%ld", r->header_line);
 	const char *sepname = r->sep == ',' ? "comma" : r->sep == ';' ? "semicolon" : "tab";
 	if ((rc = imufreq_series_set_meta(r->s, "format", "csv", r->err)) ||
@@ -735,6 +787,25 @@ static int setup_columns(struct reader *r)
 	    (rc = imufreq_series_set_meta(r->s, "time.unit", tc->unit, r->err)))
 		return rc;
 	return IMUFREQ_OK;
+}
+
+/* The header's columns: roles (--map, then names), units, checks, channels, metadata. */
+static int setup_columns(struct reader *r)
+{
+	char assumed[ASSUMED_UNITS_MAX] = "";
+	int rc;
+	for (int k = 0; k < LOG_ROLE_COUNT; k++)
+		r->role_col[k] = -1;
+	if ((rc = map_columns(r)))
+		return rc;
+	recognise_columns(r);
+	if ((rc = choose_time_group(r)) || (rc = set_units(r, assumed, sizeof assumed)) ||
+	    (rc = check_columns(r)))
+		return rc;
+	fold_signs(r);
+	if ((rc = declare_channels(r, assumed)))
+		return rc;
+	return set_csv_meta(r);
 }
 
 static int set_header(struct reader *r, size_t nfields, long line)
