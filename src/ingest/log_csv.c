@@ -43,6 +43,8 @@
 #define MAX_STATES 64
 #define MAX_LINE_BREAKS 1000
 #define NUM_TEXT_MAX 256
+/* The first bytes looked at for UTF-16 or UTF-32 text (sniff_wide_text). */
+#define WIDE_SNIFF_BYTES 16
 /* The header's names quoted in an error message; a longer list ends in "...". */
 #define COLUMNS_LIST_MAX 700
 /* The groups and units of the warning about assumed units ("accel m/s^2, ..."). */
@@ -148,7 +150,8 @@ static int cr_inside(const char *line, size_t len)
 static int wide_text_error(struct reader *r)
 {
 	const unsigned char *b = (const unsigned char *)r->buf;
-	const char *what = sniff_wide_text(b, r->len < 16 ? r->len : 16);
+	size_t n = r->len < WIDE_SNIFF_BYTES ? r->len : WIDE_SNIFF_BYTES;
+	const char *what = sniff_wide_text(b, n);
 	if (!what)
 		return IMUFREQ_OK;
 	return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
@@ -1262,18 +1265,46 @@ static int guess_logger(struct reader *r)
 
 /* ---- the reader ---- */
 
-static int read_all(struct reader *r)
-{
+/* What the steps of read_all() share: the line in hand and the first content line. */
+struct read_state {
 	char *line;
 	size_t len;
-	int complete, got, rc;
-	if (r->len < 16 && !r->eof && (rc = fill(r)))
-		return rc;
-	if ((rc = wide_text_error(r)))
-		return rc;
-	/* Comments and blank lines, up to the first content line. */
+	int complete;
+	long first_line;   /* the first content line (where its record starts) */
+	int first_is_data; /* it is the first data row, under a header written as a comment */
+};
+
+/*
+ * A comment line before the first content line may be the header written as a comment:
+ * the last MAX_COMMENTS are kept, those up to COMMENT_KEEP_MAX long.
+ */
+static int keep_comment(struct reader *r, const char *text)
+{
+	if (r->ncomments == MAX_COMMENTS) {
+		free(r->comments[0]);
+		memmove(r->comments, r->comments + 1, (MAX_COMMENTS - 1) * sizeof r->comments[0]);
+		memmove(r->comment_line, r->comment_line + 1,
+		        (MAX_COMMENTS - 1) * sizeof r->comment_line[0]);
+		r->ncomments--;
+	}
+	size_t cl = strlen(text) + 1;
+	if (cl > COMMENT_KEEP_MAX)
+		return IMUFREQ_OK; /* too long to be a header worth keeping */
+	char *c = malloc(cl);
+	if (!c)
+		return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
+	memcpy(c, text, cl);
+	r->comments[r->ncomments] = c;
+	r->comment_line[r->ncomments++] = r->line;
+	return IMUFREQ_OK;
+}
+
+/* Comments and blank lines, up to the first content line (left in st->line). */
+static int read_to_content(struct reader *r, struct read_state *st)
+{
+	int got, rc;
 	for (;;) {
-		got = next_line(r, &line, &len, &complete);
+		got = next_line(r, &st->line, &st->len, &st->complete);
 		if (got < 0)
 			return -got;
 		if (got == 0) {
@@ -1283,36 +1314,108 @@ static int read_all(struct reader *r)
 				                         r->name);
 			return imufreq_error_set(r->err, IMUFREQ_EFORMAT, "%s: empty file", r->name);
 		}
-		if (cr_inside(line, len))
+		if (cr_inside(st->line, st->len))
 			return cr_only_error(r, r->line);
-		const char *t = skip_blanks(line);
+		const char *t = skip_blanks(st->line);
 		if (!*t)
 			continue;
 		if (*t != '#')
-			break;
-		if ((rc = comment_meta(r, t + 1)))
+			return IMUFREQ_OK;
+		if ((rc = comment_meta(r, t + 1)) || (rc = keep_comment(r, t + 1)))
 			return rc;
-		if (r->ncomments == MAX_COMMENTS) {
-			free(r->comments[0]);
-			memmove(r->comments, r->comments + 1, (MAX_COMMENTS - 1) * sizeof r->comments[0]);
-			memmove(r->comment_line, r->comment_line + 1,
-			        (MAX_COMMENTS - 1) * sizeof r->comment_line[0]);
-			r->ncomments--;
-		}
-		size_t cl = strlen(t + 1) + 1;
-		if (cl > COMMENT_KEEP_MAX)
-			continue; /* too long to be a header worth keeping */
-		char *c = malloc(cl);
-		if (!c)
-			return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
-		memcpy(c, t + 1, cl);
-		r->comments[r->ncomments] = c;
-		r->comment_line[r->ncomments++] = r->line;
 	}
-	/* The first content line: the header, or data under a header written as a comment. */
-	r->sep = choose_separator(line);
-	long first_line;
-	if ((rc = quoted_record(r, line, len, &first_line)))
+}
+
+/* The last kept comment line that libcsv splits into n fields, or -1. */
+static int find_comment_header(struct reader *r, size_t n)
+{
+	int found = -1;
+	for (int k = r->ncomments - 1; k >= 0 && found < 0; k--) {
+		if (split_libcsv(r, r->comments[k], strlen(r->comments[k]), r->comment_line[k])) {
+			imufreq_error_clear(r->err);
+			continue;
+		}
+		if (r->nfields == n)
+			found = k;
+	}
+	return found;
+}
+
+/* The data line's fields back in the field buffers, after the comments' splits. */
+static int restore_fields(struct reader *r, const char *saved, size_t slen,
+                          const size_t *soff, size_t n)
+{
+	if (r->fbuf_cap < slen) {
+		char *nb = realloc(r->fbuf, slen);
+		if (!nb)
+			return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
+		r->fbuf = nb;
+		r->fbuf_cap = slen;
+	}
+	memcpy(r->fbuf, saved, slen);
+	r->fbuf_len = slen;
+	if (r->foff_cap < n) {
+		size_t *no = realloc(r->foff, n * sizeof *no);
+		if (!no)
+			return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
+		r->foff = no;
+		r->foff_cap = n;
+	}
+	memcpy(r->foff, soff, n * sizeof *soff);
+	r->nfields = n;
+	return IMUFREQ_OK;
+}
+
+/*
+ * A first content line of n fields that holds numbers: its header is the last comment
+ * line with as many fields, and it is then the first data row. Without such a comment,
+ * a line with more text than numbers (mostly_text) is the header after all, some of its
+ * names looking numeric.
+ */
+static int header_from_comment(struct reader *r, struct read_state *st, size_t n,
+                               int mostly_text)
+{
+	int rc;
+	/* Keep the data line's fields: the comment's split reuses the buffers. */
+	char *saved = malloc(r->fbuf_len + 1);
+	size_t *soff = malloc((n + 1) * sizeof *soff);
+	size_t slen = r->fbuf_len;
+	if (!saved || !soff) {
+		free(saved);
+		free(soff);
+		return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
+	}
+	memcpy(saved, r->fbuf, slen);
+	memcpy(soff, r->foff, n * sizeof *soff);
+	int found = find_comment_header(r, n);
+	if (found >= 0) {
+		rc = set_header(r, n, r->comment_line[found]);
+		if (!rc)
+			rc = restore_fields(r, saved, slen, soff, n);
+		if (!rc)
+			st->first_is_data = 1;
+	} else if (mostly_text) {
+		memcpy(r->fbuf, saved, slen);
+		memcpy(r->foff, soff, n * sizeof *soff);
+		r->nfields = n;
+		rc = set_header(r, n, st->first_line);
+	} else {
+		rc = imufreq_error_set(r->err, IMUFREQ_EFORMAT,
+		                       "%s:%ld: no header row: this line is data and no comment "
+		                       "line before it names %zu columns", r->name, st->first_line,
+		                       n);
+	}
+	free(saved);
+	free(soff);
+	return rc;
+}
+
+/* The first content line: the header, or data under a header written as a comment. */
+static int read_header(struct reader *r, struct read_state *st)
+{
+	int rc;
+	r->sep = choose_separator(st->line);
+	if ((rc = quoted_record(r, st->line, st->len, &st->first_line)))
 		return rc;
 	size_t n = r->nfields, numeric = 0, text = 0;
 	/* A line libcsv splits into no field at all ("\r " alone: the fuzzer's find) is
@@ -1320,7 +1423,7 @@ static int read_all(struct reader *r)
 	if (n == 0)
 		return imufreq_error_set(r->err, IMUFREQ_EFORMAT,
 		                         "%s:%ld: no header row: the first line has no fields",
-		                         r->name, first_line);
+		                         r->name, st->first_line);
 	for (size_t i = 0; i < n; i++) {
 		const char *f = field(r, i);
 		if (looks_numeric(f))
@@ -1328,94 +1431,22 @@ static int read_all(struct reader *r)
 		else if (!is_blank(f))
 			text++;
 	}
-	int first_is_data = 0;
-	if (text > 0 && numeric == 0) {
-		if ((rc = set_header(r, n, first_line)))
-			return rc;
-	} else {
-		/* Keep the data line's fields: the comment's split reuses the buffers. */
-		char *saved = malloc(r->fbuf_len + 1);
-		size_t *soff = malloc((n + 1) * sizeof *soff);
-		size_t slen = r->fbuf_len;
-		if (!saved || !soff) {
-			free(saved);
-			free(soff);
-			return imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
-		}
-		memcpy(saved, r->fbuf, slen);
-		memcpy(soff, r->foff, n * sizeof *soff);
-		int found = -1;
-		for (int k = r->ncomments - 1; k >= 0 && found < 0; k--) {
-			if ((rc = split_libcsv(r, r->comments[k], strlen(r->comments[k]),
-			                       r->comment_line[k]))) {
-				imufreq_error_clear(r->err);
-				continue;
-			}
-			if (r->nfields == n)
-				found = k;
-		}
-		if (found >= 0) {
-			rc = set_header(r, n, r->comment_line[found]);
-		} else if (text > numeric) {
-			/* No comment header: a header with some numeric-looking names. */
-			memcpy(r->fbuf, saved, slen);
-			memcpy(r->foff, soff, n * sizeof *soff);
-			r->nfields = n;
-			rc = set_header(r, n, first_line);
-			free(saved);
-			free(soff);
-			goto data;
-		} else {
-			rc = imufreq_error_set(r->err, IMUFREQ_EFORMAT,
-			                       "%s:%ld: no header row: this line is data and no comment "
-			                       "line before it names %zu columns", r->name, first_line,
-			                       n);
-		}
-		if (!rc) {
-			if (r->fbuf_cap < slen) {
-				char *nb = realloc(r->fbuf, slen);
-				if (!nb)
-					rc = imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
-				else {
-					r->fbuf = nb;
-					r->fbuf_cap = slen;
-				}
-			}
-		}
-		if (!rc) {
-			memcpy(r->fbuf, saved, slen);
-			r->fbuf_len = slen;
-			if (r->foff_cap < n) {
-				size_t *no = realloc(r->foff, n * sizeof *no);
-				if (!no)
-					rc = imufreq_error_set(r->err, IMUFREQ_ENOMEM, "out of memory");
-				else {
-					r->foff = no;
-					r->foff_cap = n;
-				}
-			}
-			if (!rc) {
-				memcpy(r->foff, soff, n * sizeof *soff);
-				r->nfields = n;
-				first_is_data = 1;
-			}
-		}
-		free(saved);
-		free(soff);
-		if (rc)
-			return rc;
-	}
-data:
-	if (rc)
-		return rc;
-	if ((rc = guess_logger(r)))
-		return rc;
-	r->line_minus_row = 0;
-	if ((rc = reserve_from_size(r)))
-		return rc;
-	if (first_is_data && (rc = process_fields(r, first_line)))
-		return rc;
-	/* Data rows. */
+	if (text > 0 && numeric == 0)
+		return set_header(r, n, st->first_line);
+	return header_from_comment(r, st, n, text > numeric);
+}
+
+/*
+ * The data rows after the header: the hot loop. Unquoted lines go to the in-place path
+ * (process_line), quoted ones through libcsv; a last line cut short is dropped with a
+ * warning.
+ */
+static int read_rows(struct reader *r)
+{
+	char *line;
+	size_t len;
+	long first_line;
+	int complete, got, rc;
 	for (;;) {
 		got = next_line(r, &line, &len, &complete);
 		if (got < 0)
@@ -1461,6 +1492,27 @@ data:
 		                              "short")))
 			return rc;
 	}
+	return IMUFREQ_OK;
+}
+
+/* The whole file: leading comments, the header, then the data rows into r->s. */
+static int read_all(struct reader *r)
+{
+	struct read_state st;
+	int rc;
+	memset(&st, 0, sizeof st);
+	if (r->len < WIDE_SNIFF_BYTES && !r->eof && (rc = fill(r)))
+		return rc;
+	if ((rc = wide_text_error(r)) || (rc = read_to_content(r, &st)) ||
+	    (rc = read_header(r, &st)) || (rc = guess_logger(r)))
+		return rc;
+	r->line_minus_row = 0;
+	if ((rc = reserve_from_size(r)))
+		return rc;
+	if (st.first_is_data && (rc = process_fields(r, st.first_line)))
+		return rc;
+	if ((rc = read_rows(r)))
+		return rc;
 	if (imufreq_series_rows(r->s) == 0)
 		return imufreq_error_set(r->err, IMUFREQ_ENODATA,
 		                         "%s: no data rows after the header (line %ld)", r->name,
