@@ -137,6 +137,8 @@ api_env = test_env
 api_env.set('IMUFREQ_LIB', libimufreq.full_path())
 test('public_api.sh', sh, args: [files('public_api.sh')], suite: 'unit', env: api_env,
      protocol: 'tap', depends: libimufreq)
+test('long_functions.sh', sh, args: [files('long_functions.sh')], suite: 'unit',
+     env: test_env, protocol: 'tap')
 
 test('man_matches_help', py, args: [files('check_man_help.py')], suite: 'cli',
      env: test_env, depends: imufreq_exe)
