@@ -64,6 +64,14 @@ struct imufreq_axes {
  */
 IMUFREQ_API int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out,
                                   struct imufreq_error *err);
+/*
+ * The same with the log's first event guess already made (imufreq_events_guess on log; NULL
+ * when it found none), so that a caller that needs the guess anyway makes it once.
+ */
+struct imufreq_flight_events;
+IMUFREQ_API int imufreq_axes_find_guessed(const struct imufreq_series *log,
+                                          const struct imufreq_flight_events *guess,
+                                          struct imufreq_axes *out, struct imufreq_error *err);
 
 /* Turn the accelerometer, gyro and magnetometer triples of s by a->r (in place). */
 IMUFREQ_API void imufreq_axes_apply(struct imufreq_series *s, const struct imufreq_axes *a);

@@ -200,6 +200,18 @@ static void keep(struct imufreq_axes *out, const char *why)
 int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out,
                       struct imufreq_error *err)
 {
+	struct imufreq_flight_events ev;
+	struct imufreq_error e2 = {0};
+	int rc = imufreq_events_guess(log, NULL, &ev, &e2);
+	if (rc == IMUFREQ_ENOMEM)
+		return imufreq_error_set(err, rc, "%s", e2.msg);
+	return imufreq_axes_find_guessed(log, rc ? NULL : &ev, out, err);
+}
+
+int imufreq_axes_find_guessed(const struct imufreq_series *log,
+                              const struct imufreq_flight_events *guess,
+                              struct imufreq_axes *out, struct imufreq_error *err)
+{
 	memset(out, 0, sizeof *out);
 	for (int i = 0; i < 3; i++)
 		out->r[i][i] = 1;
@@ -211,15 +223,11 @@ int imufreq_axes_find(const struct imufreq_series *log, struct imufreq_axes *out
 	out->source = given ? "options" : "header";
 	snprintf(out->perm, sizeof out->perm, "x=+x,y=+y,z=+z");
 	const char *src = imufreq_series_source(log);
-	struct imufreq_flight_events ev;
-	struct imufreq_error e2 = {0};
-	int rc = imufreq_events_guess(log, NULL, &ev, &e2);
-	if (rc == IMUFREQ_ENOMEM)
-		return imufreq_error_set(err, rc, "%s", e2.msg);
-	if (rc) {
+	if (!guess) {
 		keep(out, ": no events to check them with");
 		return IMUFREQ_OK;
 	}
+	const struct imufreq_flight_events ev = *guess;
 	double ub[3], r[3][3];
 	int col[3];
 	const double *up = ev.pad_accel_mps2;

@@ -909,7 +909,16 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	out->dt_s = 1.0 / out->rate_hz;
 	double gap = o->gap_factor * fmax(out->source_median_dt_s, out->dt_s);
 	/* Axes from the data (imufreq/axes.h): turned on a copy, the log stays as read. */
-	rc = imufreq_axes_find(log, &out->axes, err);
+	/* The first guess of the events (imufreq/events.h), made once for the axes and below. */
+	struct imufreq_flight_events ev;
+	struct imufreq_error e2 = {0};
+	int guess_rc = imufreq_events_guess(log, NULL, &ev, &e2);
+	if (guess_rc == IMUFREQ_ENOMEM) {
+		rc = imufreq_error_set(err, guess_rc, "%s", e2.msg);
+		goto fail;
+	}
+	int have_guess = guess_rc == IMUFREQ_OK;
+	rc = imufreq_axes_find_guessed(log, have_guess ? &ev : NULL, &out->axes, err);
 	if (rc)
 		goto fail;
 	rc = resample(log, out->dt_s, gap, out->axes.applied, out, err);
@@ -925,9 +934,6 @@ int imufreq_prepare_run(const struct imufreq_series *log,
 	 * specific force from the pad's own axis, traced back to first motion; axial force
 	 * turning negative), on the log as read. Given times replace it.
 	 */
-	struct imufreq_flight_events ev;
-	struct imufreq_error e2 = {0};
-	int have_guess = imufreq_events_guess(log, NULL, &ev, &e2) == IMUFREQ_OK;
 	double t_lift = IMUFREQ_MISSING;
 	if (isfinite(o->liftoff_s)) {
 		t_lift = o->liftoff_s;
