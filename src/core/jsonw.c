@@ -86,10 +86,12 @@ int imufreq_report_append_number(cJSON *arr, double v)
 	return IMUFREQ_OK;
 }
 
-int json_text(const cJSON *root, char **text, struct imufreq_error *err)
+/* root printed (formatted or not) with a final newline; cJSON allocates with malloc (its
+ * hooks are never changed), so realloc may grow its text. */
+static int print_line(const cJSON *root, int formatted, char **text, struct imufreq_error *err)
 {
 	*text = NULL;
-	char *s = cJSON_Print(root);
+	char *s = formatted ? cJSON_Print(root) : cJSON_PrintUnformatted(root);
 	if (!s)
 		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory printing the report");
 	size_t len = strlen(s);
@@ -102,4 +104,14 @@ int json_text(const cJSON *root, char **text, struct imufreq_error *err)
 	t[len + 1] = '\0';
 	*text = t;
 	return IMUFREQ_OK;
+}
+
+int json_text(const cJSON *root, char **text, struct imufreq_error *err)
+{
+	return print_line(root, 1, text, err);
+}
+
+int json_text_compact(const cJSON *root, char **text, struct imufreq_error *err)
+{
+	return print_line(root, 0, text, err);
 }

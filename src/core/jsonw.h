@@ -43,5 +43,19 @@ int imufreq_report_print(FILE *fp, const cJSON *root, struct imufreq_error *err)
  * with free(); cJSON's allocator is never changed). IMUFREQ_ENOMEM with a message.
  */
 int json_text(const cJSON *root, char **text, struct imufreq_error *err);
+/* The same on one line (cJSON_PrintUnformatted), with the final newline. */
+int json_text_compact(const cJSON *root, char **text, struct imufreq_error *err);
+
+/* In a builder that returns IMUFREQ_ENOMEM: a failed add (x) or a NULL new item (p). */
+#define JSON_TRY(x)                                                                           \
+	do {                                                                                  \
+		if ((x) != IMUFREQ_OK)                                                        \
+			return IMUFREQ_ENOMEM;                                                \
+	} while (0)
+#define JSON_TRYP(p)                                                                          \
+	do {                                                                                  \
+		if (!(p))                                                                     \
+			return IMUFREQ_ENOMEM;                                                \
+	} while (0)
 
 #endif

@@ -104,23 +104,13 @@ int imufreq_report_sha256_file(const char *path, char hex[65], unsigned long lon
 	return IMUFREQ_OK;
 }
 
-#define TRY(x)                                                                                \
-	do {                                                                                  \
-		if ((x) != IMUFREQ_OK)                                                        \
-			return IMUFREQ_ENOMEM;                                                \
-	} while (0)
-#define TRYP(p)                                                                               \
-	do {                                                                                  \
-		if (!(p))                                                                     \
-			return IMUFREQ_ENOMEM;                                                \
-	} while (0)
 
 int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_series *log,
                          double median_dt_s, struct imufreq_error *err)
 {
 	cJSON *in = imufreq_report_add_object(parent, "input");
-	TRYP(in);
-	TRY(imufreq_report_add_string(in, "name", path, NULL));
+	JSON_TRYP(in);
+	JSON_TRY(imufreq_report_add_string(in, "name", path, NULL));
 	char hex[65];
 	unsigned long long size = 0;
 	struct imufreq_error e2 = {0};
@@ -128,37 +118,37 @@ int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_s
 	if (hrc == IMUFREQ_ENOMEM)
 		return IMUFREQ_ENOMEM;
 	if (hrc == IMUFREQ_OK) {
-		TRY(imufreq_report_add_number(in, "size_bytes", (double)size, NULL));
-		TRY(imufreq_report_add_string(in, "sha256", hex, NULL));
+		JSON_TRY(imufreq_report_add_number(in, "size_bytes", (double)size, NULL));
+		JSON_TRY(imufreq_report_add_string(in, "sha256", hex, NULL));
 	} else {
-		TRY(imufreq_report_add_number(in, "size_bytes", (double)NAN, e2.msg));
-		TRY(imufreq_report_add_string(in, "sha256", NULL, e2.msg));
+		JSON_TRY(imufreq_report_add_number(in, "size_bytes", (double)NAN, e2.msg));
+		JSON_TRY(imufreq_report_add_string(in, "sha256", NULL, e2.msg));
 	}
 	size_t n = imufreq_series_rows(log);
-	TRY(imufreq_report_add_count(in, "rows", n));
+	JSON_TRY(imufreq_report_add_count(in, "rows", n));
 	const double *t = imufreq_series_time(log);
-	TRY(imufreq_report_add_number(in, "rate_hz", median_dt_s > 0 ? 1.0 / median_dt_s : (double)NAN,
+	JSON_TRY(imufreq_report_add_number(in, "rate_hz", median_dt_s > 0 ? 1.0 / median_dt_s : (double)NAN,
 	                              "no increasing time stamps"));
-	TRY(imufreq_report_add_number(in, "t_first_s", n ? t[0] : (double)NAN, "empty log"));
-	TRY(imufreq_report_add_number(in, "t_last_s", n ? t[n - 1] : (double)NAN, "empty log"));
+	JSON_TRY(imufreq_report_add_number(in, "t_first_s", n ? t[0] : (double)NAN, "empty log"));
+	JSON_TRY(imufreq_report_add_number(in, "t_last_s", n ? t[n - 1] : (double)NAN, "empty log"));
 	cJSON *ch = imufreq_report_add_object(in, "channels");
-	TRYP(ch);
+	JSON_TRYP(ch);
 	for (int c = 0; c < IMUFREQ_CH_COUNT; c++) {
 		if (!imufreq_series_has(log, (enum imufreq_channel)c))
 			continue;
 		const struct imufreq_channel_info *inf = imufreq_series_info(log, (enum imufreq_channel)c);
 		cJSON *o = imufreq_report_add_object(ch, imufreq_channel_name((enum imufreq_channel)c));
-		TRYP(o);
-		TRY(imufreq_report_add_string(o, "column", inf && inf->column ? inf->column : "", NULL));
-		TRY(imufreq_report_add_string(o, "unit", inf && inf->unit ? inf->unit : "", NULL));
-		TRY(imufreq_report_add_count(o, "missing", inf ? inf->n_missing : 0));
-		TRY(imufreq_report_add_count(o, "saturated", inf ? inf->n_saturated : 0));
+		JSON_TRYP(o);
+		JSON_TRY(imufreq_report_add_string(o, "column", inf && inf->column ? inf->column : "", NULL));
+		JSON_TRY(imufreq_report_add_string(o, "unit", inf && inf->unit ? inf->unit : "", NULL));
+		JSON_TRY(imufreq_report_add_count(o, "missing", inf ? inf->n_missing : 0));
+		JSON_TRY(imufreq_report_add_count(o, "saturated", inf ? inf->n_saturated : 0));
 	}
 	cJSON *w = imufreq_report_add_array(in, "reader_warnings");
-	TRYP(w);
+	JSON_TRYP(w);
 	for (size_t i = 0; i < imufreq_series_warnings_kept(log); i++)
-		TRY(imufreq_report_append_string(w, imufreq_series_warning(log, i)));
-	TRY(imufreq_report_add_count(in, "reader_warning_count", imufreq_series_warning_count(log)));
+		JSON_TRY(imufreq_report_append_string(w, imufreq_series_warning(log, i)));
+	JSON_TRY(imufreq_report_add_count(in, "reader_warning_count", imufreq_series_warning_count(log)));
 	(void)err;
 	return IMUFREQ_OK;
 }
@@ -166,60 +156,60 @@ int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_s
 int imufreq_report_time_base(cJSON *parent, const struct imufreq_prepared *p)
 {
 	cJSON *tb = imufreq_report_add_object(parent, "time_base");
-	TRYP(tb);
-	TRY(imufreq_report_add_string(tb, "times", "log time in s; *_from_liftoff_s keys are "
+	JSON_TRYP(tb);
+	JSON_TRY(imufreq_report_add_string(tb, "times", "log time in s; *_from_liftoff_s keys are "
 	                              "relative to the lift-off event", NULL));
-	TRY(imufreq_report_add_number(tb, "rate_hz", p->rate_hz, NULL));
-	TRY(imufreq_report_add_number(tb, "source_median_dt_s", p->source_median_dt_s, NULL));
-	TRY(imufreq_report_add_string(tb, "interpolation", "linear (GSL), within segments only", NULL));
-	TRY(imufreq_report_add_count(tb, "segments", p->n_segments));
-	TRY(imufreq_report_add_count(tb, "gaps", p->n_gaps));
-	TRY(imufreq_report_add_number(tb, "longest_gap_s", p->n_gaps ? p->longest_gap_s : (double)NAN,
+	JSON_TRY(imufreq_report_add_number(tb, "rate_hz", p->rate_hz, NULL));
+	JSON_TRY(imufreq_report_add_number(tb, "source_median_dt_s", p->source_median_dt_s, NULL));
+	JSON_TRY(imufreq_report_add_string(tb, "interpolation", "linear (GSL), within segments only", NULL));
+	JSON_TRY(imufreq_report_add_count(tb, "segments", p->n_segments));
+	JSON_TRY(imufreq_report_add_count(tb, "gaps", p->n_gaps));
+	JSON_TRY(imufreq_report_add_number(tb, "longest_gap_s", p->n_gaps ? p->longest_gap_s : (double)NAN,
 	                              "no gaps"));
 	const double *t = imufreq_series_time(p->uniform);
 	const struct imufreq_segment *s = &p->segments[p->flight_segment];
 	cJSON *fs = imufreq_report_add_object(tb, "flight_segment");
-	TRYP(fs);
-	TRY(imufreq_report_add_number(fs, "t0_s", t[s->start], NULL));
-	TRY(imufreq_report_add_number(fs, "t1_s", t[s->start + s->count - 1], NULL));
-	TRY(imufreq_report_add_count(fs, "rows", s->count));
+	JSON_TRYP(fs);
+	JSON_TRY(imufreq_report_add_number(fs, "t0_s", t[s->start], NULL));
+	JSON_TRY(imufreq_report_add_number(fs, "t1_s", t[s->start + s->count - 1], NULL));
+	JSON_TRY(imufreq_report_add_count(fs, "rows", s->count));
 	return IMUFREQ_OK;
 }
 
 int imufreq_report_events(cJSON *parent, const struct imufreq_prepared *p)
 {
 	cJSON *ev = imufreq_report_add_object(parent, "events");
-	TRYP(ev);
+	JSON_TRYP(ev);
 	double tl = p->events[IMUFREQ_EV_LIFTOFF].t_s;
 	for (int k = 0; k < IMUFREQ_EV_COUNT; k++) {
 		const struct imufreq_prep_event *e = &p->events[k];
 		cJSON *o = imufreq_report_add_object(ev, imufreq_event_name((enum imufreq_event_kind)k));
-		TRYP(o);
-		TRY(imufreq_report_add_number(o, "t_s", e->t_s, e->method));
-		TRY(imufreq_report_add_number(o, "t_from_liftoff_s", e->t_s - tl, e->method));
-		TRY(imufreq_report_add_string(o, "method", e->method, NULL));
+		JSON_TRYP(o);
+		JSON_TRY(imufreq_report_add_number(o, "t_s", e->t_s, e->method));
+		JSON_TRY(imufreq_report_add_number(o, "t_from_liftoff_s", e->t_s - tl, e->method));
+		JSON_TRY(imufreq_report_add_string(o, "method", e->method, NULL));
 	}
 	cJSON *pad = imufreq_report_add_object(parent, "pad");
-	TRYP(pad);
+	JSON_TRYP(pad);
 	const char *np = "no still segment before lift-off";
-	TRY(imufreq_report_add_bool(pad, "found", p->has_pad));
-	TRY(imufreq_report_add_bool(pad, "still", p->pad_still));
-	TRY(imufreq_report_add_number(pad, "t0_s", p->pad_t0_s, np));
-	TRY(imufreq_report_add_number(pad, "t1_s", p->pad_t1_s, np));
+	JSON_TRY(imufreq_report_add_bool(pad, "found", p->has_pad));
+	JSON_TRY(imufreq_report_add_bool(pad, "still", p->pad_still));
+	JSON_TRY(imufreq_report_add_number(pad, "t0_s", p->pad_t0_s, np));
+	JSON_TRY(imufreq_report_add_number(pad, "t1_s", p->pad_t1_s, np));
 	cJSON *gb = imufreq_report_add_array(pad, "gyro_bias_dps");
-	TRYP(gb);
+	JSON_TRYP(gb);
 	for (int c = 0; c < 3; c++)
-		TRY(imufreq_report_append_number(gb, p->gyro_bias_rad_s[c] * RAD2DEG));
-	TRY(imufreq_report_add_number(pad, "g_local_mps2", p->g_local_mps2, NULL));
-	TRY(imufreq_report_add_scaled(pad, "elevation_deg", p->elevation_rad, RAD2DEG, NULL));
-	TRY(imufreq_report_add_scaled(pad, "roll_deg", p->roll_rad, RAD2DEG, NULL));
-	TRY(imufreq_report_add_scaled(pad, "azimuth_deg", p->azimuth_rad, RAD2DEG, NULL));
-	TRY(imufreq_report_add_string(pad, "azimuth_source", p->azimuth_source, NULL));
-	TRY(imufreq_report_add_number(pad, "ground_pressure_pa", p->ground_pressure_pa,
+		JSON_TRY(imufreq_report_append_number(gb, p->gyro_bias_rad_s[c] * RAD2DEG));
+	JSON_TRY(imufreq_report_add_number(pad, "g_local_mps2", p->g_local_mps2, NULL));
+	JSON_TRY(imufreq_report_add_scaled(pad, "elevation_deg", p->elevation_rad, RAD2DEG, NULL));
+	JSON_TRY(imufreq_report_add_scaled(pad, "roll_deg", p->roll_rad, RAD2DEG, NULL));
+	JSON_TRY(imufreq_report_add_scaled(pad, "azimuth_deg", p->azimuth_rad, RAD2DEG, NULL));
+	JSON_TRY(imufreq_report_add_string(pad, "azimuth_source", p->azimuth_source, NULL));
+	JSON_TRY(imufreq_report_add_number(pad, "ground_pressure_pa", p->ground_pressure_pa,
 	                              "no pressure channel"));
-	TRY(imufreq_report_add_number(pad, "ground_baro_alt_m", p->ground_alt_m,
+	JSON_TRY(imufreq_report_add_number(pad, "ground_baro_alt_m", p->ground_alt_m,
 	                              "no baro altitude channel"));
-	TRY(imufreq_report_add_number(pad, "accel_high_offset_mps2", p->accel_high_offset_mps2,
+	JSON_TRY(imufreq_report_add_number(pad, "accel_high_offset_mps2", p->accel_high_offset_mps2,
 	                              "no high-range axial channel"));
 	return IMUFREQ_OK;
 }
@@ -228,90 +218,90 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
                              const struct imufreq_estimate *e)
 {
 	cJSON *o = imufreq_report_add_object(parent, "estimator");
-	TRYP(o);
+	JSON_TRYP(o);
 	const double *t = imufreq_series_time(p->uniform);
 	const char *na = "no sample above the minimum airspeed before apogee";
-	TRY(imufreq_report_add_string(o, "attitude", "quaternion, rotation vector per step with "
+	JSON_TRY(imufreq_report_add_string(o, "attitude", "quaternion, rotation vector per step with "
 	                              "two-sample coning correction (Savage 1998)", NULL));
-	TRY(imufreq_report_add_number(o, "t0_s", t[e->i0], NULL));
-	TRY(imufreq_report_add_number(o, "t1_s", t[e->i1 - 1], NULL));
-	TRY(imufreq_report_add_string(o, "vertical_aid", e->vertical_aid, NULL));
-	TRY(imufreq_report_add_string(o, "axial_accel_source", e->accel_source, NULL));
+	JSON_TRY(imufreq_report_add_number(o, "t0_s", t[e->i0], NULL));
+	JSON_TRY(imufreq_report_add_number(o, "t1_s", t[e->i1 - 1], NULL));
+	JSON_TRY(imufreq_report_add_string(o, "vertical_aid", e->vertical_aid, NULL));
+	JSON_TRY(imufreq_report_add_string(o, "axial_accel_source", e->accel_source, NULL));
 	cJSON *sat = imufreq_report_add_array(o, "axial_saturation");
-	TRYP(sat);
+	JSON_TRYP(sat);
 	for (size_t i = 0; i < e->n_sat; i++) {
 		cJSON *s = imufreq_report_append_object(sat);
-		TRYP(s);
-		TRY(imufreq_report_add_number(s, "t0_s", e->sat[i].t0_s, NULL));
-		TRY(imufreq_report_add_number(s, "t1_s", e->sat[i].t1_s, NULL));
-		TRY(imufreq_report_add_string(s, "replaced_by", e->sat[i].source, NULL));
+		JSON_TRYP(s);
+		JSON_TRY(imufreq_report_add_number(s, "t0_s", e->sat[i].t0_s, NULL));
+		JSON_TRY(imufreq_report_add_number(s, "t1_s", e->sat[i].t1_s, NULL));
+		JSON_TRY(imufreq_report_add_string(s, "replaced_by", e->sat[i].source, NULL));
 	}
-	TRY(imufreq_report_add_number(o, "saturation_velocity_restored_mps", e->sat_dv_mps,
+	JSON_TRY(imufreq_report_add_number(o, "saturation_velocity_restored_mps", e->sat_dv_mps,
 	                              e->n_sat ? "restored by the high-range channel, or no "
 	                              "barometer to restore it" : "no clipping"));
-	TRY(imufreq_report_add_number(o, "lever_arm_start_m", e->lever_arm_m[0],
+	JSON_TRY(imufreq_report_add_number(o, "lever_arm_start_m", e->lever_arm_m[0],
 	                              "no IMU position given: not compensated"));
-	TRY(imufreq_report_add_number(o, "lever_arm_end_m", e->lever_arm_m[1],
+	JSON_TRY(imufreq_report_add_number(o, "lever_arm_end_m", e->lever_arm_m[1],
 	                              "no IMU position given: not compensated"));
-	TRY(imufreq_report_add_number(o, "peak_span_t0_s", e->peak_t0_s, na));
-	TRY(imufreq_report_add_number(o, "peak_span_t1_s", e->peak_t1_s, na));
-	TRY(imufreq_report_add_scaled(o, "peak_alpha_deg", e->peak_alpha_rad, RAD2DEG, na));
-	TRY(imufreq_report_add_number(o, "t_peak_alpha_s", e->t_peak_alpha_s, na));
-	TRY(imufreq_report_add_scaled(o, "peak_beta_deg", e->peak_beta_rad, RAD2DEG, na));
-	TRY(imufreq_report_add_number(o, "t_peak_beta_s", e->t_peak_beta_s, na));
-	TRY(imufreq_report_add_scaled(o, "peak_total_aoa_deg", e->peak_aoa_rad, RAD2DEG, na));
-	TRY(imufreq_report_add_number(o, "t_peak_total_aoa_s", e->t_peak_aoa_s, na));
-	TRY(imufreq_report_add_number(o, "max_airspeed_mps", e->max_airspeed_mps, na));
-	TRY(imufreq_report_add_number(o, "t_max_airspeed_s", e->t_max_airspeed_s, na));
-	TRY(imufreq_report_add_scaled(o, "mean_abs_roll_rate_dps", e->mean_abs_roll_rate_rad_s,
+	JSON_TRY(imufreq_report_add_number(o, "peak_span_t0_s", e->peak_t0_s, na));
+	JSON_TRY(imufreq_report_add_number(o, "peak_span_t1_s", e->peak_t1_s, na));
+	JSON_TRY(imufreq_report_add_scaled(o, "peak_alpha_deg", e->peak_alpha_rad, RAD2DEG, na));
+	JSON_TRY(imufreq_report_add_number(o, "t_peak_alpha_s", e->t_peak_alpha_s, na));
+	JSON_TRY(imufreq_report_add_scaled(o, "peak_beta_deg", e->peak_beta_rad, RAD2DEG, na));
+	JSON_TRY(imufreq_report_add_number(o, "t_peak_beta_s", e->t_peak_beta_s, na));
+	JSON_TRY(imufreq_report_add_scaled(o, "peak_total_aoa_deg", e->peak_aoa_rad, RAD2DEG, na));
+	JSON_TRY(imufreq_report_add_number(o, "t_peak_total_aoa_s", e->t_peak_aoa_s, na));
+	JSON_TRY(imufreq_report_add_number(o, "max_airspeed_mps", e->max_airspeed_mps, na));
+	JSON_TRY(imufreq_report_add_number(o, "t_max_airspeed_s", e->t_max_airspeed_s, na));
+	JSON_TRY(imufreq_report_add_scaled(o, "mean_abs_roll_rate_dps", e->mean_abs_roll_rate_rad_s,
 	                              RAD2DEG, na));
-	TRY(imufreq_report_add_scaled(o, "max_abs_roll_rate_dps", e->max_abs_roll_rate_rad_s,
+	JSON_TRY(imufreq_report_add_scaled(o, "max_abs_roll_rate_dps", e->max_abs_roll_rate_rad_s,
 	                              RAD2DEG, na));
-	TRY(imufreq_report_add_number(o, "apogee_alt_m", e->apogee_alt_m, "no apogee found"));
-	TRY(imufreq_report_add_number(o, "apogee_from_velocity_t_s", e->apogee_t_s,
+	JSON_TRY(imufreq_report_add_number(o, "apogee_alt_m", e->apogee_alt_m, "no apogee found"));
+	JSON_TRY(imufreq_report_add_number(o, "apogee_from_velocity_t_s", e->apogee_t_s,
 	                              "vertical velocity never changed sign"));
 	cJSON *az = imufreq_report_add_object(o, "aero_zero");
-	TRYP(az);
-	TRY(imufreq_report_add_bool(az, "applied", e->aero_zero_gain != NULL));
+	JSON_TRYP(az);
+	JSON_TRY(imufreq_report_add_bool(az, "applied", e->aero_zero_gain != NULL));
 	const char *why = e->aero_zero_why_not ? e->aero_zero_why_not : "not applied";
-	TRY(imufreq_report_add_string(az, "gain", e->aero_zero_gain, why));
+	JSON_TRY(imufreq_report_add_string(az, "gain", e->aero_zero_gain, why));
 	if (e->aero_zero_gain) {
 		cJSON *ab = imufreq_report_add_array(az, "accel_bias_mps2");
-		TRYP(ab);
+		JSON_TRYP(ab);
 		for (int c = 0; c < 3; c++)
-			TRY(imufreq_report_append_number(ab, e->aero_accel_bias_mps2[c]));
+			JSON_TRY(imufreq_report_append_number(ab, e->aero_accel_bias_mps2[c]));
 		cJSON *gb = imufreq_report_add_array(az, "gyro_bias_change_dps");
-		TRYP(gb);
+		JSON_TRYP(gb);
 		for (int c = 0; c < 3; c++)
-			TRY(imufreq_report_append_number(gb, e->aero_gyro_bias_change_rad_s[c] * RAD2DEG));
-		TRY(imufreq_report_add_number(az, "velocity_step_mps", e->aero_velocity_step_mps,
+			JSON_TRY(imufreq_report_append_number(gb, e->aero_gyro_bias_change_rad_s[c] * RAD2DEG));
+		JSON_TRY(imufreq_report_add_number(az, "velocity_step_mps", e->aero_velocity_step_mps,
 		                              "no clipping and no burnout"));
-		TRY(imufreq_report_add_number(az, "velocity_step_t_s", e->aero_velocity_step_t_s,
+		JSON_TRY(imufreq_report_add_number(az, "velocity_step_t_s", e->aero_velocity_step_t_s,
 		                              "no clipping and no burnout"));
 		cJSON *cx = imufreq_report_add_array(az, "cross_axis_rad");
-		TRYP(cx);
-		TRY(imufreq_report_append_number(cx, e->aero_cross_axis_rad[0]));
-		TRY(imufreq_report_append_number(cx, e->aero_cross_axis_rad[1]));
+		JSON_TRYP(cx);
+		JSON_TRY(imufreq_report_append_number(cx, e->aero_cross_axis_rad[0]));
+		JSON_TRY(imufreq_report_append_number(cx, e->aero_cross_axis_rad[1]));
 		cJSON *gs = imufreq_report_add_array(az, "gyro_scale_error");
-		TRYP(gs);
-		TRY(imufreq_report_append_number(gs, e->aero_gyro_scale[0]));
-		TRY(imufreq_report_append_number(gs, e->aero_gyro_scale[1]));
+		JSON_TRYP(gs);
+		JSON_TRY(imufreq_report_append_number(gs, e->aero_gyro_scale[0]));
+		JSON_TRY(imufreq_report_append_number(gs, e->aero_gyro_scale[1]));
 		cJSON *tm = imufreq_report_add_array(az, "trim_deg");
-		TRYP(tm);
-		TRY(imufreq_report_append_number(tm, e->aero_trim_rad[0] * RAD2DEG));
-		TRY(imufreq_report_append_number(tm, e->aero_trim_rad[1] * RAD2DEG));
-		TRY(imufreq_report_add_count(az, "bins", e->aero_zero_bins));
-		TRY(imufreq_report_add_number(az, "residual_mps2", e->aero_zero_resid_mps2, NULL));
+		JSON_TRYP(tm);
+		JSON_TRY(imufreq_report_append_number(tm, e->aero_trim_rad[0] * RAD2DEG));
+		JSON_TRY(imufreq_report_append_number(tm, e->aero_trim_rad[1] * RAD2DEG));
+		JSON_TRY(imufreq_report_add_count(az, "bins", e->aero_zero_bins));
+		JSON_TRY(imufreq_report_add_number(az, "residual_mps2", e->aero_zero_resid_mps2, NULL));
 	}
 	cJSON *d = imufreq_report_add_object(o, "drift");
-	TRYP(d);
+	JSON_TRYP(d);
 	const char *nb = "no barometer used";
-	TRY(imufreq_report_add_number(d, "baro_residual_rms_m", e->baro_residual_rms_m, nb));
-	TRY(imufreq_report_add_number(d, "baro_residual_max_m", e->baro_residual_max_m, nb));
-	TRY(imufreq_report_add_number(d, "baro_ignored_s", strcmp(e->vertical_aid, "none") ?
+	JSON_TRY(imufreq_report_add_number(d, "baro_residual_rms_m", e->baro_residual_rms_m, nb));
+	JSON_TRY(imufreq_report_add_number(d, "baro_residual_max_m", e->baro_residual_max_m, nb));
+	JSON_TRY(imufreq_report_add_number(d, "baro_ignored_s", strcmp(e->vertical_aid, "none") ?
 	                              e->baro_rejected_s : (double)NAN, nb));
-	TRY(imufreq_report_add_number(d, "unaided_alt_minus_baro_at_apogee_m",
+	JSON_TRY(imufreq_report_add_number(d, "unaided_alt_minus_baro_at_apogee_m",
 	                              e->pure_inertial_alt_err_m, "no barometer or no apogee"));
-	TRY(imufreq_report_add_number(d, "speed_at_end_mps", e->landing_speed_mps, NULL));
+	JSON_TRY(imufreq_report_add_number(d, "speed_at_end_mps", e->landing_speed_mps, NULL));
 	return IMUFREQ_OK;
 }

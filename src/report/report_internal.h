@@ -56,10 +56,5 @@ int report_add_string_or_null(cJSON *obj, const char *key, const char *s);
 int report_append_item(cJSON *arr, cJSON *item);
 /* key: item, with the same rule. */
 int report_add_item(cJSON *obj, const char *key, cJSON *item);
-/*
- * root printed without whitespace, plus a final newline, into *text (malloc'd; free() it).
- * IMUFREQ_ENOMEM with a message.
- */
-int report_text_compact(const cJSON *root, char **text, struct imufreq_error *err);
 
 #endif

@@ -16,16 +16,6 @@
 #include "jsonw.h"
 #include "report_internal.h"
 
-#define TRY(x)                                                                                \
-	do {                                                                                  \
-		if ((x) != IMUFREQ_OK)                                                        \
-			return IMUFREQ_ENOMEM;                                                \
-	} while (0)
-#define TRYP(p)                                                                               \
-	do {                                                                                  \
-		if (!(p))                                                                     \
-			return IMUFREQ_ENOMEM;                                                \
-	} while (0)
 
 /* Percent in the summary's band wording. */
 #define PERCENT 100.0
@@ -157,23 +147,23 @@ static int sources_json(cJSON *o, unsigned s)
 		{IMUFREQ_SRC_P_TRAJ, "roll rate from the trajectory"},
 	};
 	cJSON *a = cJSON_AddArrayToObject(o, "input_sources");
-	TRYP(a);
+	JSON_TRYP(a);
 	for (size_t i = 0; i < sizeof b / sizeof b[0]; i++)
 		if (s & b[i].bit)
-			TRY(imufreq_report_append_string(a, b[i].what));
+			JSON_TRY(imufreq_report_append_string(a, b[i].what));
 	return IMUFREQ_OK;
 }
 
 static int windows_json(cJSON *o, const struct imufreq_theory_summary *s)
 {
 	cJSON *w = cJSON_AddArrayToObject(o, "resonance_windows");
-	TRYP(w);
+	JSON_TRYP(w);
 	for (size_t i = 0; i < s->n_windows; i++) {
 		cJSON *e = imufreq_report_append_object(w);
-		TRYP(e);
-		TRYP(cJSON_AddNumberToObject(e, "t0_s", s->windows[i].t0_s));
-		TRYP(cJSON_AddNumberToObject(e, "t1_s", s->windows[i].t1_s));
-		TRYP(cJSON_AddNumberToObject(e, "closest_p_over_p_crit", s->windows[i].closest_ratio));
+		JSON_TRYP(e);
+		JSON_TRYP(cJSON_AddNumberToObject(e, "t0_s", s->windows[i].t0_s));
+		JSON_TRYP(cJSON_AddNumberToObject(e, "t1_s", s->windows[i].t1_s));
+		JSON_TRYP(cJSON_AddNumberToObject(e, "closest_p_over_p_crit", s->windows[i].closest_ratio));
 	}
 	return IMUFREQ_OK;
 }
@@ -181,41 +171,41 @@ static int windows_json(cJSON *o, const struct imufreq_theory_summary *s)
 static int summary_json(cJSON *root, const struct imufreq_theory_summary *s, double band)
 {
 	cJSON *o = cJSON_AddObjectToObject(root, "summary");
-	TRYP(o);
-	TRY(report_add_nullable(o, "f_n_boost_min_hz", s->f_boost_min_hz));
-	TRY(report_add_nullable(o, "f_n_boost_max_hz", s->f_boost_max_hz));
-	TRY(report_add_nullable(o, "f_n_coast_min_hz", s->f_coast_min_hz));
-	TRY(report_add_nullable(o, "f_n_coast_max_hz", s->f_coast_max_hz));
-	TRY(report_add_nullable(o, "zeta_min", s->zeta_min));
-	TRY(report_add_nullable(o, "zeta_min_time_s", s->t_zeta_min));
-	TRY(report_add_nullable(o, "mach_max", s->mach_max));
-	TRY(report_add_nullable(o, "mach_max_time_s", s->t_mach_max));
-	TRY(report_add_nullable(o, "alt_max_m", s->alt_max_m));
-	TRY(report_add_nullable(o, "qbar_max_pa", s->qbar_max_pa));
-	TRY(imufreq_report_add_count(o, "points", s->n_points));
-	TRY(imufreq_report_add_count(o, "points_undefined", s->n_undefined));
-	TRY(report_add_string_or_null(o, "first_undefined_reason", s->first_reason));
-	TRYP(cJSON_AddNumberToObject(o, "resonance_band", band));
-	TRY(windows_json(o, s));
-	TRY(imufreq_report_add_count(o, "resonance_windows_dropped", s->n_windows_dropped));
+	JSON_TRYP(o);
+	JSON_TRY(report_add_nullable(o, "f_n_boost_min_hz", s->f_boost_min_hz));
+	JSON_TRY(report_add_nullable(o, "f_n_boost_max_hz", s->f_boost_max_hz));
+	JSON_TRY(report_add_nullable(o, "f_n_coast_min_hz", s->f_coast_min_hz));
+	JSON_TRY(report_add_nullable(o, "f_n_coast_max_hz", s->f_coast_max_hz));
+	JSON_TRY(report_add_nullable(o, "zeta_min", s->zeta_min));
+	JSON_TRY(report_add_nullable(o, "zeta_min_time_s", s->t_zeta_min));
+	JSON_TRY(report_add_nullable(o, "mach_max", s->mach_max));
+	JSON_TRY(report_add_nullable(o, "mach_max_time_s", s->t_mach_max));
+	JSON_TRY(report_add_nullable(o, "alt_max_m", s->alt_max_m));
+	JSON_TRY(report_add_nullable(o, "qbar_max_pa", s->qbar_max_pa));
+	JSON_TRY(imufreq_report_add_count(o, "points", s->n_points));
+	JSON_TRY(imufreq_report_add_count(o, "points_undefined", s->n_undefined));
+	JSON_TRY(report_add_string_or_null(o, "first_undefined_reason", s->first_reason));
+	JSON_TRYP(cJSON_AddNumberToObject(o, "resonance_band", band));
+	JSON_TRY(windows_json(o, s));
+	JSON_TRY(imufreq_report_add_count(o, "resonance_windows_dropped", s->n_windows_dropped));
 	return sources_json(o, s->sources);
 }
 
 static int trajectory_json(cJSON *root, const char *name, const struct imufreq_trajectory *t)
 {
 	cJSON *tr = cJSON_AddObjectToObject(root, "trajectory");
-	TRYP(tr);
-	TRYP(cJSON_AddStringToObject(tr, "source", source_name(t->source)));
-	TRY(report_add_string_or_null(tr, "file", name));
-	TRYP(cJSON_AddNumberToObject(tr, "t_ignition_s", t->t_ignition_s));
-	TRYP(cJSON_AddStringToObject(tr, "notes", t->notes));
+	JSON_TRYP(tr);
+	JSON_TRYP(cJSON_AddStringToObject(tr, "source", source_name(t->source)));
+	JSON_TRY(report_add_string_or_null(tr, "file", name));
+	JSON_TRYP(cJSON_AddNumberToObject(tr, "t_ignition_s", t->t_ignition_s));
+	JSON_TRYP(cJSON_AddStringToObject(tr, "notes", t->notes));
 	cJSON *ev = cJSON_AddArrayToObject(tr, "events");
-	TRYP(ev);
+	JSON_TRYP(ev);
 	for (size_t i = 0; i < t->n_events; i++) {
 		cJSON *e = imufreq_report_append_object(ev);
-		TRYP(e);
-		TRYP(cJSON_AddStringToObject(e, "name", t->events[i].name));
-		TRYP(cJSON_AddNumberToObject(e, "t_s", t->events[i].t_s));
+		JSON_TRYP(e);
+		JSON_TRYP(cJSON_AddStringToObject(e, "name", t->events[i].name));
+		JSON_TRYP(cJSON_AddNumberToObject(e, "t_s", t->events[i].t_s));
 	}
 	return IMUFREQ_OK;
 }
@@ -224,21 +214,21 @@ static int trajectory_json(cJSON *root, const char *name, const struct imufreq_t
 static int points_json(cJSON *root, const struct imufreq_theory_point *p, size_t n)
 {
 	cJSON *pts = cJSON_AddObjectToObject(root, "points");
-	TRYP(pts);
+	JSON_TRYP(pts);
 	cJSON *ph = cJSON_AddArrayToObject(pts, "phase");
-	TRYP(ph);
+	JSON_TRYP(ph);
 	for (size_t i = 0; i < n; i++)
-		TRY(imufreq_report_append_string(ph, phase_name(p[i].phase)));
+		JSON_TRY(imufreq_report_append_string(ph, phase_name(p[i].phase)));
 	for (size_t j = 0; j < NCOL; j++) {
 		cJSON *a = cJSON_AddArrayToObject(pts, columns[j].name);
-		TRYP(a);
+		JSON_TRYP(a);
 		for (size_t i = 0; i < n; i++)
-			TRY(imufreq_report_append_number(a, columns[j].get(&p[i])));
+			JSON_TRY(imufreq_report_append_number(a, columns[j].get(&p[i])));
 	}
 	cJSON *u = cJSON_AddArrayToObject(pts, "undefined");
-	TRYP(u);
+	JSON_TRYP(u);
 	for (size_t i = 0; i < n; i++)
-		TRY(report_append_item(u, p[i].sp.undefined_reason
+		JSON_TRY(report_append_item(u, p[i].sp.undefined_reason
 		                              ? cJSON_CreateString(p[i].sp.undefined_reason)
 		                              : cJSON_CreateNull()));
 	return IMUFREQ_OK;
@@ -247,14 +237,14 @@ static int points_json(cJSON *root, const struct imufreq_theory_point *p, size_t
 static int theory_json(cJSON *root, const struct imufreq_theory_run_options *o,
                        const struct imufreq_theory_run_result *r)
 {
-	TRYP(cJSON_AddStringToObject(root, "imufreq", imufreq_version()));
-	TRYP(cJSON_AddStringToObject(root, "command", "theory"));
+	JSON_TRYP(cJSON_AddStringToObject(root, "imufreq", imufreq_version()));
+	JSON_TRYP(cJSON_AddStringToObject(root, "command", "theory"));
 	cJSON *ro = cJSON_AddObjectToObject(root, "rocket");
-	TRYP(ro);
-	TRYP(cJSON_AddStringToObject(ro, "file", o->rocket_name ? o->rocket_name : ""));
-	TRYP(cJSON_AddStringToObject(ro, "name", imufreq_rocket_name(o->rocket)));
-	TRY(trajectory_json(root, o->trajectory_name, r->trajectory));
-	TRY(summary_json(root, &r->summary, o->band));
+	JSON_TRYP(ro);
+	JSON_TRYP(cJSON_AddStringToObject(ro, "file", o->rocket_name ? o->rocket_name : ""));
+	JSON_TRYP(cJSON_AddStringToObject(ro, "name", imufreq_rocket_name(o->rocket)));
+	JSON_TRY(trajectory_json(root, o->trajectory_name, r->trajectory));
+	JSON_TRY(summary_json(root, &r->summary, o->band));
 	return points_json(root, r->points, r->summary.n_points);
 }
 
@@ -268,7 +258,7 @@ int imufreq_report_theory_json(char **text, const struct imufreq_theory_run_opti
 	if (rc)
 		imufreq_error_set(err, rc, "out of memory building the theory report");
 	else
-		rc = report_text_compact(root, text, err);
+		rc = json_text_compact(root, text, err);
 	cJSON_Delete(root);
 	return rc;
 }

@@ -36,22 +36,3 @@ int report_add_string_or_null(cJSON *obj, const char *key, const char *s)
 {
 	return report_add_item(obj, key, s ? cJSON_CreateString(s) : cJSON_CreateNull());
 }
-
-int report_text_compact(const cJSON *root, char **text, struct imufreq_error *err)
-{
-	*text = NULL;
-	char *s = cJSON_PrintUnformatted(root);
-	if (!s)
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory printing the report");
-	size_t len = strlen(s);
-	/* cJSON allocates with malloc (its hooks are never changed), so realloc may grow it. */
-	char *t = realloc(s, len + 2);
-	if (!t) {
-		cJSON_free(s);
-		return imufreq_error_set(err, IMUFREQ_ENOMEM, "out of memory printing the report");
-	}
-	t[len] = '\n';
-	t[len + 1] = '\0';
-	*text = t;
-	return IMUFREQ_OK;
-}
