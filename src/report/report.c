@@ -127,8 +127,9 @@ int imufreq_report_input(cJSON *parent, const char *path, const struct imufreq_s
 	size_t n = imufreq_series_rows(log);
 	JSON_TRY(imufreq_report_add_count(in, "rows", n));
 	const double *t = imufreq_series_time(log);
-	JSON_TRY(imufreq_report_add_number(in, "rate_hz", median_dt_s > 0 ? 1.0 / median_dt_s : (double)NAN,
-	                              "no increasing time stamps"));
+	JSON_TRY(imufreq_report_add_number(in, "rate_hz",
+	                                   median_dt_s > 0 ? 1.0 / median_dt_s : (double)NAN,
+	                                   "no increasing time stamps"));
 	JSON_TRY(imufreq_report_add_number(in, "t_first_s", n ? t[0] : (double)NAN, "empty log"));
 	JSON_TRY(imufreq_report_add_number(in, "t_last_s", n ? t[n - 1] : (double)NAN, "empty log"));
 	cJSON *ch = imufreq_report_add_object(in, "channels");
@@ -158,14 +159,15 @@ int imufreq_report_time_base(cJSON *parent, const struct imufreq_prepared *p)
 	cJSON *tb = imufreq_report_add_object(parent, "time_base");
 	JSON_TRYP(tb);
 	JSON_TRY(imufreq_report_add_string(tb, "times", "log time in s; *_from_liftoff_s keys are "
-	                              "relative to the lift-off event", NULL));
+	                                   "relative to the lift-off event", NULL));
 	JSON_TRY(imufreq_report_add_number(tb, "rate_hz", p->rate_hz, NULL));
 	JSON_TRY(imufreq_report_add_number(tb, "source_median_dt_s", p->source_median_dt_s, NULL));
-	JSON_TRY(imufreq_report_add_string(tb, "interpolation", "linear (GSL), within segments only", NULL));
+	JSON_TRY(imufreq_report_add_string(tb, "interpolation", "linear (GSL), within segments only",
+	                                   NULL));
 	JSON_TRY(imufreq_report_add_count(tb, "segments", p->n_segments));
 	JSON_TRY(imufreq_report_add_count(tb, "gaps", p->n_gaps));
 	JSON_TRY(imufreq_report_add_number(tb, "longest_gap_s", p->n_gaps ? p->longest_gap_s : (double)NAN,
-	                              "no gaps"));
+	                                   "no gaps"));
 	const double *t = imufreq_series_time(p->uniform);
 	const struct imufreq_segment *s = &p->segments[p->flight_segment];
 	cJSON *fs = imufreq_report_add_object(tb, "flight_segment");
@@ -206,11 +208,11 @@ int imufreq_report_events(cJSON *parent, const struct imufreq_prepared *p)
 	JSON_TRY(imufreq_report_add_scaled(pad, "azimuth_deg", p->azimuth_rad, RAD2DEG, NULL));
 	JSON_TRY(imufreq_report_add_string(pad, "azimuth_source", p->azimuth_source, NULL));
 	JSON_TRY(imufreq_report_add_number(pad, "ground_pressure_pa", p->ground_pressure_pa,
-	                              "no pressure channel"));
+	                                   "no pressure channel"));
 	JSON_TRY(imufreq_report_add_number(pad, "ground_baro_alt_m", p->ground_alt_m,
-	                              "no baro altitude channel"));
+	                                   "no baro altitude channel"));
 	JSON_TRY(imufreq_report_add_number(pad, "accel_high_offset_mps2", p->accel_high_offset_mps2,
-	                              "no high-range axial channel"));
+	                                   "no high-range axial channel"));
 	return IMUFREQ_OK;
 }
 
@@ -222,7 +224,7 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
 	const double *t = imufreq_series_time(p->uniform);
 	const char *na = "no sample above the minimum airspeed before apogee";
 	JSON_TRY(imufreq_report_add_string(o, "attitude", "quaternion, rotation vector per step with "
-	                              "two-sample coning correction (Savage 1998)", NULL));
+	                                   "two-sample coning correction (Savage 1998)", NULL));
 	JSON_TRY(imufreq_report_add_number(o, "t0_s", t[e->i0], NULL));
 	JSON_TRY(imufreq_report_add_number(o, "t1_s", t[e->i1 - 1], NULL));
 	JSON_TRY(imufreq_report_add_string(o, "vertical_aid", e->vertical_aid, NULL));
@@ -237,12 +239,12 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
 		JSON_TRY(imufreq_report_add_string(s, "replaced_by", e->sat[i].source, NULL));
 	}
 	JSON_TRY(imufreq_report_add_number(o, "saturation_velocity_restored_mps", e->sat_dv_mps,
-	                              e->n_sat ? "restored by the high-range channel, or no "
-	                              "barometer to restore it" : "no clipping"));
+	                                   e->n_sat ? "restored by the high-range channel, or no "
+	                                   "barometer to restore it" : "no clipping"));
 	JSON_TRY(imufreq_report_add_number(o, "lever_arm_start_m", e->lever_arm_m[0],
-	                              "no IMU position given: not compensated"));
+	                                   "no IMU position given: not compensated"));
 	JSON_TRY(imufreq_report_add_number(o, "lever_arm_end_m", e->lever_arm_m[1],
-	                              "no IMU position given: not compensated"));
+	                                   "no IMU position given: not compensated"));
 	JSON_TRY(imufreq_report_add_number(o, "peak_span_t0_s", e->peak_t0_s, na));
 	JSON_TRY(imufreq_report_add_number(o, "peak_span_t1_s", e->peak_t1_s, na));
 	JSON_TRY(imufreq_report_add_scaled(o, "peak_alpha_deg", e->peak_alpha_rad, RAD2DEG, na));
@@ -254,12 +256,12 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
 	JSON_TRY(imufreq_report_add_number(o, "max_airspeed_mps", e->max_airspeed_mps, na));
 	JSON_TRY(imufreq_report_add_number(o, "t_max_airspeed_s", e->t_max_airspeed_s, na));
 	JSON_TRY(imufreq_report_add_scaled(o, "mean_abs_roll_rate_dps", e->mean_abs_roll_rate_rad_s,
-	                              RAD2DEG, na));
+	                                   RAD2DEG, na));
 	JSON_TRY(imufreq_report_add_scaled(o, "max_abs_roll_rate_dps", e->max_abs_roll_rate_rad_s,
-	                              RAD2DEG, na));
+	                                   RAD2DEG, na));
 	JSON_TRY(imufreq_report_add_number(o, "apogee_alt_m", e->apogee_alt_m, "no apogee found"));
 	JSON_TRY(imufreq_report_add_number(o, "apogee_from_velocity_t_s", e->apogee_t_s,
-	                              "vertical velocity never changed sign"));
+	                                   "vertical velocity never changed sign"));
 	cJSON *az = imufreq_report_add_object(o, "aero_zero");
 	JSON_TRYP(az);
 	JSON_TRY(imufreq_report_add_bool(az, "applied", e->aero_zero_gain != NULL));
@@ -275,9 +277,9 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
 		for (int c = 0; c < 3; c++)
 			JSON_TRY(imufreq_report_append_number(gb, e->aero_gyro_bias_change_rad_s[c] * RAD2DEG));
 		JSON_TRY(imufreq_report_add_number(az, "velocity_step_mps", e->aero_velocity_step_mps,
-		                              "no clipping and no burnout"));
+		                                   "no clipping and no burnout"));
 		JSON_TRY(imufreq_report_add_number(az, "velocity_step_t_s", e->aero_velocity_step_t_s,
-		                              "no clipping and no burnout"));
+		                                   "no clipping and no burnout"));
 		cJSON *cx = imufreq_report_add_array(az, "cross_axis_rad");
 		JSON_TRYP(cx);
 		JSON_TRY(imufreq_report_append_number(cx, e->aero_cross_axis_rad[0]));
@@ -299,9 +301,9 @@ int imufreq_report_estimator(cJSON *parent, const struct imufreq_prepared *p,
 	JSON_TRY(imufreq_report_add_number(d, "baro_residual_rms_m", e->baro_residual_rms_m, nb));
 	JSON_TRY(imufreq_report_add_number(d, "baro_residual_max_m", e->baro_residual_max_m, nb));
 	JSON_TRY(imufreq_report_add_number(d, "baro_ignored_s", strcmp(e->vertical_aid, "none") ?
-	                              e->baro_rejected_s : (double)NAN, nb));
+	                                   e->baro_rejected_s : (double)NAN, nb));
 	JSON_TRY(imufreq_report_add_number(d, "unaided_alt_minus_baro_at_apogee_m",
-	                              e->pure_inertial_alt_err_m, "no barometer or no apogee"));
+	                                   e->pure_inertial_alt_err_m, "no barometer or no apogee"));
 	JSON_TRY(imufreq_report_add_number(d, "speed_at_end_mps", e->landing_speed_mps, NULL));
 	return IMUFREQ_OK;
 }

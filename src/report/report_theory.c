@@ -229,8 +229,8 @@ static int points_json(cJSON *root, const struct imufreq_theory_point *p, size_t
 	JSON_TRYP(u);
 	for (size_t i = 0; i < n; i++)
 		JSON_TRY(report_append_item(u, p[i].sp.undefined_reason
-		                              ? cJSON_CreateString(p[i].sp.undefined_reason)
-		                              : cJSON_CreateNull()));
+		                                   ? cJSON_CreateString(p[i].sp.undefined_reason)
+		                                   : cJSON_CreateNull()));
 	return IMUFREQ_OK;
 }
 
