@@ -246,7 +246,10 @@ int imufreq_axes_find_guessed(const struct imufreq_series *log,
 			return IMUFREQ_OK;
 		}
 		double n = norm3(up), u[3] = {up[0] / n, up[1] / n, up[2] / n};
-		least_turn(u, out->r);
+		/* Through r: gcc 12 with -fsanitize=undefined takes out->r for a 24-byte region
+		 * (a false -Wstringop-overflow) when least_turn writes it directly. */
+		least_turn(u, r);
+		memcpy(out->r, r, sizeof r);
 		perm_text(out->r, out->perm, sizeof out->perm, col);
 		out->tilt_deg = 0; /* the rail's tilt is in the pad's direction: name the axis */
 		option_text(out);
