@@ -18,36 +18,14 @@ ok $? "analyze with the rocket's gain"
 ok $? "analyze with the regressed gain"
 "$IMUFREQ" analyze "$T/log.csv" -q -o "$T/off.json" --angles "$T/off.csv" --no-aero-zero
 ok $? "analyze with --no-aero-zero"
-python3 - "$T" <<'PY'
-import bisect, csv, json, math, sys
+python3 - "$T" "$IMUFREQ_SRC/tests" <<'PY'
+import json, sys
 d = sys.argv[1]
-def cols(p):
-    r = csv.DictReader(l for l in open(p) if not l.startswith("#"))
-    out = {k: [] for k in r.fieldnames}
-    for row in r:
-        for k, v in row.items():
-            out[k].append(float(v) if v not in ("", "nan") else math.nan)
-    return out
-tr = cols(d + "/truth.csv")
-tt = tr["time_s"]
-def at(k, t):
-    i = bisect.bisect_left(tt, t)
-    if i <= 0 or i >= len(tt):
-        return math.nan
-    return tr[k][i - 1] + (tr[k][i] - tr[k][i - 1]) * (t - tt[i - 1]) / (tt[i] - tt[i - 1])
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, sys.argv[2])
+import truth_angles
 def rms(name):
-    a = cols(d + "/" + name + ".csv")
-    apo = json.load(open(d + "/" + name + ".json"))["events"]["apogee"]["t_s"]
-    ea = eb = 0.0
-    n = 0
-    for t, al, be in zip(a["time_s"], a["alpha_deg"], a["beta_deg"]):
-        ta, tb = at("alpha_rad", t), at("beta_rad", t)
-        if t > apo or math.isnan(al) or math.isnan(ta):
-            continue
-        ea += (al - math.degrees(ta)) ** 2
-        eb += (be - math.degrees(tb)) ** 2
-        n += 1
-    return math.sqrt(ea / n), math.sqrt(eb / n)
+    return truth_angles.rms(d + "/" + name + ".csv", d + "/" + name + ".json", d + "/truth.csv")[:2]
 fails = 0
 def check(cond, msg):
     global fails
